@@ -1,0 +1,62 @@
+/**
+ * The articulator: the point of the hand that IK puts on the target — a fingertip, the thumb pad,
+ * a knuckle, the palm, or any point given in the frame of the hand or one of its finger joints.
+ * Fingers are posed by FK and held while the arm is solved, so for one solve the articulator is
+ * a fixed point of the hand frame.
+ */
+import type { BodyModel } from "./bodyModel.ts";
+import { isInHand } from "./bodyModel.ts";
+import { type BoneName, type Side, isBoneName } from "./boneNames.ts";
+import { jointRotation } from "./jointRotation.ts";
+import { quat, rotateVec3 } from "./math/quat.ts";
+import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "./math/vec3.ts";
+import type { Pose } from "./pose.ts";
+
+export interface Articulator {
+  /** The joint the point is fixed to: the hand or one of its finger joints. */
+  readonly joint: number;
+  /** The point in that joint's local frame, metres. */
+  readonly offset: Vec3;
+  /** The landmark it came from, if any (for display). */
+  readonly landmark?: string;
+}
+
+export type ArticulatorSpec = string | { readonly joint: BoneName | string; readonly offset: ReadonlyVec3 };
+
+/**
+ * Resolves a landmark name of `side`'s hand, or a point in one of its joints' frames.
+ * Throws a RangeError naming `field` when the landmark or joint is unknown or not on that hand.
+ */
+export function createArticulator(model: BodyModel, side: Side, spec: ArticulatorSpec, field = "articulator"): Articulator {
+  if (typeof spec === "string") {
+    const index = model.landmarkIndex.get(spec);
+    if (index === undefined) throw new RangeError(`${field}: unknown landmark "${spec}"`);
+    const l = model.landmarks[index];
+    if (!isInHand(model, side, l.joint)) throw new RangeError(`${field}: landmark "${spec}" is not on the ${side} hand`);
+    return { joint: l.joint, offset: vec3(l.offset[0], l.offset[1], l.offset[2]), landmark: spec };
+  }
+  if (spec === null || typeof spec !== "object") throw new TypeError(`${field}: expected a landmark name or { joint, offset }`);
+  if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new RangeError(`${field}.joint: unknown joint "${String(spec.joint)}"`);
+  const joint = model.jointIndex[spec.joint];
+  if (!isInHand(model, side, joint)) throw new RangeError(`${field}.joint: "${spec.joint}" is not the ${side} hand or one of its fingers`);
+  const o = spec.offset;
+  if (!o || o.length !== 3 || !Number.isFinite(o[0]) || !Number.isFinite(o[1]) || !Number.isFinite(o[2])) {
+    throw new TypeError(`${field}.offset: expected [x, y, z], three finite numbers in metres`);
+  }
+  return { joint, offset: vec3(o[0], o[1], o[2]) };
+}
+
+const _q = quat();
+const _p = vec3();
+
+/** The articulator's position in the frame of the hand `hand`, with the fingers as posed. */
+export function articulatorInHand(model: BodyModel, pose: Pose, articulator: Articulator, hand: number, out: Vec3): Vec3 {
+  copy3(_p, articulator.offset);
+  for (let j = articulator.joint; j !== hand; j = model.joints[j].parent) {
+    const joint = model.joints[j];
+    jointRotation(_q, joint, pose.angles);
+    rotateVec3(_p, _q, _p);
+    add3(_p, _p, joint.offset);
+  }
+  return copy3(out, _p);
+}

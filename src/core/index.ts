@@ -1,0 +1,12 @@
+export * from "./boneNames.ts";
+export * from "./bodyModel.ts";
+export * from "./pose.ts";
+export * from "./jointRotation.ts";
+export * from "./forwardKinematics.ts";
+export * from "./articulator.ts";
+export * from "./armIk.ts";
+export * from "./armChain.ts";
+export { solveArm, chooseElbow, REACH_TOLERANCE } from "./armSolver.ts";
+export { recoverArm } from "./armRecovery.ts";
+export * from "./math/vec3.ts";
+export * from "./math/quat.ts";
