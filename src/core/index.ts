@@ -8,5 +8,6 @@ export * from "./armIk.ts";
 export * from "./armChain.ts";
 export { solveArm, chooseElbow, REACH_TOLERANCE } from "./armSolver.ts";
 export { recoverArm } from "./armRecovery.ts";
+export * from "./mirror.ts";
 export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
