@@ -1,0 +1,78 @@
+/**
+ * Zod schemas for the values every JSON document shares: points in metres, angles in degrees,
+ * unit quaternions, and closed objects whose unknown keys are reported with a close match.
+ * Messages state only what is expected; `documentErrorFromZod` adds the path and what came.
+ */
+import { z } from "zod";
+import { suggestName } from "./documentError.ts";
+
+/**
+ * Largest coordinate accepted, metres. Beyond it double precision (about 1e-16 relative) can no
+ * longer keep the solver's 1e-9 m reach guarantee with a margin, and squares start to overflow.
+ */
+export const MAX_COORDINATE = 1e6;
+
+/** Largest angle accepted, degrees: a whole turn either way; beyond is a unit mistake, not a pose. */
+export const MAX_DEGREES = 360;
+
+/** A root quaternion within this of unit length is normalised; further off it is an error. */
+export const UNIT_TOLERANCE = 1e-3;
+
+export function finiteNumber(expected: string) {
+  return z.number({ error: `expected ${expected}` });
+}
+
+export function metres(expected = "a finite number of metres") {
+  return finiteNumber(expected)
+    .min(-MAX_COORDINATE, { error: `expected metres within ±${MAX_COORDINATE}` })
+    .max(MAX_COORDINATE, { error: `expected metres within ±${MAX_COORDINATE}` });
+}
+
+export function degrees(expected = "a finite number of degrees") {
+  return finiteNumber(expected)
+    .min(-MAX_DEGREES, { error: `expected degrees within ±${MAX_DEGREES}` })
+    .max(MAX_DEGREES, { error: `expected degrees within ±${MAX_DEGREES}` });
+}
+
+/** `[x, y, z]` in metres. */
+export function point3(what = "[x, y, z] in metres") {
+  return z.array(metres(), { error: `expected ${what}` }).length(3, { error: `expected 3 numbers (${what})` });
+}
+
+/** `n` angles in degrees, named in the message so a wrong count says which is which. */
+export function degreeList(names: readonly string[]) {
+  const expected = names.length === 0 ? "an empty array (this joint has no DOFs)" : `${names.length} numbers (${names.join(", ")})`;
+  return z.array(degrees(), { error: `expected an array of ${expected}` }).length(names.length, { error: `expected ${expected}` });
+}
+
+/** `[x, y, z, w]`, normalised when within UNIT_TOLERANCE of unit length. */
+export function unitQuaternion() {
+  return z
+    .array(finiteNumber("a finite number"), { error: "expected a quaternion [x, y, z, w]" })
+    .length(4, { error: "expected 4 numbers (a quaternion [x, y, z, w])" })
+    .superRefine((q, ctx) => {
+      const n = Math.hypot(q[0], q[1], q[2], q[3]);
+      if (!(Math.abs(n - 1) <= UNIT_TOLERANCE)) {
+        ctx.addIssue({ code: "custom", message: `expected a unit quaternion [x, y, z, w], got one of length ${n}` });
+      }
+    })
+    .transform((q) => {
+      const n = Math.hypot(q[0], q[1], q[2], q[3]);
+      return [q[0] / n, q[1] / n, q[2] / n, q[3] / n] as [number, number, number, number];
+    });
+}
+
+/** An object with exactly the given optional/required keys; an unknown key names a close match. */
+export function closedObject<S extends z.ZodRawShape>(shape: S, what: string, keyKind = "field") {
+  const names = Object.keys(shape);
+  return z.strictObject(shape, {
+    error: (issue) => {
+      if (issue.code === "unrecognized_keys") {
+        const key = issue.keys[0];
+        const known = names.length <= 12 ? `; ${what} has ${names.join(", ")}` : "";
+        return `unknown ${keyKind} "${key}"${suggestName(key, names)}${known}`;
+      }
+      return `expected ${what}`;
+    },
+  });
+}
