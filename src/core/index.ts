@@ -11,3 +11,4 @@ export { recoverArm } from "./armRecovery.ts";
 export * from "./mirror.ts";
 export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
+export * from "./jointAngles.ts";

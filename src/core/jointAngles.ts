@@ -1,0 +1,148 @@
+/**
+ * A joint's angles from a local rotation — the inverse of `jointRotation` for every joint kind,
+ * for rotations that come from outside the model (a BVH file, a three.js skeleton):
+ * - one DOF (elbow, finger hinges): the angle about the axis of the nearest rotation about it;
+ * - `euler` with three orthonormal axes (spine, neck, head, collar, wrist): Tait–Bryan
+ *   extraction in the basis of the axes, exact;
+ * - `euler` with two axes, or with axes that are not orthonormal (finger knuckles, the thumb's
+ *   carpometacarpal joint): damped Gauss–Newton on the rotation-vector residual, started from
+ *   the Tait–Bryan angles where they exist, so it is exact where the rotation is representable;
+ * - `swingTwist` (the shoulder): `swingTwistAngles`, exact.
+ *
+ * A joint with fewer DOFs than the rotation needs gets the angles of a nearest representable
+ * rotation (a projection: least squares on the rotation vector of R(angles)⁻¹·q, a local
+ * minimum for the thumb); the return value is the angle left over, so callers can report it.
+ * Angles are not clamped to the joint's range: a round trip must give back what it was given.
+ * Allocation-free.
+ */
+import type { JointDef } from "./bodyModel.ts";
+import { jointRotation, swingTwistAngles, twistAngle } from "./jointRotation.ts";
+import {
+  type ReadonlyQuat,
+  angleBetweenQuat,
+  axisAngleQuat,
+  multiplyQuat,
+  multiplyQuatConj,
+  quat,
+  rotateVec3,
+  toRotationVector,
+} from "./math/quat.ts";
+import { type ReadonlyVec3, cross3, dot3, vec3 } from "./math/vec3.ts";
+
+const _q = quat();
+const _prefix = quat();
+const _err = quat();
+const _r = vec3();
+const _v = vec3();
+const _c = vec3();
+const _cols = [vec3(), vec3(), vec3()];
+const _angles = new Float64Array(3);
+const _jtj = new Float64Array(9);
+const _jtr = new Float64Array(3);
+
+const ORTHO_TOLERANCE = 1e-9;
+const MAX_ITERATIONS = 50;
+
+/**
+ * Writes the angles of `joint` that make (or come nearest to) local rotation `q` into
+ * `out[outOffset…]`; returns the angle in radians between `q` and the rotation they make (0 when
+ * `q` is representable). A joint without DOFs writes nothing and returns the angle of `q`.
+ */
+export function jointAngles(out: Float64Array | number[], joint: JointDef, q: ReadonlyQuat, outOffset = joint.dofOffset): number {
+  const dofs = joint.dofs;
+  if (dofs.length === 0) return angleBetweenQuat(q, IDENTITY);
+  if (joint.rotation === "swingTwist") {
+    swingTwistAngles(out, joint, q, outOffset);
+  } else if (dofs.length === 1) {
+    out[outOffset] = twistAngle(q, dofs[0].axis);
+  } else {
+    const exact = taitBryan(_angles, dofs[0].axis, dofs[1].axis, dofs.length === 3 ? dofs[2].axis : null, q);
+    if (!exact) refine(_angles, joint, q);
+    for (let k = 0; k < dofs.length; k++) out[outOffset + k] = _angles[k];
+  }
+  jointRotation(_q, joint, out, outOffset);
+  return angleBetweenQuat(_q, q);
+}
+
+const IDENTITY = quat();
+
+/**
+ * Angles (θ0, θ1, θ2) with q = R(a0, θ0)·R(a1, θ1)·R(a2, θ2) for orthonormal a0, a1, a2 (either
+ * handedness); with `a2` null, a2 = a0 × a1 and θ2 is dropped. Returns whether the result is
+ * exact (three orthonormal axes); otherwise `out` holds a starting point (zeros if a0 ⊥̸ a1).
+ */
+function taitBryan(out: Float64Array, a0: ReadonlyVec3, a1: ReadonlyVec3, a2: ReadonlyVec3 | null, q: ReadonlyQuat): boolean {
+  out.fill(0);
+  if (Math.abs(dot3(a0, a1)) > ORTHO_TOLERANCE) return false;
+  const third = cross3(_c, a0, a1);
+  let sign = 1;
+  if (a2) {
+    const d = dot3(third, a2);
+    if (Math.abs(Math.abs(d) - 1) > ORTHO_TOLERANCE) return false;
+    sign = d > 0 ? 1 : -1; // a left-handed triple: R(a2, θ) = R(−a2, −θ) and −a2 completes a right-handed one
+  }
+  // In the basis (a0, a1, c) the rotation is Rx(θ0)·Ry(θ1)·Rz(sign·θ2); m_ij = b_i · (q · b_j).
+  _cols[0].set(a0);
+  _cols[1].set(a1);
+  _cols[2].set(third);
+  const m = (i: number, j: number) => dot3(_cols[i], rotateVec3(_v, q, _cols[j]));
+  const m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m12 = m(1, 2), m22 = m(2, 2);
+  const cosB = Math.hypot(m00, m01);
+  out[1] = Math.atan2(m02, cosB);
+  if (cosB > 1e-12) {
+    out[0] = Math.atan2(-m12, m22);
+    out[2] = sign * Math.atan2(-m01, m00);
+  } else {
+    // Gimbal lock: only θ0 ± θ2 is defined; put it all in θ0.
+    out[0] = Math.atan2(m(2, 1), m(1, 1));
+    out[2] = 0;
+  }
+  return a2 !== null;
+}
+
+/** Damped Gauss–Newton on r(θ) = rotvec(q · R(θ)⁻¹), from the angles already in `angles`. */
+function refine(angles: Float64Array, joint: JointDef, q: ReadonlyQuat): void {
+  const dofs = joint.dofs;
+  const n = dofs.length;
+  for (let iteration = 0; iteration < MAX_ITERATIONS; iteration++) {
+    jointRotation(_q, joint, angles, 0);
+    multiplyQuatConj(_err, q, _q);
+    toRotationVector(_r, _err);
+    // Columns of the spatial Jacobian: each DOF's axis carried through the DOFs before it.
+    _prefix.set(IDENTITY);
+    for (let k = 0; k < n; k++) {
+      rotateVec3(_cols[k], _prefix, dofs[k].axis);
+      axisAngleQuat(_err, dofs[k].axis, angles[k]);
+      multiplyQuat(_prefix, _prefix, _err);
+    }
+    _jtj.fill(0);
+    for (let i = 0; i < n; i++) {
+      _jtr[i] = dot3(_cols[i], _r);
+      for (let j = 0; j < n; j++) _jtj[i * 3 + j] = dot3(_cols[i], _cols[j]) + (i === j ? 1e-12 : 0);
+    }
+    const step = solveSymmetric(_jtj, _jtr, n, _v);
+    let size = 0;
+    for (let k = 0; k < n; k++) if (!Number.isFinite(step[k])) return;
+    for (let k = 0; k < n; k++) {
+      angles[k] += step[k];
+      size = Math.max(size, Math.abs(step[k]));
+    }
+    if (size < 1e-15) break;
+  }
+}
+
+/** Solves the n×n (n ≤ 3) symmetric positive definite system A·x = b by Cramer's rule. */
+function solveSymmetric(a: Float64Array, b: Float64Array, n: number, x: Float64Array): Float64Array {
+  if (n === 2) {
+    const det = a[0] * a[4] - a[1] * a[3];
+    x[0] = (b[0] * a[4] - a[1] * b[1]) / det;
+    x[1] = (a[0] * b[1] - a[3] * b[0]) / det;
+    x[2] = 0;
+    return x;
+  }
+  const det = a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
+  x[0] = (b[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (b[1] * a[8] - a[5] * b[2]) + a[2] * (b[1] * a[7] - a[4] * b[2])) / det;
+  x[1] = (a[0] * (b[1] * a[8] - a[5] * b[2]) - b[0] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * b[2] - b[1] * a[6])) / det;
+  x[2] = (a[0] * (a[4] * b[2] - b[1] * a[7]) - a[1] * (a[3] * b[2] - b[1] * a[6]) + b[0] * (a[3] * a[7] - a[4] * a[6])) / det;
+  return x;
+}
