@@ -20,7 +20,7 @@ import {
   setQuat,
   swingQuat,
 } from "./math/quat.ts";
-import { type ReadonlyVec3, type Vec3, add3, vec3 } from "./math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, add3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 
 /** Below this a length counts as zero (metres) — far under any tolerance a user sees. */
@@ -103,16 +103,21 @@ export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
  */
 export function aimRotation(dir: ReadonlyVec3, mode: ElevationMode, ik: ArmIk, out: Quat): Quat {
   const rho = Math.hypot(dir[0], dir[1]);
-  ik.phiA = Math.asin(Math.max(-1, Math.min(1, dir[2])));
+  // φa = asin(t_z/d), written as atan2 so that it stays exact near the poles.
+  ik.phiA = Math.atan2(dir[2], rho);
   if (rho > TINY) ik.thetaA = Math.atan2(-dir[0], dir[1]);
   if (mode === "spherical") {
     rotationZQuat(out, ik.thetaA);
     multiplyQuat(out, out, rotationXQuat(_q2, ik.phiA));
   } else if (!swingQuat(out, Y_AXIS, dir)) {
-    // Straight behind the shoulder: keep the previous aim, turned to point exactly at `dir`.
+    // Exactly behind the shoulder: keep the previous aim (a half turn about z if it points
+    // elsewhere), turned by the small swing that makes it point exactly at `dir`.
     rotateVec3(_v, ik.aim, Y_AXIS);
-    if (!swingQuat(_q2, _v, dir)) setQuat(_q2, 0, 0, 1, 0);
-    multiplyQuat(out, _q2, ik.aim);
+    if (dot3(_v, dir) > 0) _q.set(ik.aim);
+    else setQuat(_q, 0, 0, 1, 0);
+    rotateVec3(_v, _q, Y_AXIS);
+    if (!swingQuat(_q2, _v, dir)) setQuat(_q2, 0, 0, 0, 1);
+    multiplyQuat(out, _q2, _q);
   }
   ik.aim.set(out);
   return out;

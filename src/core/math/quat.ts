@@ -153,19 +153,27 @@ export function rotateVec3Inverse(out: Vec3, q: ReadonlyQuat, v: ReadonlyVec3): 
 }
 
 /**
- * The minimal rotation carrying unit `from` onto unit `to`. Singular only when they are opposite;
- * there it returns false and leaves `out` unchanged, so the caller can keep its previous value.
+ * The minimal rotation carrying unit `from` onto unit `to`. Singular only when they are exactly
+ * opposite; there it returns false and leaves `out` unchanged, so the caller can keep its
+ * previous value. The angle comes from atan2(|from × to|, from · to), which stays exact up to
+ * the singular point (the half-angle form 1 + from · to loses half its digits near it).
  */
-export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3, epsilon = 1e-12): boolean {
+export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3): boolean {
   const fx = from[0], fy = from[1], fz = from[2];
   const tx = to[0], ty = to[1], tz = to[2];
-  const w = 1 + fx * tx + fy * ty + fz * tz;
-  const x = fy * tz - fz * ty;
-  const y = fz * tx - fx * tz;
-  const z = fx * ty - fy * tx;
-  if (w < epsilon) return false;
-  const len = Math.hypot(x, y, z, w);
-  setQuat(out, x / len, y / len, z / len, w / len);
+  const cx = fy * tz - fz * ty;
+  const cy = fz * tx - fx * tz;
+  const cz = fx * ty - fy * tx;
+  const s = Math.hypot(cx, cy, cz);
+  const c = fx * tx + fy * ty + fz * tz;
+  if (s === 0) {
+    if (c < 0) return false;
+    identityQuat(out);
+    return true;
+  }
+  const half = 0.5 * Math.atan2(s, c);
+  const k = Math.sin(half) / s;
+  setQuat(out, cx * k, cy * k, cz * k, Math.cos(half));
   return true;
 }
 
