@@ -12,6 +12,9 @@ import { suggestName } from "./documentError.ts";
  */
 export const MAX_COORDINATE = 1e6;
 
+/** Radians per degree: JSON documents are in degrees, the core in radians. */
+export const DEG = Math.PI / 180;
+
 /** Largest angle accepted, degrees: a whole turn either way; beyond is a unit mistake, not a pose. */
 export const MAX_DEGREES = 360;
 

@@ -14,7 +14,7 @@
 import type { z } from "zod";
 import { type BodyModel, type BoneName, type Pose, createBodyModel, createPose, jointRotation, quat } from "../core/index.ts";
 import { parseDocument } from "./documentError.ts";
-import { closedObject, degreeList, point3, unitQuaternion } from "./jsonValues.ts";
+import { DEG, closedObject, degreeList, point3, unitQuaternion } from "./jsonValues.ts";
 
 export type Vec3Json = [number, number, number];
 export type QuatJson = [number, number, number, number];
@@ -30,8 +30,6 @@ export interface WrittenPoseDocument {
   root: { position: Vec3Json; rotation: QuatJson };
   joints: Record<BoneName, { angles: number[]; rotation: QuatJson }>;
 }
-
-const DEG = Math.PI / 180;
 
 function buildSchema(model: BodyModel): z.ZodType<PoseDocument> {
   const jointShape: Record<string, z.ZodType> = {};

@@ -1,0 +1,11 @@
+/**
+ * The CLI's commands by name. A new command is one file in this folder and one line here.
+ */
+import type { Command } from "./command.ts";
+import { skeletonCommand } from "./skeleton.ts";
+
+export type { Command } from "./command.ts";
+
+export const commands: Readonly<Record<string, Command>> = {
+  skeleton: skeletonCommand,
+};

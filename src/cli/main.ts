@@ -1,0 +1,117 @@
+/**
+ * `elbowroom <command> [--lines]`: one JSON request on stdin → one JSON response on stdout; with
+ * `--lines`, a JSON Lines stream in → one response line per request line, in order.
+ *
+ * Exit codes: 0 done; 2 bad input or usage (one line on stderr naming the field, nothing on
+ * stdout); 1 an internal error (a bug). With `--lines` a bad line is answered in-band with
+ * `{ "error": "…", "line": n }` and the stream goes on; the exit code is then 0.
+ */
+import { createInterface } from "node:readline";
+import type { Readable, Writable } from "node:stream";
+import { type Command, commands } from "./commands/index.ts";
+import { assertFiniteJson } from "./finiteJson.ts";
+import { RequestError } from "./requestError.ts";
+import { suggestName } from "../formats/documentError.ts";
+
+export interface Io {
+  readonly stdin: Readable & { isTTY?: boolean };
+  readonly stdout: Writable;
+  readonly stderr: Writable;
+}
+
+export const EXIT_OK = 0;
+export const EXIT_INTERNAL = 1;
+export const EXIT_BAD_INPUT = 2;
+
+export function usage(): string {
+  const width = Math.max(...Object.keys(commands).map((n) => n.length));
+  const lines = Object.entries(commands).map(([name, c]) => `  ${name.padEnd(width)}  ${c.summary}`);
+  return [
+    "usage: elbowroom <command> [--lines]",
+    "",
+    "Reads one JSON request on stdin and writes one JSON response on stdout (degrees, metres).",
+    "  --lines  JSON Lines: one request per line in, one response per line out, in order",
+    "",
+    "commands:",
+    ...lines,
+    "",
+    "Bad input: exit code 2 and one line on stderr naming the field. Documentation: docs/cli.md",
+  ].join("\n");
+}
+
+/** Parses one request text and runs it; the response as one line of JSON. */
+export function respond(command: Command, text: string): string {
+  let request: unknown;
+  try {
+    request = text.trim() === "" ? {} : JSON.parse(text);
+  } catch (e) {
+    throw new RequestError("request", `invalid JSON (${(e as Error).message})`);
+  }
+  const response = command.run(request);
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+async function readAll(stream: Readable): Promise<string> {
+  const chunks: Buffer[] = [];
+  for await (const chunk of stream) chunks.push(typeof chunk === "string" ? Buffer.from(chunk) : (chunk as Buffer));
+  return Buffer.concat(chunks).toString("utf8");
+}
+
+function write(stream: Writable, text: string): Promise<void> {
+  return new Promise((resolve, reject) => {
+    stream.write(text, (error) => (error ? reject(error) : resolve()));
+  });
+}
+
+function errorText(e: unknown): string {
+  return e instanceof RequestError ? e.message : `internal error: ${e instanceof Error ? e.stack ?? e.message : String(e)}`.split("\n")[0];
+}
+
+async function runLines(command: Command, io: Io): Promise<number> {
+  const lines = createInterface({ input: io.stdin, crlfDelay: Infinity });
+  let n = 0;
+  for await (const line of lines) {
+    n++;
+    if (line.trim() === "") continue;
+    let out: string;
+    try {
+      out = respond(command, line);
+    } catch (e) {
+      out = JSON.stringify({ error: errorText(e), line: n });
+    }
+    const ok = io.stdout.write(out + "\n");
+    // Respect backpressure: a consumer slower than the solver must not make us buffer the stream.
+    if (!ok) await new Promise<void>((resolve) => io.stdout.once("drain", () => resolve()));
+  }
+  return EXIT_OK;
+}
+
+export async function main(argv: readonly string[], io: Io): Promise<number> {
+  const flags = argv.filter((a) => a.startsWith("-"));
+  const names = argv.filter((a) => !a.startsWith("-"));
+  if (flags.includes("--help") || flags.includes("-h") || names.length === 0) {
+    await write(names.length === 0 && !flags.length ? io.stderr : io.stdout, usage() + "\n");
+    return names.length === 0 && !flags.length ? EXIT_BAD_INPUT : EXIT_OK;
+  }
+  const bad = flags.find((f) => f !== "--lines");
+  if (bad !== undefined || names.length > 1) {
+    await write(io.stderr, `usage: ${bad !== undefined ? `unknown option "${bad}"` : `one command expected, got ${names.join(" ")}`}; elbowroom --help lists them\n`);
+    return EXIT_BAD_INPUT;
+  }
+  const command = Object.prototype.hasOwnProperty.call(commands, names[0]) ? commands[names[0]] : undefined;
+  if (!command) {
+    await write(io.stderr, `command: unknown command "${names[0]}"${suggestName(names[0], Object.keys(commands))}; commands: ${Object.keys(commands).join(", ")}\n`);
+    return EXIT_BAD_INPUT;
+  }
+  if (flags.includes("--lines")) return runLines(command, io);
+
+  const text = io.stdin.isTTY ? "" : await readAll(io.stdin);
+  try {
+    await write(io.stdout, respond(command, text) + "\n");
+    return EXIT_OK;
+  } catch (e) {
+    await write(io.stderr, errorText(e) + "\n");
+    return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
+  }
+}

@@ -1,0 +1,99 @@
+/**
+ * The request fields the commands share (stature, pose, arm, articulator, target, elevation,
+ * wrist), validated with zod, and their resolution against the model. Errors are RequestErrors
+ * naming the field.
+ */
+import { z } from "zod";
+import {
+  type Articulator,
+  type FkData,
+  type Pose,
+  type Side,
+  type Vec3,
+  createArticulator,
+  handLandmarkNames,
+  isInHand,
+  vec3,
+} from "../core/index.ts";
+import { suggestName } from "../formats/documentError.ts";
+import { closedObject, degreeList, degrees, finiteNumber, point3 } from "../formats/jsonValues.ts";
+import { parseDocument } from "../formats/documentError.ts";
+import { poseDocumentSchema, poseFromDocument } from "../formats/poseDocument.ts";
+import type { ModelContext } from "./modelContext.ts";
+import { RequestError, asRequestError } from "./requestError.ts";
+
+export const statureField = finiteNumber("the stature in metres").optional();
+export const poseField = poseDocumentSchema;
+export const armField = z.enum(["left", "right"], { error: 'expected "left" or "right"' });
+export const elevationModeField = z.enum(["swing", "spherical"], { error: 'expected "swing" or "spherical"' }).optional();
+export const elevationField = degrees("the elevation in degrees").optional();
+export const wristField = degreeList(["twist", "flexion", "deviation"]).optional();
+/** Checked by `resolveArticulator`, which knows the arm. */
+export const articulatorField = z.unknown();
+/** Checked by `resolveTarget`, which knows the arm and the pose. */
+export const targetField = z.unknown();
+
+/** Validates a request object whose fields are `shape`; `what` describes it for errors. */
+export function parseRequest<S extends z.ZodRawShape>(shape: S, what: string, request: unknown) {
+  return asRequestError("", () => parseDocument(closedObject(shape, what), request, ""));
+}
+
+export function requirePresent<T>(value: T | undefined, field: string, expected: string): T {
+  if (value === undefined) throw new RequestError(field, `expected ${expected}, got nothing (the field is missing)`);
+  return value;
+}
+
+/** The request's pose document (or the rest pose) as a core pose of this model. */
+export function requestPose(context: ModelContext, doc: z.output<typeof poseField> | undefined): Pose {
+  return poseFromDocument(context.model, doc ?? {});
+}
+
+const articulatorObject = closedObject(
+  { joint: z.string({ error: "expected a bone name of the hand or a finger" }), offset: point3("[x, y, z] in metres, in that joint's frame") },
+  `an articulator { "joint", "offset" }`,
+);
+
+/** A landmark name of `side`'s hand or `{ joint, offset }` in one of its joints' frames. */
+export function resolveArticulator(context: ModelContext, side: Side, spec: unknown): Articulator {
+  const { model } = context;
+  if (typeof spec === "string") {
+    const names = handLandmarkNames(model, side);
+    if (!names.includes(spec)) {
+      const known = model.landmarkIndex.has(spec) ? `"${spec}" is not a landmark of the ${side} hand` : `unknown landmark "${spec}"`;
+      throw new RequestError("articulator", `${known}${suggestName(spec, names)}; the ${side} hand has ${names.join(", ")}`);
+    }
+    return createArticulator(model, side, spec);
+  }
+  if (spec === undefined) throw new RequestError("articulator", `expected a ${side}-hand landmark name or { "joint", "offset" }, got nothing (the field is missing)`);
+  const parsed = asRequestError("", () => parseDocument(articulatorObject, spec, "articulator"));
+  return asRequestError("articulator", () => createArticulator(model, side, parsed));
+}
+
+const landmarkTarget = closedObject({ landmark: z.string({ error: "expected a landmark name" }) }, `a target { "landmark": name }`);
+
+/**
+ * The target as a world point: `[x, y, z]`, or a landmark placed by FK of `pose` (`fk` must hold
+ * that FK). A landmark that the solved arm carries would move with the solve: an error.
+ */
+export function resolveTarget(context: ModelContext, fk: FkData, side: Side, spec: unknown): Vec3 {
+  const { model } = context;
+  if (Array.isArray(spec)) {
+    const p = asRequestError("", () => parseDocument(point3("[x, y, z], a world point in metres"), spec, "target"));
+    return vec3(p[0], p[1], p[2]);
+  }
+  if (spec === null || typeof spec !== "object") {
+    throw new RequestError("target", `expected [x, y, z] in metres or { "landmark": name }, got ${spec === undefined ? "nothing (the field is missing)" : JSON.stringify(spec)}`);
+  }
+  const { landmark } = asRequestError("", () => parseDocument(landmarkTarget, spec, "target"));
+  const index = model.landmarkIndex.get(landmark);
+  if (index === undefined) {
+    throw new RequestError("target.landmark", `unknown landmark "${landmark}"${suggestName(landmark, model.landmarkIndex.keys())}`);
+  }
+  const joint = model.landmarks[index].joint;
+  const chain = context.chains[side];
+  if (isInHand(model, side, joint) || joint === chain.shoulder || joint === chain.elbow) {
+    throw new RequestError("target.landmark", `"${landmark}" is on the ${side} arm being solved, so it would move with the solve; use a landmark elsewhere or a point`);
+  }
+  const p = fk.landmarkPosition[index];
+  return vec3(p[0], p[1], p[2]);
+}

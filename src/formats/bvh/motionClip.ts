@@ -1,0 +1,27 @@
+/**
+ * The neutral form of an animation for interchange: evenly spaced poses. BVH and glTF export
+ * write one, BVH import reads one; the project document's keys are sampled into one (see
+ * `projectClip.ts`).
+ */
+import type { Pose } from "../../core/index.ts";
+
+export interface MotionClip {
+  /** Frames per second, > 0. */
+  readonly fps: number;
+  /** One pose per frame, frame i at time i / fps seconds. */
+  readonly frames: readonly Pose[];
+}
+
+/** The current pose as a one-frame clip. */
+export function singleFrameClip(pose: Pose, fps = 30): MotionClip {
+  return { fps, frames: [pose] };
+}
+
+/** Throws a RangeError naming the field when `clip` cannot be written out. */
+export function assertClip(clip: MotionClip, dofCount: number): void {
+  if (!(clip.fps > 0) || !Number.isFinite(clip.fps)) throw new RangeError(`clip.fps: expected a positive number, got ${String(clip.fps)}`);
+  if (clip.frames.length === 0) throw new RangeError("clip.frames: expected at least one frame, got none");
+  clip.frames.forEach((f, i) => {
+    if (f.angles.length !== dofCount) throw new RangeError(`clip.frames[${i}].angles: expected ${dofCount} angles, got ${f.angles.length}`);
+  });
+}
