@@ -1,0 +1,62 @@
+/**
+ * The core's hot paths (issue 2): one arm's solve and recovery, and full-body FK, each cycling
+ * through 1024 prepared random inputs so that branch prediction cannot learn a single case.
+ */
+import { copyPose, createPose, forwardKinematics, recoverArm, solveArm } from "../src/core/index.ts";
+import { bench } from "./harness.ts";
+import { armFixture, poseSampler, reachableTargets } from "./fixtures.ts";
+
+const N = 1024;
+const MASK = N - 1;
+
+for (const mode of ["swing", "spherical"] as const) {
+  const f = armFixture("right", mode);
+  const targets = reachableTargets(f, N, 11);
+  const elevations = Float64Array.from({ length: N }, (_, i) => -1 + (2 * i) / N);
+  bench(
+    `solveArm, ${mode}`,
+    (i) => {
+      const k = i & MASK;
+      f.ik.target[0] = targets[3 * k];
+      f.ik.target[1] = targets[3 * k + 1];
+      f.ik.target[2] = targets[3 * k + 2];
+      f.ik.elevation = elevations[(k * 7) & MASK];
+      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
+    },
+    { group: "core", note: "one arm, index fingertip, random reachable target" },
+  );
+}
+
+for (const mode of ["swing", "spherical"] as const) {
+  const f = armFixture("right", mode);
+  const sample = poseSampler(f.model, 12);
+  const poses = Array.from({ length: N }, () => sample(createPose(f.model)));
+  bench(
+    `recoverArm, ${mode}`,
+    (i) => {
+      copyPose(f.pose, poses[i & MASK]);
+      recoverArm(f.model, f.chain, f.pose, f.data, f.ik);
+    },
+    { group: "core", note: "one arm, random full-body pose (includes a pose copy)" },
+  );
+}
+
+{
+  const f = armFixture("right");
+  const sample = poseSampler(f.model, 13);
+  const poses = Array.from({ length: N }, () => sample(createPose(f.model)));
+  bench(
+    "copyPose",
+    (i) => {
+      copyPose(f.pose, poses[i & MASK]);
+    },
+    { group: "core", note: "the copy the recovery case includes" },
+  );
+  bench(
+    "forwardKinematics",
+    (i) => {
+      forwardKinematics(f.model, poses[i & MASK], f.data);
+    },
+    { group: "core", note: `full body: ${f.model.joints.length} joints, ${f.model.landmarks.length} landmarks` },
+  );
+}
