@@ -1,0 +1,224 @@
+/**
+ * Evaluating an animation at a time: writes the pose of that frame. Order: torso (and root) and
+ * hands by FK first, then each arm — its collar and a seed pose by angle interpolation, then, in
+ * path mode or under a contact, the solve. Contacts are placed through FK of the already
+ * evaluated torso, so they hold exactly however the torso and head move.
+ *
+ * The evaluator object holds every piece of scratch, so a frame allocates nothing. A track without
+ * keys leaves its part of the pose as it was. World positions are not computed: run
+ * `forwardKinematics` on the result when they are needed.
+ */
+import { type ArmChain, createArmChain } from "../core/armChain.ts";
+import { type ArmIk, type ArmStatus, createArmIk } from "../core/armIk.ts";
+import { solveArm } from "../core/armSolver.ts";
+import type { Articulator } from "../core/articulator.ts";
+import { createArticulator } from "../core/articulator.ts";
+import type { BodyModel } from "../core/bodyModel.ts";
+import type { Side } from "../core/boneNames.ts";
+import { type FkData, createFkData } from "../core/forwardKinematics.ts";
+import { slerpQuat } from "../core/math/quat.ts";
+import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts";
+import type { Pose } from "../core/pose.ts";
+import type { Animation, Track } from "./animation.ts";
+import { contactPoint, sameContact } from "./contact.ts";
+import { ease } from "./interpolation.ts";
+import type { Key } from "./key.ts";
+import { catmullRomPoint, linePoint } from "./pathCurve.ts";
+import { trackDofs } from "./track.ts";
+
+/** How an arm was placed at the last evaluated frame: by its angles, or by a solve and its result. */
+export type ArmFrameStatus = "fk" | ArmStatus;
+
+export interface AnimationEvaluator {
+  readonly model: BodyModel;
+  readonly chains: Readonly<Record<Side, ArmChain>>;
+  /** Each arm's IK state at the last frame where it was solved. */
+  readonly ik: Readonly<Record<Side, ArmIk>>;
+  readonly status: Record<Side, ArmFrameStatus>;
+  readonly fk: FkData;
+  readonly endA: Float64Array;
+  readonly endB: Float64Array;
+  readonly pointA: Vec3;
+  readonly pointB: Vec3;
+  readonly before: Vec3;
+  readonly after: Vec3;
+}
+
+function armTrackDofCount(model: BodyModel): number {
+  return Math.max(trackDofs(model, "leftArm").length, trackDofs(model, "rightArm").length);
+}
+
+export function createEvaluator(model: BodyModel): AnimationEvaluator {
+  const armDofs = armTrackDofCount(model);
+  const ik = (side: Side) => createArmIk(side, createArticulator(model, side, `${side}MiddleTip`));
+  return {
+    model,
+    chains: { left: createArmChain(model, "left"), right: createArmChain(model, "right") },
+    ik: { left: ik("left"), right: ik("right") },
+    status: { left: "fk", right: "fk" },
+    fk: createFkData(model),
+    endA: new Float64Array(armDofs),
+    endB: new Float64Array(armDofs),
+    pointA: vec3(),
+    pointB: vec3(),
+    before: vec3(),
+    after: vec3(),
+  };
+}
+
+/** Index of the last key at or before `time`, −1 if the first key is later. Keys are sorted. */
+export function keyIndexAt(keys: readonly Key[], time: number): number {
+  let lo = 0, hi = keys.length - 1, found = -1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (keys[mid].time <= time) {
+      found = mid;
+      lo = mid + 1;
+    } else hi = mid - 1;
+  }
+  return found;
+}
+
+/** (1 − s)·a + s·b: exactly a at s = 0 and exactly b at s = 1. */
+function mix(a: number, b: number, s: number): number {
+  return (1 - s) * a + s * b;
+}
+
+/** The change from a to b the shorter way round, for free angles like the elevation. */
+function turnBetween(a: number, b: number): number {
+  const turn = 2 * Math.PI;
+  return b - a - turn * Math.round((b - a) / turn);
+}
+
+function writeAngles(pose: Pose, dofs: Int32Array, values: ArrayLike<number>): void {
+  for (let k = 0; k < dofs.length; k++) pose.angles[dofs[k]] = values[k];
+}
+
+function writeMix(pose: Pose, dofs: Int32Array, a: ArrayLike<number>, b: ArrayLike<number>, s: number): void {
+  for (let k = 0; k < dofs.length; k++) pose.angles[dofs[k]] = mix(a[k], b[k], s);
+}
+
+/** The segment parameter at `time`: keys[i] → keys[i + 1], eased. */
+function segmentParameter(a: Key, b: Key, time: number): number {
+  return ease(a.interpolation.ease, (time - a.time) / (b.time - a.time));
+}
+
+function evaluateFkTrack(track: Track, time: number, pose: Pose): void {
+  const keys = track.keys;
+  if (keys.length === 0) return;
+  const i = keyIndexAt(keys, time);
+  const a = keys[Math.max(0, i)];
+  if (i < 0 || i === keys.length - 1 || a.interpolation.mode === "hold") {
+    writeAngles(pose, track.dofs, a.angles);
+    if (a.root) {
+      pose.rootPosition.set(a.root.position);
+      pose.rootRotation.set(a.root.rotation);
+    }
+    return;
+  }
+  const b = keys[i + 1];
+  const s = segmentParameter(a, b, time);
+  writeMix(pose, track.dofs, a.angles, b.angles, s);
+  if (a.root && b.root) {
+    for (let c = 0; c < 3; c++) pose.rootPosition[c] = mix(a.root.position[c], b.root.position[c], s);
+    slerpQuat(pose.rootRotation, a.root.rotation, b.root.rotation, s);
+  }
+}
+
+function sameArticulator(a: Articulator, b: Articulator): boolean {
+  return a === b || (a.joint === b.joint && a.offset[0] === b.offset[0] && a.offset[1] === b.offset[1] && a.offset[2] === b.offset[2]);
+}
+
+/** Where key `k`'s articulator goes at this frame: its contact point now, or its keyed target. */
+function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 {
+  const arm = k.arm!;
+  return arm.contact ? contactPoint(ev.model, pose, ev.fk, arm.contact, out) : copy3(out, arm.target);
+}
+
+/** Solves the arm with key `k`'s articulator, mode, elevation and wrist at `target`. */
+function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, elevation: number): void {
+  const ik = ev.ik[side];
+  const arm = k.arm!;
+  ik.articulator = arm.articulator;
+  ik.mode = arm.mode;
+  copy3(ik.target, target);
+  ik.elevation = elevation;
+  solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+  ev.status[side] = ik.status;
+}
+
+/** Key `k` alone: its angles, re-solved onto its contact (through the current torso) if it has one. */
+function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key): void {
+  writeAngles(pose, dofs, k.angles);
+  const arm = k.arm!;
+  if (!arm.contact) return;
+  ev.ik[side].wrist.set(arm.wrist);
+  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.elevation);
+}
+
+function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
+  const keys = track.keys;
+  if (keys.length === 0) return;
+  ev.status[side] = "fk";
+  const i = keyIndexAt(keys, time);
+  const a = keys[Math.max(0, i)];
+  if (i < 0 || i === keys.length - 1 || a.interpolation.mode === "hold") {
+    placeKey(ev, side, pose, track.dofs, a);
+    return;
+  }
+  const b = keys[i + 1];
+  const s = segmentParameter(a, b, time);
+  const armA = a.arm!, armB = b.arm!;
+  // The collar always interpolates by angle; the rest of the mix is the solve's seed (it picks the
+  // elbow root nearest to it) or, in joint mode, the answer.
+  writeMix(pose, track.dofs, a.angles, b.angles, s);
+  const pinned = armA.contact !== null && armB.contact !== null && sameContact(armA.contact, armB.contact);
+  const solved = (a.interpolation.mode === "path" || pinned) && sameArticulator(armA.articulator, armB.articulator);
+  if (solved) {
+    const target = ev.pointA;
+    keyTarget(ev, pose, a, ev.pointA);
+    keyTarget(ev, pose, b, ev.pointB);
+    if (a.interpolation.curve === "spline" && !pinned) {
+      const before = i > 0 ? keyTarget(ev, pose, keys[i - 1], ev.before) : null;
+      const after = i + 2 < keys.length ? keyTarget(ev, pose, keys[i + 2], ev.after) : null;
+      catmullRomPoint(target, before, ev.pointA, ev.pointB, after, s);
+    } else {
+      linePoint(target, ev.pointA, ev.pointB, s);
+    }
+    const wrist = ev.ik[side].wrist;
+    for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
+    solveWith(ev, side, pose, a, target, armA.elevation + s * turnBetween(armA.elevation, armB.elevation));
+    return;
+  }
+  if (!armA.contact && !armB.contact) return;
+  // Joint mode from or to a contact: that end's angles are re-solved onto the contact point at this
+  // frame (with this frame's collar), so the contact is exact at the key however the torso has
+  // moved since it was keyed.
+  placeEnd(ev, side, pose, track.dofs, a, ev.endA);
+  placeEnd(ev, side, pose, track.dofs, b, ev.endB);
+  writeMix(pose, track.dofs, ev.endA, ev.endB, s);
+}
+
+/** Key `k`'s arm below the collar (the collar keeps this frame's value), solved onto its contact if any; copied to `out`. */
+function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key, out: Float64Array): void {
+  const collarDofs = ev.model.joints[ev.chains[side].collar].dofs.length;
+  for (let c = collarDofs; c < dofs.length; c++) pose.angles[dofs[c]] = k.angles[c];
+  const arm = k.arm!;
+  if (arm.contact) {
+    ev.ik[side].wrist.set(arm.wrist);
+    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.elevation);
+  }
+  for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];
+}
+
+/** Writes the pose of `animation` at `time` (seconds) into `pose`. Allocation-free. */
+export function evaluate(animation: Animation, time: number, pose: Pose, evaluator: AnimationEvaluator): Pose {
+  if (!Number.isFinite(time)) throw new TypeError(`time: expected a finite number of seconds, got ${String(time)}`);
+  const tracks = animation.tracks;
+  evaluateFkTrack(tracks.torso, time, pose);
+  evaluateFkTrack(tracks.leftHand, time, pose);
+  evaluateFkTrack(tracks.rightHand, time, pose);
+  evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
+  evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
+  return pose;
+}
