@@ -70,6 +70,15 @@ describe("pose document → Pose", () => {
 });
 
 describe("Pose → pose document", () => {
+  it("writes the shortest degrees that read back to exactly the same radians", () => {
+    for (let tenths = -3600; tenths <= 3600; tenths++) {
+      const degrees = tenths / 10;
+      const pose = readPose(model, { joints: { leftLowerArm: { angles: [degrees] } } });
+      const written = poseToDocument(model, pose).joints.leftLowerArm.angles[0];
+      expect(written).toBe(degrees);
+    }
+  });
+
   it("lists every joint with degrees and its FK local rotation, and reads back to the same angles (seed 11)", () => {
     const data = createFkData(model);
     fc.assert(

@@ -3,7 +3,7 @@
  */
 import type { ArmIk } from "../core/index.ts";
 import { vecJson } from "./bodyJson.ts";
-import { DEG } from "../formats/jsonValues.ts";
+import { toDegrees } from "../formats/jsonValues.ts";
 import type { Vec3Json } from "../formats/poseDocument.ts";
 
 export interface IkJson {
@@ -28,14 +28,14 @@ export interface IkJson {
 export function ikJson(ik: ArmIk): IkJson {
   return {
     target: vecJson(ik.target),
-    elevation: ik.elevation / DEG,
+    elevation: toDegrees(ik.elevation),
     elevationMode: ik.mode,
-    elbow: ik.elbow / DEG,
-    wrist: [ik.wrist[0] / DEG, ik.wrist[1] / DEG, ik.wrist[2] / DEG],
-    phiS: ik.phiS / DEG,
-    thetaS: ik.thetaS / DEG,
-    phiA: ik.phiA / DEG,
-    thetaA: ik.thetaA / DEG,
+    elbow: toDegrees(ik.elbow),
+    wrist: [toDegrees(ik.wrist[0]), toDegrees(ik.wrist[1]), toDegrees(ik.wrist[2])],
+    phiS: toDegrees(ik.phiS),
+    thetaS: toDegrees(ik.thetaS),
+    phiA: toDegrees(ik.phiA),
+    thetaA: toDegrees(ik.thetaA),
     status: ik.status,
     distance: ik.distance,
   };

@@ -29,9 +29,9 @@ export const elevationModeField = z.enum(["swing", "spherical"], { error: 'expec
 export const elevationField = degrees("the elevation in degrees").optional();
 export const wristField = degreeList(["twist", "flexion", "deviation"]).optional();
 /** Checked by `resolveArticulator`, which knows the arm. */
-export const articulatorField = z.unknown();
+export const articulatorField = z.unknown().optional();
 /** Checked by `resolveTarget`, which knows the arm and the pose. */
-export const targetField = z.unknown();
+export const targetField = z.unknown().optional();
 
 /** Validates a request object whose fields are `shape`; `what` describes it for errors. */
 export function parseRequest<S extends z.ZodRawShape>(shape: S, what: string, request: unknown) {

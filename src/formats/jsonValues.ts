@@ -15,6 +15,20 @@ export const MAX_COORDINATE = 1e6;
 /** Radians per degree: JSON documents are in degrees, the core in radians. */
 export const DEG = Math.PI / 180;
 
+/**
+ * Radians → degrees for writing: the shortest decimal that reads back (× DEG) to exactly the same
+ * radians, so 30° written, read and written again is 30 and not 29.999999999999996, and a
+ * document → pose → document trip is exact.
+ */
+export function toDegrees(radians: number): number {
+  const degrees = radians / DEG;
+  for (let digits = 12; digits <= 17; digits++) {
+    const short = Number(degrees.toPrecision(digits));
+    if (short * DEG === radians) return short;
+  }
+  return degrees;
+}
+
 /** Largest angle accepted, degrees: a whole turn either way; beyond is a unit mistake, not a pose. */
 export const MAX_DEGREES = 360;
 

@@ -14,7 +14,7 @@
 import type { z } from "zod";
 import { type BodyModel, type BoneName, type Pose, createBodyModel, createPose, jointRotation, quat } from "../core/index.ts";
 import { parseDocument } from "./documentError.ts";
-import { DEG, closedObject, degreeList, point3, unitQuaternion } from "./jsonValues.ts";
+import { DEG, closedObject, degreeList, point3, toDegrees, unitQuaternion } from "./jsonValues.ts";
 
 export type Vec3Json = [number, number, number];
 export type QuatJson = [number, number, number, number];
@@ -90,7 +90,7 @@ export function poseToDocument(model: BodyModel, pose: Pose): WrittenPoseDocumen
   for (const joint of model.joints) {
     jointRotation(_q, joint, pose.angles);
     const angles: number[] = [];
-    for (let k = 0; k < joint.dofs.length; k++) angles.push(pose.angles[joint.dofOffset + k] / DEG);
+    for (let k = 0; k < joint.dofs.length; k++) angles.push(toDegrees(pose.angles[joint.dofOffset + k]));
     joints[joint.name] = { angles, rotation: [_q[0], _q[1], _q[2], _q[3]] };
   }
   const p = pose.rootPosition, r = pose.rootRotation;

@@ -2,10 +2,16 @@
  * The CLI's commands by name. A new command is one file in this folder and one line here.
  */
 import type { Command } from "./command.ts";
+import { fkCommand } from "./fk.ts";
+import { recoverCommand } from "./recover.ts";
 import { skeletonCommand } from "./skeleton.ts";
+import { solveCommand } from "./solve.ts";
 
 export type { Command } from "./command.ts";
 
 export const commands: Readonly<Record<string, Command>> = {
   skeleton: skeletonCommand,
+  fk: fkCommand,
+  solve: solveCommand,
+  recover: recoverCommand,
 };

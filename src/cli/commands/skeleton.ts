@@ -2,16 +2,11 @@
  * `skeleton`: the static model — joints parent-first with their rest offsets (in the parent's
  * frame) and DOFs (axes in the joint's frame, ranges in degrees), and the landmarks.
  */
-import { DEG } from "../../formats/jsonValues.ts";
+import { toDegrees } from "../../formats/jsonValues.ts";
 import { vecJson } from "../bodyJson.ts";
 import { modelContext } from "../modelContext.ts";
 import { parseRequest, statureField } from "../requestFields.ts";
 import type { Command } from "./command.ts";
-
-/** Ranges are defined in whole degrees; undo the rounding of their trip through radians. */
-function rangeDegrees(radians: number): number {
-  return Number((radians / DEG).toPrecision(12));
-}
 
 export const skeletonCommand: Command = {
   summary: '{ "stature"?: m } → the joints, DOFs and landmarks of the model',
@@ -25,7 +20,7 @@ export const skeletonCommand: Command = {
         parent: j.parent < 0 ? null : model.joints[j.parent].name,
         offset: vecJson(j.offset),
         rotation: j.rotation,
-        dofs: j.dofs.map((d) => ({ name: d.name, axis: vecJson(d.axis), min: rangeDegrees(d.min), max: rangeDegrees(d.max) })),
+        dofs: j.dofs.map((d) => ({ name: d.name, axis: vecJson(d.axis), min: toDegrees(d.min), max: toDegrees(d.max) })),
       })),
       landmarks: model.landmarks.map((l) => ({ name: l.name, joint: model.joints[l.joint].name, offset: vecJson(l.offset) })),
     };

@@ -1,0 +1,24 @@
+/**
+ * `recover`: the IK parameters of an arm in a pose — what `solve` would need to reproduce it,
+ * so the next IK edit starts exactly where the pose is.
+ */
+import { ikJson } from "../armJson.ts";
+import { recoverRequestArm } from "../armRequest.ts";
+import { modelContext } from "../modelContext.ts";
+import { armField, articulatorField, elevationModeField, parseRequest, poseField, requestPose, requirePresent, statureField } from "../requestFields.ts";
+import type { Command } from "./command.ts";
+
+export const recoverCommand: Command = {
+  summary: '{ "pose", "arm", "articulator", "elevationMode"? } → { "ik" }: the IK parameters of a pose',
+  run(request) {
+    const req = parseRequest(
+      { stature: statureField, pose: poseField, arm: armField, articulator: articulatorField, elevationMode: elevationModeField },
+      `a recover request { "pose", "arm", "articulator", "elevationMode"?, "stature"? }`,
+      request,
+    );
+    const context = modelContext(req.stature);
+    const pose = requestPose(context, requirePresent(req.pose, "pose", 'a pose { "root"?, "joints"? }'));
+    const { ik } = recoverRequestArm(context, pose, req.arm, req.articulator, req.elevationMode);
+    return { ik: ikJson(ik) };
+  },
+};

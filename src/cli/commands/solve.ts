@@ -1,0 +1,69 @@
+/**
+ * `solve`: put an arm's articulator on a target. The given pose's own IK parameters are
+ * recovered first and only what the request sets is changed, so omitting `elevation` and
+ * `wrist` keeps the pose's own and moving the target moves only what it must; omitting `target`
+ * keeps the articulator where it is (so `wrist` or `elevation` alone turn the arm about it).
+ */
+import { type ArmIk, type Pose, add3, forwardKinematics, rotateVec3, solveArm, vec3 } from "../../core/index.ts";
+import { DEG } from "../../formats/jsonValues.ts";
+import { ikJson } from "../armJson.ts";
+import { recoverRequestArm } from "../armRequest.ts";
+import { bodyJson, vecJson } from "../bodyJson.ts";
+import { type ModelContext, modelContext } from "../modelContext.ts";
+import {
+  armField,
+  articulatorField,
+  elevationField,
+  elevationModeField,
+  parseRequest,
+  poseField,
+  requestPose,
+  resolveTarget,
+  statureField,
+  targetField,
+  wristField,
+} from "../requestFields.ts";
+import type { Command } from "./command.ts";
+
+export const solveRequestShape = {
+  stature: statureField,
+  pose: poseField.optional(),
+  arm: armField,
+  articulator: articulatorField,
+  target: targetField,
+  elevation: elevationField,
+  elevationMode: elevationModeField,
+  wrist: wristField,
+};
+
+const _p = vec3();
+
+/** The solved arm's response: status, the posed body, the IK parameters, the articulator's world point. */
+export function solveResponse(context: ModelContext, pose: Pose, ik: ArmIk) {
+  const body = bodyJson(context, pose);
+  const fk = context.fk;
+  const a = ik.articulator;
+  add3(_p, rotateVec3(_p, fk.worldRotation[a.joint], a.offset), fk.worldPosition[a.joint]);
+  return { status: ik.status, distance: ik.distance, pose: body.pose, ik: ikJson(ik), articulator: vecJson(_p), positions: body.positions, landmarks: body.landmarks };
+}
+
+export const solveCommand: Command = {
+  summary: '{ "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"? } → the solved pose',
+  run(request) {
+    const req = parseRequest(
+      solveRequestShape,
+      `a solve request { "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "stature"? }`,
+      request,
+    );
+    const context = modelContext(req.stature);
+    const { model, fk } = context;
+    const pose = requestPose(context, req.pose);
+    const { ik } = recoverRequestArm(context, pose, req.arm, req.articulator, req.elevationMode);
+    forwardKinematics(model, pose, fk);
+    ik.target.set(req.target === undefined ? ik.target : resolveTarget(context, fk, req.arm, req.target));
+    if (req.elevation !== undefined) ik.elevation = req.elevation * DEG;
+    if (req.wrist !== undefined) for (let k = 0; k < 3; k++) ik.wrist[k] = req.wrist[k] * DEG;
+    solveArm(model, context.chains[req.arm], pose, fk, ik);
+    return solveResponse(context, pose, ik);
+  },
+};

@@ -1,0 +1,127 @@
+/**
+ * BVH export. The HIERARCHY is the model's joint tree with its rest offsets (the rest pose of the
+ * file is the model's T-pose, every rotation zero), names from `bvhExportName`, End Sites at
+ * the fingertips, the thumb tip and the top of the head.
+ *
+ * Channels: every joint `Zrotation Xrotation Yrotation` (R = Rz·Rx·Ry, the order of most
+ * motion-capture files, with its gimbal lock at ±90° about X — a forward/backward bend no joint
+ * of the model makes); the root also `Xposition Yposition Zposition` first. Degrees.
+ * The root's OFFSET is zero and its position channels carry the hips' world position: readers
+ * differ on whether position channels add to the root's offset or replace it, and with a zero
+ * offset both read the same thing.
+ */
+import { type BodyModel, type ReadonlyQuat, jointRotation, multiplyQuat, quat } from "../../core/index.ts";
+import { bvhExportName } from "./bvhNames.ts";
+import { type MotionClip, assertClip } from "./motionClip.ts";
+
+export type BvhUnit = "m" | "cm";
+
+export interface BvhExportOptions {
+  /** Length unit of offsets and positions (default centimetres, what most tools expect). */
+  readonly unit?: BvhUnit;
+  /** Decimal places of the values (default 6: 1e-6 degrees, 1e-6 of the unit). */
+  readonly precision?: number;
+}
+
+export const UNIT_SCALE: Readonly<Record<BvhUnit, number>> = { m: 1, cm: 100 };
+
+/** End Site landmark of each leaf joint. */
+function endSiteLandmark(model: BodyModel, joint: number): string | undefined {
+  const name = model.joints[joint].name;
+  if (name === "head") return "topOfHead";
+  const finger = /^(left|right)(Thumb|Index|Middle|Ring|Little)Distal$/.exec(name);
+  return finger ? `${finger[1]}${finger[2]}Tip` : undefined;
+}
+
+const _q = quat();
+const DEG = 180 / Math.PI;
+
+/**
+ * Euler angles (degrees) of `q` for the channel order Z X Y, written to out[0..2] as
+ * [Zrotation, Xrotation, Yrotation]. At the gimbal lock (X = ±90°) the Y angle is put into Z.
+ */
+export function zxyDegrees(out: Float64Array, q: ReadonlyQuat): Float64Array {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const m21 = 2 * (y * z + w * x);
+  const m20 = 2 * (x * z - w * y);
+  const m22 = 1 - 2 * (x * x + y * y);
+  const cosX = Math.hypot(m20, m22);
+  out[1] = Math.atan2(m21, cosX) * DEG;
+  if (cosX > 1e-12) {
+    out[0] = Math.atan2(-2 * (x * y - w * z), 1 - 2 * (x * x + z * z)) * DEG;
+    out[2] = Math.atan2(-m20, m22) * DEG;
+  } else {
+    out[0] = Math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z)) * DEG;
+    out[2] = 0;
+  }
+  return out;
+}
+
+/** The HIERARCHY section, in `scale` units per metre. */
+function hierarchy(model: BodyModel, scale: number, digits: number): string {
+  const children: number[][] = model.joints.map(() => []);
+  for (const j of model.joints) if (j.parent >= 0) children[j.parent].push(j.index);
+  const num = (v: number) => (v * scale).toFixed(digits);
+  const out: string[] = ["HIERARCHY"];
+  const write = (j: number, depth: number) => {
+    const pad = "\t".repeat(depth);
+    const joint = model.joints[j];
+    const root = joint.parent < 0;
+    out.push(`${pad}${root ? "ROOT" : "JOINT"} ${bvhExportName[joint.name]}`, `${pad}{`);
+    const o = root ? [0, 0, 0] : joint.offset;
+    out.push(`${pad}\tOFFSET ${num(o[0])} ${num(o[1])} ${num(o[2])}`);
+    out.push(`${pad}\tCHANNELS ${root ? "6 Xposition Yposition Zposition " : "3 "}Zrotation Xrotation Yrotation`);
+    for (const c of children[j]) write(c, depth + 1);
+    const landmark = endSiteLandmark(model, j);
+    if (landmark !== undefined) {
+      const l = model.landmarks[model.landmarkIndex.get(landmark)!];
+      out.push(`${pad}\tEnd Site`, `${pad}\t{`, `${pad}\t\tOFFSET ${num(l.offset[0])} ${num(l.offset[1])} ${num(l.offset[2])}`, `${pad}\t}`);
+    } else if (children[j].length === 0) {
+      throw new Error(`model: leaf joint ${joint.name} has no End Site landmark`);
+    }
+    out.push(`${pad}}`);
+  };
+  write(0, 0);
+  return out.join("\n");
+}
+
+/** The clip as a BVH file (text, "\n" line ends). */
+export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExportOptions = {}): string {
+  assertClip(clip, model.dofCount);
+  const unit = options.unit ?? "cm";
+  if (!(unit in UNIT_SCALE)) throw new RangeError(`unit: expected "m" or "cm", got ${JSON.stringify(unit)}`);
+  const digits = options.precision ?? 6;
+  if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new RangeError(`precision: expected a whole number from 1 to 12, got ${String(digits)}`);
+  const scale = UNIT_SCALE[unit];
+  const joints = model.joints;
+  // A frame's values follow the hierarchy's depth-first walk, not the model's joint order.
+  const order: number[] = [];
+  const children: number[][] = joints.map(() => []);
+  for (const j of joints) if (j.parent >= 0) children[j.parent].push(j.index);
+  const visit = (j: number) => {
+    order.push(j);
+    for (const c of children[j]) visit(c);
+  };
+  visit(0);
+
+  const parts: string[] = [hierarchy(model, scale, digits), "MOTION", `Frames: ${clip.frames.length}`, `Frame Time: ${1 / clip.fps}`];
+  const euler = new Float64Array(3);
+  const row: string[] = new Array(3 + 3 * order.length);
+  for (const pose of clip.frames) {
+    const p = pose.rootPosition;
+    row[0] = (p[0] * scale).toFixed(digits);
+    row[1] = (p[1] * scale).toFixed(digits);
+    row[2] = (p[2] * scale).toFixed(digits);
+    for (let k = 0; k < order.length; k++) {
+      const joint = joints[order[k]];
+      jointRotation(_q, joint, pose.angles);
+      if (joint.parent < 0) multiplyQuat(_q, pose.rootRotation, _q);
+      zxyDegrees(euler, _q);
+      row[3 + 3 * k] = euler[0].toFixed(digits);
+      row[4 + 3 * k] = euler[1].toFixed(digits);
+      row[5 + 3 * k] = euler[2].toFixed(digits);
+    }
+    parts.push(row.join(" "));
+  }
+  return parts.join("\n") + "\n";
+}
