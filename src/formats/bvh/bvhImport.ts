@@ -23,27 +23,21 @@ import {
   type BodyModel,
   type BoneName,
   type Pose,
-  type Quat,
-  type Vec3,
   add3,
   boneNames,
   createPose,
-  distance3,
   jointRotation,
-  length3,
   multiplyConjQuat,
   multiplyQuat,
   quat,
-  normalize3,
   rotateVec3,
-  sub3,
-  swingQuat,
   vec3,
 } from "../../core/index.ts";
 import { jointAngles } from "../../core/jointAngles.ts";
 import { boneForBvhName } from "./bvhNames.ts";
 import type { BvhDocument } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
+import { type OtherRest, lengthRatio, restCorrections } from "./restAlignment.ts";
 
 export interface BvhImportOptions {
   /** Metres per unit of the file; by default estimated from the bone lengths. */
@@ -62,20 +56,6 @@ export interface BvhImportResult {
   readonly scale: number;
   /** Largest angle (radians) a joint could not make and was projected away, over all frames. */
   readonly maxProjection: number;
-}
-
-/** The point a model bone points at: its main child joint, or a landmark at a leaf. */
-function directionTarget(model: BodyModel, b: number): { joint: number } | { landmark: number } | null {
-  const name = model.joints[b].name;
-  const lm = (n: string) => ({ landmark: model.landmarkIndex.get(n)! });
-  if (name === "head") return lm("topOfHead");
-  const distal = /^(left|right)(Thumb|Index|Middle|Ring|Little)Distal$/.exec(name);
-  if (distal) return lm(`${distal[1]}${distal[2]}Tip`);
-  const preferred: Partial<Record<string, string>> = { upperChest: "neck", leftHand: "leftMiddleProximal", rightHand: "rightMiddleProximal" };
-  const wanted = preferred[name];
-  if (wanted !== undefined) return { joint: model.jointIndex[wanted as BoneName] };
-  const child = model.joints.find((j) => j.parent === b);
-  return child ? { joint: child.index } : null;
 }
 
 function isAncestor(parents: ArrayLike<number>, ancestor: number, j: number): boolean {
@@ -114,66 +94,19 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
     srcOf[0] = 0;
   }
 
-  // Rest world positions of both skeletons (world-aligned frames: offsets add up).
+  // Rest world positions of the source (world-aligned frames: offsets add up).
   const srcRest = src.map(() => vec3());
   src.forEach((j, s) => {
     const p = j.parent < 0 ? vec3() : srcRest[j.parent];
     srcRest[s].set([p[0] + j.offset[0], p[1] + j.offset[1], p[2] + j.offset[2]]);
   });
-  const modelRest = model.joints.map(() => vec3());
-  for (const j of model.joints) {
-    const p = j.parent < 0 ? vec3() : modelRest[j.parent];
-    modelRest[j.index].set([p[0] + j.offset[0], p[1] + j.offset[1], p[2] + j.offset[2]]);
-  }
-  const mappedAncestor = (b: number) => {
-    let a = modelParents[b];
-    while (a >= 0 && srcOf[a] < 0) a = modelParents[a];
-    return a;
+  const other: OtherRest = {
+    joint: (b) => (srcOf[b] < 0 ? null : srcRest[srcOf[b]]),
+    tip: (b) => (srcOf[b] < 0 ? null : src[srcOf[b]].endSite),
   };
-
-  // 4. Scale from the mapped bone lengths.
-  let scale = options.scale;
-  if (scale !== undefined && !(scale > 0 && Number.isFinite(scale))) throw new RangeError(`scale: expected a positive number of metres per unit, got ${String(scale)}`);
-  if (scale === undefined) {
-    let modelLength = 0, srcLength = 0;
-    for (let b = 1; b < nModel; b++) {
-      const a = mappedAncestor(b);
-      if (srcOf[b] < 0 || a < 0) continue;
-      modelLength += distance3(modelRest[b], modelRest[a]);
-      srcLength += distance3(srcRest[srcOf[b]], srcRest[srcOf[a]]);
-    }
-    scale = srcLength > 0 && modelLength > 0 ? modelLength / srcLength : 1;
-  }
-
-  // 2. Rest corrections, parent-first.
-  const correction: Quat[] = model.joints.map(() => quat());
-  const dModel = vec3(), dSrc = vec3(), swing = quat();
-  for (let b = 0; b < nModel; b++) {
-    const parentCorrection = modelParents[b] < 0 ? quat() : correction[modelParents[b]];
-    correction[b].set(parentCorrection);
-    const s = srcOf[b];
-    const target = directionTarget(model, b);
-    if (s < 0 || target === null) continue;
-    let haveSource = false;
-    if ("joint" in target) {
-      sub3(dModel, modelRest[target.joint], modelRest[b]);
-      if (srcOf[target.joint] >= 0) {
-        sub3(dSrc, srcRest[srcOf[target.joint]], srcRest[s]);
-        haveSource = true;
-      }
-    } else {
-      const l = model.landmarks[target.landmark];
-      dModel.set(l.offset);
-      const end = src[s].endSite;
-      if (end) {
-        dSrc.set(end);
-        haveSource = true;
-      }
-    }
-    if (!haveSource || !unit(dModel) || !unit(dSrc)) continue;
-    rotateVec3(dModel, parentCorrection, dModel);
-    if (swingQuat(swing, dModel, dSrc)) multiplyQuat(correction[b], swing, parentCorrection);
-  }
+  const scale = options.scale ?? lengthRatio(model, other);
+  if (!(scale > 0 && Number.isFinite(scale))) throw new RangeError(`scale: expected a positive number of metres per unit, got ${String(scale)}`);
+  const correction = restCorrections(model, other);
 
   // 3. Frames.
   const srcWorld = src.map(() => quat());
@@ -244,11 +177,4 @@ export function frameRate(frameTime: number): number {
   const fps = 1 / frameTime;
   const whole = Math.round(fps);
   return Math.abs(fps - whole) < 1e-4 * fps ? whole : fps;
-}
-
-/** Normalises in place; false for a zero vector. */
-function unit(v: Vec3): boolean {
-  if (!(length3(v) > 1e-12)) return false;
-  normalize3(v, v);
-  return true;
 }
