@@ -7,10 +7,12 @@ import type { ArmChain } from "./armChain.ts";
 import type { ArmIk, ElevationMode } from "./armIk.ts";
 import { articulatorInHand } from "./articulator.ts";
 import type { BodyModel } from "./bodyModel.ts";
-import { type FkData, updateJointPath } from "./forwardKinematics.ts";
+import { type FkData, localRotation, updateJointPath } from "./forwardKinematics.ts";
 import { jointRotation } from "./jointRotation.ts";
 import {
   type Quat,
+  copyQuat,
+  mirrorQuat,
   multiplyQuat,
   quat,
   rotateVec3,
@@ -66,13 +68,22 @@ export function canonicalToWorld(chain: ArmChain, collarRotation: Quat, shoulder
  * b: the articulator measured from the elbow in the forearm's canonical frame, with the wrist at
  * `wrist` and the fingers as posed — b = G·(forearm + W·a).
  */
-export function forearmVector(model: BodyModel, chain: ArmChain, pose: Pose, ik: ArmIk, out: Vec3): Vec3 {
-  articulatorInHand(model, pose, ik.articulator, chain.wrist, _hand);
+export function forearmVector(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
+  articulatorInHand(model, pose, data, ik.articulator, chain.wrist, _hand);
   if (chain.mirrored) _hand[0] = -_hand[0];
   jointRotation(_q, chain.wristJoint, ik.wrist, 0);
   rotateVec3(out, _q, _hand);
   add3(out, out, chain.forearm);
   return rotateVec3(out, chain.childToCanonical, out);
+}
+
+/**
+ * The local rotation of an arm joint in the right arm's form: S·q·S for the left arm, whose
+ * axes are the mirror image of the right's (so the same angles give this rotation).
+ */
+export function armLocalRotation(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, j: number, out: Quat): Quat {
+  const q = localRotation(model, pose, data, j);
+  return chain.mirrored ? mirrorQuat(out, q) : copyQuat(out, q);
 }
 
 /** A0(γ) = L1·ẑ + R_x(−γ)·b: the articulator with the shoulder at identity. */

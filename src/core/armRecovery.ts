@@ -10,10 +10,9 @@
  */
 import type { ArmChain } from "./armChain.ts";
 import type { ArmIk } from "./armIk.ts";
-import { TINY, aimRotation, alignRotation, articulatorAtRest, canonicalToWorld, forearmVector, shoulderFrame } from "./armGeometry.ts";
+import { TINY, aimRotation, armLocalRotation, alignRotation, articulatorAtRest, canonicalToWorld, forearmVector, shoulderFrame } from "./armGeometry.ts";
 import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
-import { jointRotation } from "./jointRotation.ts";
 import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/quat.ts";
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
@@ -41,12 +40,12 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   ik.elbow = gamma;
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
-  forearmVector(model, chain, pose, ik, _b);
+  forearmVector(model, chain, pose, data, ik, _b);
   articulatorAtRest(chain, _b, gamma, _a0);
   alignRotation(_a0, ik, _rs);
 
   // M = K⁻¹ · q · G⁻¹ from the shoulder's own rotation q.
-  jointRotation(_q, chain.shoulderJoint, angles, model.joints[chain.shoulder].dofOffset);
+  armLocalRotation(model, chain, pose, data, chain.shoulder, _q);
   multiplyConjQuat(_m, chain.canonical, _q);
   multiplyQuatConj(_m, _m, chain.childToCanonical);
 

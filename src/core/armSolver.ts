@@ -105,7 +105,7 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
   const d = Math.hypot(_t[0], _t[1], _t[2]);
 
-  forearmVector(model, chain, pose, ik, _b);
+  forearmVector(model, chain, pose, data, ik, _b);
   const elbowIndex = model.joints[chain.elbow].dofOffset;
   const gamma = chooseElbow(chain, _b, d, pose.angles[elbowIndex]);
   articulatorAtRest(chain, _b, gamma, _a0);

@@ -7,8 +7,8 @@
 import type { BodyModel } from "./bodyModel.ts";
 import { isInHand } from "./bodyModel.ts";
 import { type BoneName, type Side, isBoneName } from "./boneNames.ts";
-import { jointRotation } from "./jointRotation.ts";
-import { quat, rotateVec3 } from "./math/quat.ts";
+import { type FkData, localRotation } from "./forwardKinematics.ts";
+import { rotateVec3 } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 
@@ -46,17 +46,14 @@ export function createArticulator(model: BodyModel, side: Side, spec: Articulato
   return { joint, offset: vec3(o[0], o[1], o[2]) };
 }
 
-const _q = quat();
 const _p = vec3();
 
 /** The articulator's position in the frame of the hand `hand`, with the fingers as posed. */
-export function articulatorInHand(model: BodyModel, pose: Pose, articulator: Articulator, hand: number, out: Vec3): Vec3 {
+export function articulatorInHand(model: BodyModel, pose: Pose, data: FkData, articulator: Articulator, hand: number, out: Vec3): Vec3 {
   copy3(_p, articulator.offset);
   for (let j = articulator.joint; j !== hand; j = model.joints[j].parent) {
-    const joint = model.joints[j];
-    jointRotation(_q, joint, pose.angles);
-    rotateVec3(_p, _q, _p);
-    add3(_p, _p, joint.offset);
+    rotateVec3(_p, localRotation(model, pose, data, j), _p);
+    add3(_p, _p, model.joints[j].offset);
   }
   return copy3(out, _p);
 }

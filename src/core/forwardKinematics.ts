@@ -6,7 +6,7 @@
  */
 import type { BodyModel } from "./bodyModel.ts";
 import { jointRotation } from "./jointRotation.ts";
-import { type Quat, copyQuat, multiplyQuat, rotateVec3 } from "./math/quat.ts";
+import { type Quat, multiplyQuat, rotateVec3 } from "./math/quat.ts";
 import { type Vec3, add3, copy3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 
@@ -19,6 +19,12 @@ export interface FkData {
   readonly worldPosition: readonly Vec3[];
   /** World position of each landmark. */
   readonly landmarkPosition: readonly Vec3[];
+  /**
+   * The angles each `localRotation` was computed from (NaN: not yet). A joint's trigonometry is
+   * redone only when its angles change, so repeated solves during a drag, or FK after a single
+   * slider move, cost little more than the quaternion products.
+   */
+  readonly localAngles: Float64Array;
 }
 
 function views(count: number, size: number): Float64Array[] {
@@ -33,6 +39,7 @@ export function createFkData(model: BodyModel): FkData {
     worldRotation: views(n, 4),
     worldPosition: views(n, 3),
     landmarkPosition: views(model.landmarks.length, 3),
+    localAngles: new Float64Array(model.dofCount).fill(Number.NaN),
   };
   for (const q of [...data.localRotation, ...data.worldRotation]) q[3] = 1;
   return data;
@@ -40,11 +47,26 @@ export function createFkData(model: BodyModel): FkData {
 
 const _p = new Float64Array(3);
 
+/** Joint `j`'s local rotation for `pose`, recomputed only if its angles changed since the last call. */
+export function localRotation(model: BodyModel, pose: Pose, data: FkData, j: number): Quat {
+  const joint = model.joints[j];
+  const angles = pose.angles, cached = data.localAngles;
+  const first = joint.dofOffset, end = first + joint.dofs.length;
+  let same = true;
+  for (let i = first; i < end; i++) {
+    if (angles[i] !== cached[i]) {
+      same = false;
+      cached[i] = angles[i];
+    }
+  }
+  if (!same) jointRotation(data.localRotation[j], joint, angles);
+  return data.localRotation[j];
+}
+
 /** Computes joint `j` from its parent's already-computed world placement. */
 export function updateJoint(model: BodyModel, pose: Pose, data: FkData, j: number): void {
   const joint = model.joints[j];
-  const local = data.localRotation[j];
-  jointRotation(local, joint, pose.angles);
+  const local = localRotation(model, pose, data, j);
   if (joint.parent < 0) {
     copy3(data.worldPosition[j], pose.rootPosition);
     multiplyQuat(data.worldRotation[j], pose.rootRotation, local);
@@ -78,9 +100,4 @@ export function updateLandmarks(model: BodyModel, data: FkData): void {
 /** Recomputes only the listed joints, which must be listed parent-first from the root. */
 export function updateJointPath(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number>): void {
   for (let i = 0; i < path.length; i++) updateJoint(model, pose, data, path[i]);
-}
-
-/** Copies a joint's world rotation into `out` (convenience for callers outside the core). */
-export function worldRotationOf(data: FkData, j: number, out: Quat): Quat {
-  return copyQuat(out, data.worldRotation[j]);
 }
