@@ -55,7 +55,7 @@ describe("skeleton", () => {
       expect(dist(world[j.name], fk.positions[j.name])).toBeLessThanOrEqual(1e-15);
     }
     const upperArm = res.joints.find((j: Json) => j.name === "leftUpperArm");
-    expect(upperArm.dofs.map((d: Json) => [d.name, d.min, d.max])).toEqual([["swingForward", -90, 160], ["swingUp", -110, 100], ["twist", -90, 70]]);
+    expect(upperArm.dofs.map((d: Json) => [d.name, d.min, d.max])).toEqual([["swingForward", -90, 140], ["swingUp", -100, 100], ["twist", -90, 70]]);
     expect(res.landmarks.find((l: Json) => l.name === "mouth").joint).toBe("head");
   });
 

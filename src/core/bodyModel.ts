@@ -150,11 +150,14 @@ function rightAndCentre(H: number): { joints: JointSpec[]; landmarks: LandmarkSp
       dofs: [dof("elevation", negZ, -10, 45), dof("protraction", Y, -25, 25), dof("twist", X, -20, 20)],
     },
     {
+      // Slider ranges of the swing components: every corner of the box stays under a 180° swing,
+      // so any value a slider can set is the canonical angles of its rotation (the solve writes
+      // those) and a slider never jumps after an IK edit. The anatomical limit is issue 6's cone.
       name: "rightUpperArm",
       parent: "rightShoulder",
       offset: [-0.103 * H, 0.005 * H, -0.035 * H],
       rotation: "swingTwist",
-      dofs: [dof("swingForward", Y, -90, 160), dof("swingUp", negZ, -110, 100), dof("twist", X, -90, 70)],
+      dofs: [dof("swingForward", Y, -90, 140), dof("swingUp", negZ, -100, 100), dof("twist", X, -90, 70)],
     },
     { name: "rightLowerArm", parent: "rightUpperArm", offset: [-upperArm, 0, 0], dofs: [dof("flexion", Y, 0, 150)] },
     {
