@@ -6,3 +6,4 @@ export * from "./key.ts";
 export * from "./animation.ts";
 export * from "./keyPose.ts";
 export * from "./evaluator.ts";
+export * from "./sampleAnimation.ts";

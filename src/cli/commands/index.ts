@@ -4,6 +4,7 @@
 import type { Command } from "./command.ts";
 import { fkCommand } from "./fk.ts";
 import { recoverCommand } from "./recover.ts";
+import { sampleCommand } from "./sample.ts";
 import { skeletonCommand } from "./skeleton.ts";
 import { solveCommand } from "./solve.ts";
 
@@ -14,4 +15,5 @@ export const commands: Readonly<Record<string, Command>> = {
   fk: fkCommand,
   solve: solveCommand,
   recover: recoverCommand,
+  sample: sampleCommand,
 };

@@ -1,0 +1,33 @@
+/**
+ * Sampling an animation into uniformly spaced frames of core poses — what BVH export, the CLI's
+ * `sample` and the tests consume. Frames start at 0 and run until the last key (a last frame
+ * past it, when it does not fall on one, holds the last key's pose).
+ */
+import type { Pose } from "../core/pose.ts";
+import { createPose } from "../core/pose.ts";
+import { type Animation, animationDuration } from "./animation.ts";
+import { createEvaluator, evaluate } from "./evaluator.ts";
+
+export interface Frame {
+  /** Seconds: frame index / fps. */
+  readonly time: number;
+  readonly pose: Pose;
+}
+
+/** Frames from 0 to the last key at `fps`; tracks without keys stay at rest. */
+export function frameCount(animation: Animation, fps: number): number {
+  if (!Number.isFinite(fps) || fps <= 0) throw new RangeError(`fps: expected frames per second above 0, got ${String(fps)}`);
+  // The small slack keeps a duration that is a whole number of frames from gaining one by rounding.
+  return Math.ceil(animationDuration(animation) * fps - 1e-9) + 1;
+}
+
+export function sampleAnimation(animation: Animation, fps: number): Frame[] {
+  const count = frameCount(animation, fps);
+  const evaluator = createEvaluator(animation.model);
+  const frames: Frame[] = [];
+  for (let i = 0; i < count; i++) {
+    const time = i / fps;
+    frames.push({ time, pose: evaluate(animation, time, createPose(animation.model), evaluator) });
+  }
+  return frames;
+}
