@@ -1,0 +1,104 @@
+import { VRMHumanoid, type VRMHumanBones } from "@pixiv/three-vrm";
+import { Bone, Group, Quaternion, Vector3 } from "three";
+import { describe, expect, it } from "vitest";
+import { type BoneName, boneNames, createBodyModel, createFkData, forwardKinematics, maxAngleDifference } from "../src/core/index.ts";
+import { HumanoidPoseAdapter } from "../src/adapters/three/humanoidPoseAdapter.ts";
+import { createVrmPoseAdapter } from "../src/adapters/three/vrmPoseAdapter.ts";
+import { bvhExportName } from "../src/formats/bvh/bvhNames.ts";
+import { createAPoseCharacter } from "../examples/adapter/aPoseCharacter.ts";
+import { randomClip } from "./support/interchange.ts";
+
+const model = createBodyModel();
+const clip = randomClip(model, 31, 20);
+const fk = createFkData(model);
+const hands: BoneName[] = ["leftHand", "rightHand", "leftIndexDistal", "rightThumbDistal"];
+
+/** Where the model's FK puts joint `j`, in a character's world that is `s` times larger, turned `facing`, hips at `hips`. */
+function expected(j: number, s: number, facing: number, hipsAtRest: Vector3): Vector3 {
+  const p = fk.worldPosition[j], r = model.joints[0].offset;
+  return new Vector3(p[0] - r[0], p[1] - r[1], p[2] - r[2]).applyAxisAngle(new Vector3(0, 1, 0), facing).multiplyScalar(s).add(hipsAtRest);
+}
+
+describe("three.js humanoid adapter", () => {
+  for (const { scale, facing, names } of [
+    { scale: 1, facing: 0, names: "VRM" },
+    { scale: 1.7, facing: Math.PI, names: "Mixamo" },
+  ] as const) {
+    it(`puts the bones of an A-pose character with other bone axes where FK puts them (${names} names, scale ${scale}, 1e-5 m scaled)`, () => {
+      const name = names === "VRM" ? undefined : (b: BoneName) => `mixamorig:${bvhExportName[b]}`;
+      const character = createAPoseCharacter(model, { scale, facing, name });
+      const adapter = HumanoidPoseAdapter.fromObject(model, character.root);
+      expect(adapter.missing).toEqual([]);
+      expect(adapter.scale).toBeCloseTo(scale, 9);
+      const hipsAtRest = character.bones.hips.getWorldPosition(new Vector3());
+      let worst = 0, worstAngle = 0;
+      for (const pose of clip.frames) {
+        adapter.setPose(pose);
+        forwardKinematics(model, pose, fk);
+        for (const b of boneNames) {
+          const got = character.bones[b].getWorldPosition(new Vector3());
+          worst = Math.max(worst, got.distanceTo(expected(model.jointIndex[b], scale, facing, hipsAtRest)) / scale);
+        }
+        for (const b of hands) expect(character.bones[b].getWorldPosition(new Vector3()).distanceTo(expected(model.jointIndex[b], scale, facing, hipsAtRest))).toBeLessThan(1e-5 * scale);
+        const back = adapter.getPose();
+        worstAngle = Math.max(worstAngle, maxAngleDifference(back, pose));
+        expect(back.rootPosition[1]).toBeCloseTo(pose.rootPosition[1], 9);
+      }
+      expect(worst).toBeLessThan(1e-5);
+      expect(worstAngle).toBeLessThan(1e-9);
+      expect(adapter.lastProjection).toBeLessThan(1e-9);
+    });
+  }
+
+  it("resetPose puts the character back in its own rest (the A-pose)", () => {
+    const character = createAPoseCharacter(model);
+    const hand = character.bones.rightHand;
+    const rest = hand.getWorldPosition(new Vector3());
+    const adapter = new HumanoidPoseAdapter(model, character.bones);
+    adapter.setPose(clip.frames[0]);
+    expect(hand.getWorldPosition(new Vector3()).distanceTo(rest)).toBeGreaterThan(0.01);
+    adapter.resetPose();
+    expect(hand.getWorldPosition(new Vector3()).distanceTo(rest)).toBeLessThan(1e-12);
+    // The model's rest (T-pose) read from the character's rest is the A-pose, not zero angles.
+    expect(Math.abs(adapter.getPose().angles[model.joints[model.jointIndex.rightUpperArm].dofOffset + 1])).toBeGreaterThan(0.5);
+  });
+
+  it("drives a VRM avatar through three-vrm's normalized bones", () => {
+    // A raw VRM rig in T-pose (VRM's rule) with the bone axes rolled every which way.
+    const root = new Group();
+    const raw: Record<string, Bone> = {};
+    const rest = model.joints.map(() => new Vector3());
+    for (const j of model.joints) {
+      const bone = new Bone();
+      bone.name = `raw_${j.name}`;
+      const o = new Vector3().fromArray(j.offset);
+      if (j.parent >= 0) rest[j.index].copy(rest[j.parent]).add(o);
+      else rest[j.index].copy(o);
+      const parent = j.parent >= 0 ? raw[model.joints[j.parent].name] : null;
+      const parentWorld = parent ? parent.getWorldQuaternion(new Quaternion()) : new Quaternion();
+      const world = new Quaternion().setFromAxisAngle(new Vector3(1, 2, 3).normalize(), 0.5 * j.index);
+      bone.quaternion.copy(parentWorld.clone().invert().multiply(world));
+      bone.position.copy(parent ? rest[j.index].clone().sub(rest[j.parent]).applyQuaternion(parentWorld.clone().invert()) : o);
+      (parent ?? root).add(bone);
+      bone.updateMatrixWorld(true);
+      raw[j.name] = bone;
+    }
+    const humanBones = Object.fromEntries(boneNames.map((b) => [b, { node: raw[b] }])) as unknown as VRMHumanBones;
+    const humanoid = new VRMHumanoid(humanBones);
+    root.add(humanoid.normalizedHumanBonesRoot);
+    root.updateMatrixWorld(true);
+    const adapter = createVrmPoseAdapter(model, { humanoid });
+    let worst = 0;
+    for (const pose of clip.frames.slice(0, 8)) {
+      adapter.setPose(pose);
+      humanoid.update();
+      root.updateMatrixWorld(true);
+      forwardKinematics(model, pose, fk);
+      for (const b of boneNames) {
+        worst = Math.max(worst, raw[b].getWorldPosition(new Vector3()).distanceTo(expected(model.jointIndex[b], 1, 0, rest[0])));
+      }
+      expect(maxAngleDifference(adapter.getPose(), pose)).toBeLessThan(1e-9);
+    }
+    expect(worst).toBeLessThan(1e-5);
+  });
+});
