@@ -12,3 +12,4 @@ export * from "./mirror.ts";
 export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
 export * from "./jointAngles.ts";
+export * from "./limits/index.ts";

@@ -1,0 +1,110 @@
+/**
+ * Sets of arcs on the circle of angles: what a limit condition on the elevation gives (each
+ * condition a·cos δ + b·sin δ ≥ c is one arc), and their intersection. Fixed capacity, no
+ * allocation after creation.
+ */
+const TURN = 2 * Math.PI;
+
+/** Capacity: the arm's conditions intersect to a handful of arcs (see `feasibleElevation.ts`). */
+export const ARC_CAPACITY = 16;
+
+export interface ArcSet {
+  count: number;
+  /** Arc k is [start[k], start[k] + length[k]], length in [0, 2π]. */
+  readonly start: Float64Array;
+  readonly length: Float64Array;
+}
+
+export function createArcSet(): ArcSet {
+  return { count: 0, start: new Float64Array(ARC_CAPACITY), length: new Float64Array(ARC_CAPACITY) };
+}
+
+export function setFullCircle(set: ArcSet): ArcSet {
+  set.count = 1;
+  set.start[0] = -Math.PI;
+  set.length[0] = TURN;
+  return set;
+}
+
+/** x − lo wrapped into [0, 2π). */
+export function wrapFrom(x: number, lo: number): number {
+  const r = (x - lo) % TURN;
+  return r < 0 ? r + TURN : r;
+}
+
+const _start = new Float64Array(ARC_CAPACITY);
+const _length = new Float64Array(ARC_CAPACITY);
+
+/** Intersects `set` in place with the arc [start, start + length]. */
+export function intersectArc(set: ArcSet, start: number, length: number): ArcSet {
+  if (length >= TURN) return set;
+  let n = 0;
+  for (let k = 0; k < set.count; k++) {
+    const a = set.start[k], la = set.length[k];
+    if (la >= TURN) {
+      _start[n] = start;
+      _length[n++] = length;
+      continue;
+    }
+    const b = a + wrapFrom(start, a); // the other arc's start, moved into [a, a + 2π)
+    // The other arc overlaps [a, a + la] from b onwards, and (wrapped) from a up to b − 2π + length.
+    const end1 = Math.min(a + la, b + length);
+    if (end1 >= b && n < ARC_CAPACITY) {
+      _start[n] = b;
+      _length[n++] = end1 - b;
+    }
+    const end2 = Math.min(a + la, b - TURN + length);
+    if (end2 >= a && n < ARC_CAPACITY) {
+      _start[n] = a;
+      _length[n++] = end2 - a;
+    }
+  }
+  set.count = n;
+  for (let k = 0; k < n; k++) {
+    set.start[k] = _start[k];
+    set.length[k] = _length[k];
+  }
+  return set;
+}
+
+/** Intersects `set` with the angles where A·cos x + B·sin x ≥ C. */
+export function intersectCosineCondition(set: ArcSet, A: number, B: number, C: number): ArcSet {
+  const R = Math.hypot(A, B);
+  if (C <= -R) return set; // holds everywhere (also A = B = 0 with C ≤ 0)
+  if (C > R) {
+    set.count = 0;
+    return set;
+  }
+  const half = Math.acos(C / R); // R cos(x − ψ) ≥ C ⇔ |x − ψ| ≤ acos(C/R)
+  return intersectArc(set, Math.atan2(B, A) - half, 2 * half);
+}
+
+/** Whether angle x lies in the set (within `slack` of an arc counts). */
+export function arcSetContains(set: ArcSet, x: number, slack = 0): boolean {
+  for (let k = 0; k < set.count; k++) {
+    const off = wrapFrom(x, set.start[k] - slack);
+    if (off <= set.length[k] + 2 * slack) return true;
+  }
+  return false;
+}
+
+/** The point of the set nearest to x, unwrapped to lie within π of x; NaN for an empty set. */
+export function nearestInArcSet(set: ArcSet, x: number): number {
+  let best = Number.NaN;
+  let bestDistance = Infinity;
+  for (let k = 0; k < set.count; k++) {
+    const off = wrapFrom(x, set.start[k]);
+    if (off <= set.length[k]) return x;
+    const toEnd = off - set.length[k]; // x lies this far past the arc's end
+    const toStart = TURN - off; // and this far before its start
+    if (toEnd < bestDistance) {
+      bestDistance = toEnd;
+      best = x - toEnd;
+    }
+    if (toStart < bestDistance) {
+      bestDistance = toStart;
+      best = x + toStart;
+    }
+  }
+  return best;
+}

@@ -1,0 +1,189 @@
+/**
+ * The arm solve with joint limits: `limits: "off"` is `solveArm` itself; `"clamp"` keeps every
+ * joint of the arm inside its limits.
+ *
+ * Clamp, in order:
+ * 1. The wrist angles (an input) are clamped into their ranges and written back to `ik.wrist`.
+ * 2. The exact feasible elevations are computed (`feasibleElevation.ts`). If there are any, the
+ *    solve uses the feasible elevation nearest to the requested one (around the circle, kept
+ *    within π of the request so that a slider never jumps by a turn), and the articulator is on
+ *    the target as usual (`ok`, or `unreachable` for a target out of reach).
+ * 3. If none: the target cannot be reached within the limits. The arm is solved at the candidate
+ *    elevation that breaks the limits least — among the requested one, the one that points the
+ *    upper arm deepest into its cone, the ends of the cone's arc and the two elevations where
+ *    the twist is exactly at a range end, the one with the least summed excess (cone + twist) —
+ *    and its shoulder rotation is then projected onto the limits: the upper arm is swung the
+ *    shortest way back onto the cone's boundary, then the twist is clamped into its range (a
+ *    twist about the bone does not move the bone, so the cone stays met). The status is
+ *    `limited` and `ik.distance` is how far the articulator then is from the target.
+ *    (This is the pose within limits nearest to the least-violating solution in the shoulder's
+ *    rotation, not a global search for the nearest reachable point; it is exact, cheap and
+ *    continuous in the request, which a drag needs.)
+ * The result is always a pose within the arm's limits (to rounding, `LIMIT_TOLERANCE`).
+ */
+import type { ArmChain } from "../armChain.ts";
+import type { ArmIk, ArmStatus } from "../armIk.ts";
+import { articulatorAtRest, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
+import { solveArm } from "../armSolver.ts";
+import type { BodyModel } from "../bodyModel.ts";
+import type { FkData } from "../forwardKinematics.ts";
+import { jointRotation, swingTwistAngles } from "../jointRotation.ts";
+import { type Quat, axisAngleQuat, multiplyConjQuat, multiplyQuat, multiplyQuatConj, quat, rotateVec3, rotationYQuat } from "../math/quat.ts";
+import { cross3, dot3, vec3 } from "../math/vec3.ts";
+import type { Pose } from "../pose.ts";
+import { createArcSet, nearestInArcSet } from "./circleArcs.ts";
+import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
+import { type LimitModel, limitModelOf } from "./limitModel.ts";
+import { type ShoulderExcess, type ShoulderLimit, shoulderExcess } from "./shoulderLimit.ts";
+
+export type LimitMode = "off" | "clamp";
+
+/**
+ * The solve's status with limits: `limited` when no elevation keeps the arm within its limits
+ * on the target, so the arm stops at the limits short of it (`ik.status` then says
+ * `unreachable`, which is what it is for the plain solve's readers, with `ik.distance`).
+ */
+export type LimitedArmStatus = ArmStatus | "limited";
+
+export interface SolveLimitOptions {
+  /** Default `"off"`: the plain solve, limits ignored. */
+  readonly limits?: LimitMode;
+  /** Default: the model's own (`limitModelOf`). */
+  readonly limitModel?: LimitModel;
+}
+
+const _family = createShoulderFamily();
+const _arcs = createArcSet();
+const _excess: ShoulderExcess = { cone: 0, twist: 0 };
+const _q = quat();
+const _r = quat();
+const _m = quat();
+const _d = vec3();
+const _n = vec3();
+const _b = vec3();
+const _a0 = vec3();
+const _p = vec3();
+const _t = vec3();
+const _shoulder = vec3();
+const X_AXIS = vec3(1, 0, 0);
+const Z_AXIS = vec3(0, 0, 1);
+
+/** q(δ) = P·R_y(δ)·Q of the family. */
+function familyRotation(family: ShoulderFamily, delta: number, out: Quat): Quat {
+  rotationYQuat(_r, delta);
+  multiplyQuat(out, family.P, _r);
+  return multiplyQuat(out, out, family.Q);
+}
+
+function summedExcess(limit: ShoulderLimit, family: ShoulderFamily, delta: number): number {
+  shoulderExcess(limit, familyRotation(family, delta, _q), _excess);
+  return _excess.cone + Math.abs(_excess.twist);
+}
+
+let _best = 0;
+let _bestExcess = 0;
+
+function consider(limit: ShoulderLimit, family: ShoulderFamily, delta: number): void {
+  const e = summedExcess(limit, family, delta);
+  if (e < _bestExcess) {
+    _bestExcess = e;
+    _best = delta;
+  }
+}
+
+/** The least-violating elevation of step 3 (internal δ). */
+function leastViolatingDelta(limit: ShoulderLimit, family: ShoulderFamily, requested: number): number {
+  _best = requested;
+  _bestExcess = summedExcess(limit, family, requested);
+  const A = family.coneA, B = family.coneB, C = family.coneC;
+  const R = Math.hypot(A, B);
+  const psi = Math.atan2(B, A);
+  consider(limit, family, psi);
+  if (R > 0 && Math.abs(C) <= R) {
+    const half = Math.acos(C / R);
+    consider(limit, family, psi - half);
+    consider(limit, family, psi + half);
+  }
+  consider(limit, family, family.twistZero0);
+  consider(limit, family, family.twistZero1);
+  return _best;
+}
+
+/** Projects a right-arm-form shoulder rotation onto the cone and the twist range, in place. */
+export function projectShoulderOntoLimits(limit: ShoulderLimit, q: Quat): Quat {
+  shoulderExcess(limit, q, _excess);
+  if (_excess.cone > 0) {
+    rotateVec3(_d, q, limit.restDirection);
+    cross3(_n, _d, limit.axis);
+    let n = Math.hypot(_n[0], _n[1], _n[2]);
+    if (n < 1e-12) {
+      // Pointing straight away from the axis: every way back is as short; take any perpendicular.
+      cross3(_n, _d, Math.abs(dot3(_d, X_AXIS)) < 0.9 ? X_AXIS : Z_AXIS);
+      n = Math.hypot(_n[0], _n[1], _n[2]);
+    }
+    _n[0] /= n;
+    _n[1] /= n;
+    _n[2] /= n;
+    axisAngleQuat(_r, _n, _excess.cone);
+    multiplyQuat(q, _r, q);
+    shoulderExcess(limit, q, _excess);
+  }
+  if (_excess.twist !== 0) {
+    axisAngleQuat(_r, limit.twistAxis, -_excess.twist); // about the bone, in the arm's own frame
+    multiplyQuat(q, q, _r);
+  }
+  return q;
+}
+
+/**
+ * `solveArm` with joint limits (see the file comment); returns the status. With
+ * `limits: "clamp"` it may change `ik.wrist` and `ik.elevation` to the values it used.
+ * Allocation-free.
+ */
+export function solveArmWithLimits(
+  model: BodyModel,
+  chain: ArmChain,
+  pose: Pose,
+  data: FkData,
+  ik: ArmIk,
+  options: SolveLimitOptions = {},
+): LimitedArmStatus {
+  const mode = options.limits ?? "off";
+  if (mode === "off") return solveArm(model, chain, pose, data, ik).status;
+  if (mode !== "clamp") throw new RangeError(`limits: expected "off" or "clamp", got ${JSON.stringify(mode)}`);
+  if (!Number.isFinite(ik.elevation)) throw new TypeError("elevation: expected a finite number");
+  const limits = options.limitModel ?? limitModelOf(model);
+
+  const wristOffset = model.joints[chain.wrist].dofOffset;
+  for (let k = 0; k < 3; k++) {
+    const r = limits.ranges[limits.rangeOfAngle[wristOffset + k]];
+    if (!Number.isFinite(ik.wrist[k])) throw new TypeError("wrist: expected three finite numbers");
+    ik.wrist[k] = Math.min(r.max, Math.max(r.min, ik.wrist[k]));
+  }
+
+  feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
+  const requested = -ik.elevation;
+  if (_arcs.count > 0) {
+    ik.elevation = -nearestInArcSet(_arcs, requested);
+    return solveArm(model, chain, pose, data, ik).status;
+  }
+
+  ik.elevation = -leastViolatingDelta(limits.shoulder, _family, requested);
+  solveArm(model, chain, pose, data, ik);
+  const shoulderOffset = model.joints[chain.shoulder].dofOffset;
+  jointRotation(_q, chain.shoulderJoint, pose.angles, shoulderOffset);
+  projectShoulderOntoLimits(limits.shoulder, _q);
+  swingTwistAngles(pose.angles, chain.shoulderJoint, _q, shoulderOffset);
+
+  // Where the articulator now is, in the canonical frame: M·A0 with M = K⁻¹·q·G⁻¹.
+  forearmVector(model, chain, pose, data, ik, _b);
+  articulatorAtRest(chain, _b, ik.elbow, _a0);
+  multiplyConjQuat(_m, chain.canonical, _q);
+  multiplyQuatConj(_m, _m, chain.childToCanonical);
+  rotateVec3(_p, _m, _a0);
+  const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
+  worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
+  ik.distance = Math.hypot(_p[0] - _t[0], _p[1] - _t[1], _p[2] - _t[2]);
+  ik.status = "unreachable";
+  return "limited";
+}
