@@ -1,0 +1,167 @@
+/**
+ * Shared e2e support: builds the app once per source state (`vite build --mode test`, which keeps
+ * the `window.__elbowroom` hook), serves the build from a tiny static server on a free localhost
+ * port, and opens it in Debian's Chromium (headless, WebGL through SwiftShader) with console
+ * errors and failed requests collected. Any e2e file can use it:
+ *
+ *   const app = await openApp();            // in beforeAll
+ *   await app.page.click(...); app.errors   // in tests
+ *   await app.close();                      // in afterAll
+ */
+import { execFileSync } from "node:child_process";
+import { createHash } from "node:crypto";
+import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { createServer, type Server } from "node:http";
+import type { AddressInfo } from "node:net";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { type Browser, type Page, chromium } from "playwright-core";
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+export const SCREENSHOTS = path.join(ROOT, "test-results", "screenshots");
+const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
+
+function collect(dir: string, out: string[]): void {
+  if (!existsSync(dir)) return;
+  for (const e of readdirSync(dir, { withFileTypes: true })) {
+    const p = path.join(dir, e.name);
+    if (e.isDirectory()) collect(p, out);
+    else out.push(p);
+  }
+}
+
+/** A key for the inputs of the build: every source file's path, size and mtime. */
+function sourceKey(): string {
+  const files: string[] = [];
+  for (const d of ["src", "examples", "public"]) collect(path.join(ROOT, d), files);
+  for (const f of ["index.html", "vite.config.ts", "package-lock.json"]) if (existsSync(path.join(ROOT, f))) files.push(path.join(ROOT, f));
+  const h = createHash("sha256");
+  for (const f of files.sort()) {
+    const s = statSync(f);
+    h.update(`${f}:${s.size}:${s.mtimeMs}\n`);
+  }
+  return h.digest("hex").slice(0, 16);
+}
+
+/** Builds the app (test mode) unless a build of the same sources exists; returns its directory. */
+export function buildApp(): string {
+  const dir = path.join(os.tmpdir(), `elbowroom-e2e-${sourceKey()}`);
+  const done = path.join(dir, ".built");
+  if (existsSync(done)) return dir;
+  rmSync(dir, { recursive: true, force: true });
+  execFileSync("npx", ["vite", "build", "--mode", "test", "--outDir", dir, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
+  writeFileSync(done, new Date().toISOString());
+  return dir;
+}
+
+const TYPES: Record<string, string> = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript",
+  ".css": "text/css",
+  ".json": "application/json",
+  ".svg": "image/svg+xml",
+  ".png": "image/png",
+  ".glb": "model/gltf-binary",
+  ".gltf": "model/gltf+json",
+  ".bin": "application/octet-stream",
+  ".vrm": "application/octet-stream",
+};
+
+/** Serves `dir` on 127.0.0.1 at a free port. */
+export async function serve(dir: string): Promise<{ url: string; server: Server }> {
+  const server = createServer((req, res) => {
+    const url = new URL(req.url ?? "/", "http://localhost");
+    let file = path.normalize(path.join(dir, decodeURIComponent(url.pathname)));
+    if (!file.startsWith(dir)) {
+      res.writeHead(403).end();
+      return;
+    }
+    if (existsSync(file) && statSync(file).isDirectory()) file = path.join(file, "index.html");
+    if (!existsSync(file)) {
+      res.writeHead(404).end("not found");
+      return;
+    }
+    res.writeHead(200, { "content-type": TYPES[path.extname(file)] ?? "application/octet-stream" });
+    res.end(readFileSync(file));
+  });
+  await new Promise<void>((resolve) => server.listen(0, "127.0.0.1", resolve));
+  const { port } = server.address() as AddressInfo;
+  return { url: `http://127.0.0.1:${port}/`, server };
+}
+
+export async function launchBrowser(): Promise<Browser> {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [
+      "--no-sandbox",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--no-first-run",
+      "--use-angle=swiftshader",
+      "--enable-unsafe-swiftshader",
+      "--ignore-gpu-blocklist",
+    ],
+  });
+}
+
+export interface OpenApp {
+  readonly browser: Browser;
+  readonly page: Page;
+  readonly url: string;
+  /** Console errors and uncaught exceptions seen so far. */
+  readonly errors: string[];
+  /** Requests that failed or answered ≥ 400. */
+  readonly failedRequests: string[];
+  /** Saves a screenshot under test-results/screenshots/. */
+  screenshot(name: string): Promise<Buffer>;
+  close(): Promise<void>;
+}
+
+export interface OpenOptions {
+  /** Path under the build, e.g. "examples/adapter/". Default: the app. */
+  readonly path?: string;
+  readonly width?: number;
+  readonly height?: number;
+}
+
+/** Builds if needed, serves, opens the page and waits for the dev hook. */
+export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
+  const dir = buildApp();
+  const { url, server } = await serve(dir);
+  const browser = await launchBrowser();
+  const page = await browser.newPage({ viewport: { width: options.width ?? 1440, height: options.height ?? 900 } });
+  const errors: string[] = [];
+  const failedRequests: string[] = [];
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  page.on("requestfailed", (r) => failedRequests.push(`${r.url()} ${r.failure()?.errorText ?? ""}`));
+  page.on("response", (r) => {
+    if (r.status() >= 400) failedRequests.push(`${r.url()} ${r.status()}`);
+  });
+  const full = url + (options.path ?? "");
+  await page.goto(full);
+  if (!options.path) await page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
+  mkdirSync(SCREENSHOTS, { recursive: true });
+  return {
+    browser,
+    page,
+    url: full,
+    errors,
+    failedRequests,
+    screenshot: (name) => page.screenshot({ path: path.join(SCREENSHOTS, `${name}.png`) }),
+    close: async () => {
+      await browser.close();
+      await new Promise<void>((resolve) => server.close(() => resolve()));
+    },
+  };
+}
+
+/** Waits until the app has drawn the frame for its latest change (render on demand). */
+export async function settled(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}

@@ -1,0 +1,156 @@
+/**
+ * The posing app, wired together: document store and rig (state), viewport, figure and handles
+ * (scene), panels (ui). `createApp` returns the pieces so extensions (timeline, file menu,
+ * footage) can mount into `layout` and add edits to `store` — see docs/app.md.
+ */
+import { type BodyModel, createBodyModel } from "../core/bodyModel.ts";
+import * as THREE from "three";
+import { createAppDocument } from "./state/appDocument.ts";
+import { DocumentStore } from "./state/documentStore.ts";
+import { mirrorPose, resetDocument } from "./state/poseEdits.ts";
+import { Rig } from "./state/rig.ts";
+import { UiState } from "./state/uiState.ts";
+import { Figure } from "./scene/figure.ts";
+import { IkHandles } from "./scene/ikHandles.ts";
+import { PointerTools } from "./scene/pointerTools.ts";
+import { RotateGizmo } from "./scene/rotateGizmo.ts";
+import { Viewport } from "./scene/viewport.ts";
+import { FkPanel } from "./ui/fkPanel.ts";
+import { HandPanel } from "./ui/handPanel.ts";
+import { createHelpOverlay } from "./ui/helpOverlay.ts";
+import { ArmIkPanel } from "./ui/ikPanel.ts";
+import { type AppLayout, createLayout } from "./ui/layout.ts";
+import { MenuBar } from "./ui/menuBar.ts";
+import { createShortcuts, isTyping } from "./ui/shortcuts.ts";
+import { createStatusBar, guarded, showHint } from "./ui/statusBar.ts";
+import { Toolbar } from "./ui/toolbar.ts";
+import { poseToJson } from "./state/poseJson.ts";
+
+export interface App {
+  readonly model: BodyModel;
+  readonly store: DocumentStore;
+  readonly ui: UiState;
+  readonly layout: AppLayout;
+  readonly menuBar: MenuBar;
+  readonly viewport: Viewport;
+  readonly figure: Figure;
+  readonly pointer: PointerTools;
+  /** Call after changing anything the panels show outside a store edit. */
+  requestSync(): void;
+}
+
+export function createApp(host: HTMLElement): App {
+  const model = createBodyModel();
+  const rig = new Rig(model);
+  const store = new DocumentStore(model, rig, createAppDocument(model));
+  const ui = new UiState();
+  const layout = createLayout(host);
+  const status = createStatusBar();
+  layout.footer.append(status);
+
+  const viewport = new Viewport(layout.viewportHost);
+  const figure = new Figure(model, {
+    skin: new THREE.MeshStandardMaterial({ color: 0xd9a784, roughness: 0.65 }),
+    selected: new THREE.MeshStandardMaterial({ color: 0xf0c27a, roughness: 0.5, emissive: 0x4a2a00 }),
+  });
+  viewport.scene.add(figure.root);
+  const handles = new IkHandles();
+  viewport.scene.add(handles.group);
+  const pointer = new PointerTools(viewport, figure, handles, store, ui);
+  const gizmo = new RotateGizmo(viewport, store, ui);
+  pointer.blockers.push(() => gizmo.hovered);
+
+  const menuBar = new MenuBar(["File", "Examples"]);
+  menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(model, store.doc.pose), null, 2))));
+  layout.header.append(menuBar.element);
+
+  const undo = () => {
+    if (!pointer.dragging) store.undo();
+  };
+  const redo = () => {
+    if (!pointer.dragging) store.redo();
+  };
+  const toggleHelp = () => ui.update({ helpOpen: !ui.value.helpOpen });
+  const toolbar = new Toolbar(store, ui, { undo, redo, help: toggleHelp });
+  layout.header.append(toolbar.element);
+
+  const ikPanels = [new ArmIkPanel(store, ui, "right"), new ArmIkPanel(store, ui, "left")];
+  for (const p of ikPanels) layout.leftPanel.append(p.element);
+  const handPanel = new HandPanel(store);
+  const fkPanel = new FkPanel(store, ui);
+  layout.rightPanel.append(handPanel.element, fkPanel.element);
+
+  const shortcuts = createShortcuts({
+    undo,
+    redo,
+    escape: () => {
+      if (pointer.cancelDrag() || gizmo.cancel()) return;
+      ui.update({ pickMode: "select", helpOpen: false });
+    },
+    preset: (camera) => ui.update({ camera, layout: "single" }),
+    split: () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }),
+    mirror: () => guarded(() => store.apply(mirrorPose, {})),
+    reset: () => guarded(() => store.apply(resetDocument, {})),
+    pickArticulator: () => ui.update({ pickMode: ui.value.pickMode === "articulator" ? "select" : "articulator" }),
+    snapToBody: () => ui.update({ pickMode: ui.value.pickMode === "snap" ? "select" : "snap" }),
+    switchArm: () => ui.update({ activeArm: ui.value.activeArm === "left" ? "right" : "left" }),
+    help: toggleHelp,
+  });
+  const helpOverlay = createHelpOverlay(shortcuts, () => ui.update({ helpOpen: false }));
+  layout.overlays.append(helpOverlay);
+  window.addEventListener("keydown", (e) => {
+    if (e.key !== "Escape" && isTyping(e)) return;
+    const s = shortcuts.find((k) => k.match(e));
+    if (!s) return;
+    e.preventDefault();
+    s.run();
+  });
+
+  // Scene objects follow the document at once (cheap); panels follow at the next frame.
+  let panelsDirty = true;
+  const syncScene = () => {
+    figure.update(rig.fk);
+    handles.update(rig);
+    gizmo.follow();
+    panelsDirty = true;
+    viewport.requestRender();
+  };
+  store.subscribe(syncScene);
+  viewport.onBeforeRender(() => {
+    if (!panelsDirty) return;
+    panelsDirty = false;
+    for (const p of ikPanels) p.sync();
+    handPanel.sync();
+    fkPanel.sync();
+    toolbar.sync();
+  });
+
+  const hints: Record<string, string> = {
+    select: "Drag a target sphere for IK, an elbow ring for elevation; click the body to select a joint.",
+    articulator: "Click a point on the hand or a finger: it becomes the articulator.",
+    snap: "Click the body: the active arm's target snaps there and follows it.",
+  };
+  ui.subscribe((changed) => {
+    const v = ui.value;
+    if (changed.has("camera") || changed.has("layout")) {
+      viewport.setLayout(v.layout);
+      if (changed.has("camera")) viewport.setPreset(v.camera);
+      viewport.requestRender();
+    }
+    if (changed.has("selectedJoint")) {
+      figure.setSelected(v.selectedJoint);
+      gizmo.follow();
+      viewport.requestRender();
+    }
+    if (changed.has("gizmo")) gizmo.follow();
+    if (changed.has("helpOpen")) helpOverlay.hidden = !v.helpOpen;
+    if (changed.has("pickMode")) {
+      showHint(status, hints[v.pickMode]);
+      layout.viewportHost.dataset.pick = v.pickMode;
+    }
+  });
+  showHint(status, hints.select);
+  syncScene();
+
+  return { model, store, ui, layout, menuBar, viewport, figure, pointer, requestSync: syncScene };
+}

@@ -1,0 +1,87 @@
+/**
+ * The read-only state hook for development and test builds: `window.__elbowroom`. Every getter
+ * returns a fresh copy (plain arrays and objects), so a test can read but never change the app.
+ * Documented in docs/app.md; not installed in production builds.
+ */
+import * as THREE from "three";
+import type { Side } from "../core/boneNames.ts";
+import type { App } from "./app.ts";
+import { poseToJson } from "./state/poseJson.ts";
+
+type V3 = [number, number, number];
+const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
+
+export function createDevHook(app: App) {
+  const { model, store, viewport, pointer, ui } = app;
+  const rig = store.rig;
+  const sides: Side[] = ["left", "right"];
+  const perSide = <T>(f: (s: Side) => T): Record<Side, T> => ({ left: f("left"), right: f("right") });
+  return {
+    version: 1,
+    /** DOF list: accessible slider names are `${joint} ${dof}`; ranges in degrees. */
+    dofs: () => model.joints.flatMap((j) => j.dofs.map((d) => ({ joint: j.name, dof: d.name, min: (d.min * 180) / Math.PI, max: (d.max * 180) / Math.PI }))),
+    pose: () => poseToJson(model, store.doc.pose),
+    /** Angles in radians in `Pose.angles` order (exact, for comparisons). */
+    angles: () => Array.from(store.doc.pose.angles),
+    joints: () => Object.fromEntries(model.joints.map((j) => [j.name, v3(rig.fk.worldPosition[j.index])])),
+    landmarks: () => Object.fromEntries(model.landmarks.map((l) => [l.name, v3(rig.fk.landmarkPosition[l.index])])),
+    articulators: () => perSide((s) => v3(rig.articulatorPosition[s])),
+    settings: () => structuredClone(store.doc.arms),
+    /** The articulator each arm uses: joint name and offset in that joint's frame. */
+    articulatorRefs: () => perSide((s) => ({ joint: model.joints[rig.ik[s].articulator.joint].name, offset: v3(rig.ik[s].articulator.offset), landmark: rig.ik[s].articulator.landmark ?? null })),
+    ik: () =>
+      perSide((s) => {
+        const ik = rig.ik[s];
+        return {
+          target: v3(ik.target),
+          shownTarget: v3(rig.shownTarget[s]),
+          status: rig.reach[s].status,
+          distance: rig.reach[s].distance,
+          elevation: ik.elevation,
+          elbow: ik.elbow,
+          wrist: v3(ik.wrist),
+          phiS: ik.phiS,
+          thetaS: ik.thetaS,
+          phiA: ik.phiA,
+          thetaA: ik.thetaA,
+          mode: ik.mode,
+        };
+      }),
+    /** Page pixel of a world point in view 0 (main, or split Front) or 1 (split Side). */
+    project: (world: V3, view = 0) => viewport.project(new THREE.Vector3(...world), view),
+    /** The picking ray through a page pixel. */
+    ray: (x: number, y: number) => {
+      viewport.rayAt(x, y);
+      const r = viewport.raycaster.ray;
+      return { origin: [r.origin.x, r.origin.y, r.origin.z] as V3, direction: [r.direction.x, r.direction.y, r.direction.z] as V3 };
+    },
+    /** The plane of the last target/elbow drag and its grab offset. */
+    lastDrag: () => ({
+      side: pointer.lastDrag.side,
+      kind: pointer.lastDrag.kind,
+      planePoint: pointer.lastDrag.planePoint.toArray() as V3,
+      planeNormal: pointer.lastDrag.planeNormal.toArray() as V3,
+      grabOffset: pointer.lastDrag.grabOffset.toArray() as V3,
+    }),
+    ui: () => ({ ...ui.value }),
+    history: () => ({ canUndo: store.canUndo, canRedo: store.canRedo, undoLabel: store.undoLabel ?? null, redoLabel: store.redoLabel ?? null }),
+    /** Frames drawn so far: stays put while the app is idle (render on demand). */
+    frames: () => viewport.frames,
+    /** Time of the last pointer-move handler (ms) and a timed synchronous render, for the benchmark. */
+    timing: () => ({ lastMoveMs: pointer.lastMoveMs }),
+    timeRender: () => {
+      const t0 = performance.now();
+      viewport.renderNow();
+      return performance.now() - t0;
+    },
+    sides: () => [...sides],
+  };
+}
+
+export type DevHook = ReturnType<typeof createDevHook>;
+
+declare global {
+  interface Window {
+    __elbowroom?: DevHook;
+  }
+}

@@ -1,0 +1,95 @@
+/**
+ * The IK handles drawn over the figure, per arm: the target (green when reached, red when not),
+ * the articulator marker and the elbow handle that swings the elbow about the shoulder–target
+ * axis (with that axis drawn as a thin line). Drawn on top of the body so they are never hidden.
+ */
+import * as THREE from "three";
+import type { Side } from "../../core/boneNames.ts";
+import type { Rig } from "../state/rig.ts";
+
+export type HandleKind = "target" | "elbow";
+
+export interface HandleTag {
+  readonly handle: HandleKind;
+  readonly side: Side;
+}
+
+const REACHED = 0x3ddc84;
+const UNREACHED = 0xff4d4d;
+
+function onTop(material: THREE.Material): THREE.Material {
+  material.depthTest = false;
+  material.transparent = true;
+  return material;
+}
+
+class ArmHandles {
+  readonly target: THREE.Mesh;
+  readonly elbow: THREE.Mesh;
+  readonly articulator: THREE.Mesh;
+  readonly axis: THREE.Line;
+  private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.85 });
+  private readonly axisPositions: THREE.BufferAttribute;
+
+  constructor(
+    group: THREE.Group,
+    readonly side: Side,
+  ) {
+    this.target = new THREE.Mesh(new THREE.SphereGeometry(0.022, 20, 14), onTop(this.targetMaterial));
+    this.target.userData = { handle: "target", side } satisfies HandleTag;
+    this.target.renderOrder = 10;
+    this.elbow = new THREE.Mesh(new THREE.TorusGeometry(0.045, 0.008, 8, 28), onTop(new THREE.MeshBasicMaterial({ color: 0x58a6ff, opacity: 0.9 })));
+    this.elbow.userData = { handle: "elbow", side } satisfies HandleTag;
+    this.elbow.renderOrder = 10;
+    this.articulator = new THREE.Mesh(new THREE.SphereGeometry(0.007, 12, 8), onTop(new THREE.MeshBasicMaterial({ color: 0xffd33d })));
+    this.articulator.renderOrder = 11;
+    const geom = new THREE.BufferGeometry();
+    this.axisPositions = new THREE.BufferAttribute(new Float32Array(6), 3);
+    geom.setAttribute("position", this.axisPositions);
+    this.axis = new THREE.Line(geom, onTop(new THREE.LineBasicMaterial({ color: 0x58a6ff, opacity: 0.5 })));
+    this.axis.frustumCulled = false;
+    group.add(this.target, this.elbow, this.articulator, this.axis);
+  }
+
+  update(rig: Rig): void {
+    const t = rig.shownTarget[this.side];
+    this.target.position.set(t[0], t[1], t[2]);
+    this.targetMaterial.color.setHex(rig.reach[this.side].status === "ok" ? REACHED : UNREACHED);
+    const a = rig.articulatorPosition[this.side];
+    this.articulator.position.set(a[0], a[1], a[2]);
+    const chain = rig.chains[this.side];
+    const e = rig.fk.worldPosition[chain.elbow];
+    const s = rig.fk.worldPosition[chain.shoulder];
+    this.elbow.position.set(e[0], e[1], e[2]);
+    // The ring lies in the plane of the elbow's circle: its normal is the shoulder–target axis.
+    this.elbow.lookAt(this.elbow.position.x + (t[0] - s[0]), this.elbow.position.y + (t[1] - s[1]), this.elbow.position.z + (t[2] - s[2]));
+    const p = this.axisPositions.array as Float32Array;
+    p[0] = s[0];
+    p[1] = s[1];
+    p[2] = s[2];
+    p[3] = t[0];
+    p[4] = t[1];
+    p[5] = t[2];
+    this.axisPositions.needsUpdate = true;
+  }
+}
+
+export class IkHandles {
+  readonly group = new THREE.Group();
+  readonly arms: Readonly<Record<Side, ArmHandles>>;
+
+  constructor() {
+    this.group.name = "ik-handles";
+    this.arms = { left: new ArmHandles(this.group, "left"), right: new ArmHandles(this.group, "right") };
+  }
+
+  /** Meshes that pointer picking tests first. */
+  get pickables(): THREE.Object3D[] {
+    return [this.arms.left.target, this.arms.right.target, this.arms.left.elbow, this.arms.right.elbow];
+  }
+
+  update(rig: Rig): void {
+    this.arms.left.update(rig);
+    this.arms.right.update(rig);
+  }
+}

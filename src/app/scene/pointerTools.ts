@@ -1,0 +1,209 @@
+/**
+ * Pointer interaction in the viewport: dragging an IK target (on the plane through it facing the
+ * camera) or an elbow handle (around the shoulder–target axis), and clicks on the body that select
+ * a joint, set the articulator or snap a target. A drag is one temporary transaction: committed on
+ * release, discarded on Escape. The move path allocates nothing.
+ */
+import * as THREE from "three";
+import { isInHand } from "../../core/bodyModel.ts";
+import type { Side } from "../../core/boneNames.ts";
+import { vec3 } from "../../core/math/vec3.ts";
+import type { DocumentStore, Transaction } from "../state/documentStore.ts";
+import { bindTarget, setArticulator, setElevation, setTarget } from "../state/ikEdits.ts";
+import type { UiState } from "../state/uiState.ts";
+import type { Figure } from "./figure.ts";
+import type { HandleTag, IkHandles } from "./ikHandles.ts";
+import type { Viewport } from "./viewport.ts";
+
+const _hit = new THREE.Vector3();
+const _u = new THREE.Vector3();
+const _r = new THREE.Vector3();
+const _c = new THREE.Vector3();
+const _cross = new THREE.Vector3();
+const _inv = new THREE.Quaternion();
+
+/** The plane and grab offset of the current (or last) target drag — the dev hook reports it. */
+export interface DragInfo {
+  side: Side;
+  kind: "target" | "elbow";
+  planePoint: THREE.Vector3;
+  planeNormal: THREE.Vector3;
+  /** target − (cursor ray ∩ plane) at press time, so the handle does not jump to the cursor. */
+  grabOffset: THREE.Vector3;
+}
+
+export class PointerTools {
+  /** Set once a drag has started; kept after release for inspection. */
+  readonly lastDrag: DragInfo = {
+    side: "right",
+    kind: "target",
+    planePoint: new THREE.Vector3(),
+    planeNormal: new THREE.Vector3(),
+    grabOffset: new THREE.Vector3(),
+  };
+  private readonly plane = new THREE.Plane();
+  private tx: Transaction | null = null;
+  private pointerId = -1;
+  private readonly targetPayload = { side: "right" as Side, target: vec3() };
+  private readonly elevationPayload = { side: "right" as Side, elevation: 0 };
+  private elbowStart = 0;
+  private readonly elbowRadial0 = new THREE.Vector3();
+  /** While any of these says true (e.g. the pointer is over the rotate gizmo), presses are left to others. */
+  readonly blockers: (() => boolean)[] = [];
+  /** Time spent in the last pointer-move handler, ms (read by the benchmark). */
+  lastMoveMs = 0;
+
+  constructor(
+    private readonly viewport: Viewport,
+    private readonly figure: Figure,
+    private readonly handles: IkHandles,
+    private readonly store: DocumentStore,
+    private readonly ui: UiState,
+  ) {
+    const el = viewport.renderer.domElement;
+    // Registered before OrbitControls sees the event, so a handle press does not orbit.
+    el.addEventListener("pointerdown", this.onDown, { capture: true });
+    el.addEventListener("pointermove", this.onMove);
+    el.addEventListener("pointerup", this.onUp);
+    el.addEventListener("pointercancel", this.onCancel);
+  }
+
+  get dragging(): boolean {
+    return this.tx !== null;
+  }
+
+  /** Escape: drop the drag and restore the pose it started from. */
+  cancelDrag(): boolean {
+    if (!this.tx) return false;
+    this.tx.discard();
+    this.end();
+    return true;
+  }
+
+  private readonly onDown = (e: PointerEvent): void => {
+    if (e.button !== 0 || this.tx) return;
+    for (const b of this.blockers) if (b()) return;
+    const cam = this.viewport.rayAt(e.clientX, e.clientY);
+    const ray = this.viewport.raycaster;
+    const handleHits = ray.intersectObjects(this.handles.pickables, false);
+    if (handleHits.length > 0) {
+      const tag = handleHits[0].object.userData as HandleTag;
+      this.startDrag(e, tag, cam);
+      return;
+    }
+    const hits = ray.intersectObjects(this.figure.pickables, false);
+    if (hits.length === 0) return;
+    const joint = hits[0].object.userData.joint as number;
+    this.click(joint, hits[0].point);
+  };
+
+  private click(joint: number, point: THREE.Vector3): void {
+    const { model, rig } = this.store;
+    const mode = this.ui.value.pickMode;
+    this.ui.update({ selectedJoint: joint });
+    if (mode === "select") return;
+    const q = rig.fk.worldRotation[joint], p = rig.fk.worldPosition[joint];
+    _inv.set(q[0], q[1], q[2], q[3]).invert();
+    const local = _r.set(point.x - p[0], point.y - p[1], point.z - p[2]).applyQuaternion(_inv);
+    const offset: [number, number, number] = [local.x, local.y, local.z];
+    const name = model.joints[joint].name;
+    try {
+      if (mode === "articulator") {
+        const side: Side | null = isInHand(model, "left", joint) ? "left" : isInHand(model, "right", joint) ? "right" : null;
+        if (!side) return;
+        this.store.apply(setArticulator, { side, articulator: { kind: "point", joint: name, offset } });
+        this.ui.update({ activeArm: side, pickMode: "select" });
+      } else {
+        const side = this.ui.value.activeArm;
+        this.store.apply(bindTarget, { side, binding: { kind: "bodyPoint", joint: name, offset } });
+        this.ui.update({ pickMode: "select" });
+      }
+    } catch (err) {
+      this.viewport.container.dispatchEvent(new CustomEvent("app-error", { detail: (err as Error).message, bubbles: true }));
+    }
+  }
+
+  private startDrag(e: PointerEvent, tag: HandleTag, cam: THREE.Camera): void {
+    e.stopPropagation();
+    this.viewport.controls.enabled = false;
+    this.viewport.renderer.domElement.setPointerCapture(e.pointerId);
+    this.pointerId = e.pointerId;
+    const rig = this.store.rig;
+    const info = this.lastDrag;
+    info.side = tag.side;
+    info.kind = tag.handle;
+    cam.getWorldDirection(info.planeNormal);
+    const t = rig.shownTarget[tag.side];
+    if (tag.handle === "target") info.planePoint.set(t[0], t[1], t[2]);
+    else {
+      const el = rig.fk.worldPosition[rig.chains[tag.side].elbow];
+      info.planePoint.set(el[0], el[1], el[2]);
+    }
+    this.plane.setFromNormalAndCoplanarPoint(info.planeNormal, info.planePoint);
+    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) _hit.copy(info.planePoint);
+    info.grabOffset.subVectors(info.planePoint, _hit);
+    if (tag.handle === "elbow") {
+      this.elbowStart = rig.ik[tag.side].elevation;
+      this.radial(tag.side, info.planePoint, this.elbowRadial0);
+    }
+    this.ui.update({ activeArm: tag.side });
+    this.tx = this.store.begin(tag.handle === "target" ? setTarget.label : setElevation.label);
+  }
+
+  /** The component of `point − axis` perpendicular to the shoulder–target axis (into `out`). */
+  private radial(side: Side, point: THREE.Vector3, out: THREE.Vector3): THREE.Vector3 {
+    const rig = this.store.rig;
+    const s = rig.fk.worldPosition[rig.chains[side].shoulder];
+    const t = rig.shownTarget[side];
+    _u.set(t[0] - s[0], t[1] - s[1], t[2] - s[2]).normalize();
+    _c.set(point.x - s[0], point.y - s[1], point.z - s[2]);
+    return out.copy(_c).addScaledVector(_u, -_c.dot(_u));
+  }
+
+  private readonly onMove = (e: PointerEvent): void => {
+    if (!this.tx || e.pointerId !== this.pointerId) return;
+    const t0 = performance.now();
+    this.viewport.rayAt(e.clientX, e.clientY);
+    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
+    const info = this.lastDrag;
+    if (info.kind === "target") {
+      _hit.add(info.grabOffset);
+      const p = this.targetPayload;
+      p.side = info.side;
+      p.target[0] = _hit.x;
+      p.target[1] = _hit.y;
+      p.target[2] = _hit.z;
+      this.tx.apply(setTarget, p);
+    } else {
+      _hit.add(info.grabOffset);
+      const r1 = this.radial(info.side, _hit, _r);
+      const r0 = this.elbowRadial0;
+      if (r1.lengthSq() < 1e-10 || r0.lengthSq() < 1e-10) return;
+      const angle = Math.atan2(_cross.crossVectors(r0, r1).dot(_u), r0.dot(r1));
+      // The elevation turns the right elbow clockwise about the shoulder→target axis, the left one anticlockwise.
+      const p = this.elevationPayload;
+      p.side = info.side;
+      p.elevation = this.elbowStart + (info.side === "right" ? -angle : angle);
+      this.tx.apply(setElevation, p);
+    }
+    this.lastMoveMs = performance.now() - t0;
+  };
+
+  private readonly onUp = (e: PointerEvent): void => {
+    if (!this.tx || e.pointerId !== this.pointerId) return;
+    this.tx.commit();
+    this.end();
+  };
+
+  private readonly onCancel = (): void => {
+    this.cancelDrag();
+  };
+
+  private end(): void {
+    const el = this.viewport.renderer.domElement;
+    if (this.pointerId >= 0 && el.hasPointerCapture(this.pointerId)) el.releasePointerCapture(this.pointerId);
+    this.pointerId = -1;
+    this.tx = null;
+    this.viewport.controls.enabled = this.viewport.currentLayout === "single";
+  }
+}

@@ -1,0 +1,27 @@
+/** Small DOM builders, so panels read as structure rather than as createElement calls. */
+export function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string> = {},
+  children: (Node | string)[] = [],
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === "class") e.className = v;
+    else if (k === "text") e.textContent = v;
+    else e.setAttribute(k, v);
+  }
+  for (const c of children) e.append(c);
+  return e;
+}
+
+export function button(label: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
+  const b = el("button", { type: "button", ...attrs }, [label]);
+  b.addEventListener("click", onClick);
+  return b;
+}
+
+/** Formats a number for a field without churning the DOM on rounding noise. */
+export function fixed(value: number, digits: number): string {
+  const s = value.toFixed(digits);
+  return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
+}

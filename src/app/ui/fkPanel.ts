@@ -1,0 +1,80 @@
+/**
+ * FK controls: a slider with numeric entry for every DOF of every joint, in degrees, limited to
+ * the DOF's range and grouped by joint. Accessible names are "<joint> <dof>", e.g.
+ * "leftLowerArm flexion". The selected joint's group is highlighted and scrolled into view.
+ */
+import type { BodyModel } from "../../core/bodyModel.ts";
+import type { DocumentStore } from "../state/documentStore.ts";
+import { type SetAnglePayload, setAngle } from "../state/poseEdits.ts";
+import type { UiState } from "../state/uiState.ts";
+import { AngleControl } from "./angleControl.ts";
+import { el } from "./dom.ts";
+
+const DEG = 180 / Math.PI;
+
+/** The FK control for one DOF (also used by the IK panel's FK wrist section). */
+export function fkControl(store: DocumentStore, dof: number, label: string, caption: string): AngleControl<SetAnglePayload> {
+  const model = store.model;
+  const joint = model.joints.find((j) => j.dofOffset <= dof && dof < j.dofOffset + j.dofs.length)!;
+  const d = joint.dofs[dof - joint.dofOffset];
+  const payload: SetAnglePayload = { dof, value: 0 };
+  return new AngleControl(store, {
+    label,
+    caption,
+    min: Math.round(d.min * DEG * 10) / 10,
+    max: Math.round(d.max * DEG * 10) / 10,
+    step: 0.1,
+    digits: 1,
+    edit: setAngle,
+    payload: (v) => {
+      payload.value = v / DEG;
+      return payload;
+    },
+    read: () => store.doc.pose.angles[dof] * DEG,
+  });
+}
+
+export class FkPanel {
+  readonly element: HTMLElement;
+  private readonly controls: AngleControl<SetAnglePayload>[] = [];
+  private readonly groups: HTMLElement[] = [];
+  private selected = -1;
+
+  constructor(
+    store: DocumentStore,
+    private readonly ui: UiState,
+  ) {
+    const model: BodyModel = store.model;
+    this.element = el("section", { class: "panel-section fk-panel", "aria-label": "FK joints" }, [el("h2", { text: "FK — joint angles (°)" })]);
+    for (const j of model.joints) {
+      if (j.dofs.length === 0) continue;
+      const legend = el("legend", {}, [el("button", { type: "button", class: "link", text: j.name, "aria-label": `select ${j.name}` })]);
+      legend.firstElementChild!.addEventListener("click", () => ui.update({ selectedJoint: j.index }));
+      const group = el("fieldset", { class: "joint-group", "data-joint": j.name }, [legend]);
+      j.dofs.forEach((d, k) => {
+        const c = fkControl(store, j.dofOffset + k, `${j.name} ${d.name}`, d.name);
+        this.controls.push(c);
+        group.append(c.row);
+      });
+      this.groups[j.index] = group;
+      this.element.append(group);
+    }
+    ui.subscribe((changed) => {
+      if (changed.has("selectedJoint")) this.showSelected();
+    });
+  }
+
+  sync(): void {
+    for (const c of this.controls) c.sync();
+  }
+
+  private showSelected(): void {
+    const j = this.ui.value.selectedJoint;
+    if (this.selected >= 0) this.groups[this.selected]?.classList.remove("selected");
+    this.selected = j;
+    const g = j >= 0 ? this.groups[j] : undefined;
+    if (!g) return;
+    g.classList.add("selected");
+    g.scrollIntoView({ block: "nearest" });
+  }
+}

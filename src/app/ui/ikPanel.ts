@@ -1,0 +1,199 @@
+/**
+ * Per-arm IK controls: target position, articulator, target snapping, elbow elevation, the IK
+ * wrist (the hand turns about the pinned articulator — the paper's Fig. 6) and the FK wrist (the
+ * articulator moves with the hand — Fig. 7), and a readout of the recovered IK parameters.
+ */
+import { handLandmarkNames } from "../../core/bodyModel.ts";
+import type { Side } from "../../core/boneNames.ts";
+import type { DocumentStore } from "../state/documentStore.ts";
+import { bindTarget, setArticulator, setElevation, setElevationMode, setIkWrist, setTarget } from "../state/ikEdits.ts";
+import type { UiState } from "../state/uiState.ts";
+import { AngleControl } from "./angleControl.ts";
+import { button, el, fixed } from "./dom.ts";
+import { fkControl } from "./fkPanel.ts";
+import { guarded } from "./statusBar.ts";
+
+const DEG = 180 / Math.PI;
+const WRIST_DOFS = ["twist", "flexion", "deviation"] as const;
+const CLICKED = "__clicked";
+
+function option(value: string, text: string): HTMLOptionElement {
+  return el("option", { value, text });
+}
+
+export class ArmIkPanel {
+  readonly element: HTMLElement;
+  private readonly fields: HTMLInputElement[] = [];
+  private readonly status: HTMLOutputElement;
+  private readonly articulatorSelect: HTMLSelectElement;
+  private readonly snapSelect: HTMLSelectElement;
+  private readonly modeSelect: HTMLSelectElement;
+  private readonly pickButton: HTMLButtonElement;
+  private readonly snapButton: HTMLButtonElement;
+  private readonly controls: { sync(): void }[] = [];
+  private readonly readout: HTMLElement;
+
+  constructor(
+    private readonly store: DocumentStore,
+    private readonly ui: UiState,
+    readonly side: Side,
+  ) {
+    const model = store.model;
+    const title = side === "left" ? "Left arm (IK)" : "Right arm (IK)";
+
+    const targetRow = el("div", { class: "xyz" });
+    for (const [i, axis] of (["x", "y", "z"] as const).entries()) {
+      const f = el("input", { type: "number", step: "0.001", "aria-label": `${side} target ${axis}`, class: "number" });
+      f.addEventListener("change", () => this.typedTarget(i, Number(f.value)));
+      this.fields.push(f);
+      targetRow.append(el("label", {}, [`${axis} `, f]));
+    }
+    this.status = el("output", { class: "reach", "aria-label": `${side} target status` });
+
+    this.articulatorSelect = el("select", { "aria-label": `${side} articulator` });
+    for (const name of handLandmarkNames(model, side)) this.articulatorSelect.append(option(name, name.replace(side, "")));
+    this.articulatorSelect.append(option(CLICKED, "clicked point"));
+    this.articulatorSelect.addEventListener("change", () => {
+      const v = this.articulatorSelect.value;
+      if (v !== CLICKED) guarded(() => store.apply(setArticulator, { side, articulator: { kind: "landmark", name: v } }));
+    });
+    this.pickButton = button("Pick on hand", () => this.togglePick("articulator"), { "aria-pressed": "false", title: "Click a point of the hand to make it the articulator (A)" });
+
+    this.snapSelect = el("select", { "aria-label": `${side} snap target` });
+    this.snapSelect.append(option("", "free (no snap)"));
+    const other: Side = side === "left" ? "right" : "left";
+    for (const l of model.landmarks) {
+      if (l.side === "center" || (l.side === other && handLandmarkNames(model, other).includes(l.name)) || (l.side === side && !handLandmarkNames(model, side).includes(l.name))) {
+        this.snapSelect.append(option(l.name, l.name));
+      }
+    }
+    this.snapSelect.append(option(CLICKED, "clicked body point"));
+    this.snapSelect.addEventListener("change", () => {
+      const v = this.snapSelect.value;
+      if (v === CLICKED) return;
+      guarded(() => store.apply(bindTarget, { side, binding: v === "" ? { kind: "free" } : { kind: "landmark", name: v } }));
+    });
+    this.snapButton = button("Snap to clicked point", () => this.togglePick("snap"), { "aria-pressed": "false", title: "Click the body to snap this target there (B)" });
+
+    const elevationPayload = { side, elevation: 0 };
+    const elevation = new AngleControl(store, {
+      label: `${side} elbow elevation`,
+      caption: "elevation",
+      min: -180,
+      max: 180,
+      step: 0.1,
+      digits: 1,
+      edit: setElevation,
+      payload: (v) => ((elevationPayload.elevation = v / DEG), elevationPayload),
+      read: () => store.rig.ik[side].elevation * DEG,
+    });
+    this.modeSelect = el("select", { "aria-label": `${side} elevation reference` }, [option("swing", "swing (default)"), option("spherical", "spherical (paper)")]);
+    this.modeSelect.addEventListener("change", () => guarded(() => store.apply(setElevationMode, { side, mode: this.modeSelect.value as "swing" | "spherical" })));
+
+    const hand = model.joints[model.jointIndex[side === "left" ? "leftHand" : "rightHand"]];
+    const ikWrist = el("fieldset", { class: "wrist ik-wrist" }, [el("legend", { text: "IK wrist — hand turns about the articulator" })]);
+    const fkWrist = el("fieldset", { class: "wrist fk-wrist" }, [el("legend", { text: "FK wrist — articulator moves with the hand" })]);
+    WRIST_DOFS.forEach((name, i) => {
+      const d = hand.dofs[i];
+      const payload = { side, index: i as 0 | 1 | 2, value: 0 };
+      const c = new AngleControl(store, {
+        label: `${side} IK wrist ${name}`,
+        caption: name,
+        min: Math.round(d.min * DEG),
+        max: Math.round(d.max * DEG),
+        step: 0.1,
+        digits: 1,
+        edit: setIkWrist,
+        payload: (v) => ((payload.value = v / DEG), payload),
+        read: () => store.rig.ik[side].wrist[i] * DEG,
+      });
+      ikWrist.append(c.row);
+      const f = fkControl(store, hand.dofOffset + i, `${side} FK wrist ${name}`, name);
+      fkWrist.append(f.row);
+      this.controls.push(c, f);
+    });
+    this.controls.push(elevation);
+
+    this.readout = el("dl", { class: "readout", "aria-label": `${side} IK parameters` });
+
+    this.element = el("section", { class: `panel-section ik-panel ${side}`, "aria-label": title }, [
+      el("h2", { text: title }),
+      el("div", { class: "field-label", text: "Target (m)" }),
+      targetRow,
+      this.status,
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Articulator" }), this.articulatorSelect, this.pickButton]),
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Snap target" }), this.snapSelect, this.snapButton]),
+      elevation.row,
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Elevation ref." }), this.modeSelect]),
+      ikWrist,
+      fkWrist,
+      el("h3", { text: "IK parameters (recovered)" }),
+      this.readout,
+    ]);
+    ui.subscribe((changed) => {
+      if (changed.has("pickMode") || changed.has("activeArm")) this.syncPick();
+    });
+    this.syncPick();
+    this.sync();
+  }
+
+  private typedTarget(axis: number, value: number): void {
+    const t = this.store.rig.shownTarget[this.side];
+    const target: [number, number, number] = [t[0], t[1], t[2]];
+    if (!Number.isFinite(value)) return;
+    target[axis] = value;
+    guarded(() => this.store.apply(setTarget, { side: this.side, target }));
+  }
+
+  private togglePick(mode: "articulator" | "snap"): void {
+    const v = this.ui.value;
+    const on = v.pickMode === mode && v.activeArm === this.side;
+    this.ui.update({ pickMode: on ? "select" : mode, activeArm: this.side });
+  }
+
+  private syncPick(): void {
+    const v = this.ui.value;
+    this.pickButton.setAttribute("aria-pressed", String(v.pickMode === "articulator" && v.activeArm === this.side));
+    this.snapButton.setAttribute("aria-pressed", String(v.pickMode === "snap" && v.activeArm === this.side));
+  }
+
+  sync(): void {
+    const rig = this.store.rig;
+    const settings = this.store.doc.arms[this.side];
+    const t = rig.shownTarget[this.side];
+    for (let i = 0; i < 3; i++) {
+      const s = fixed(t[i], 3);
+      if (document.activeElement !== this.fields[i] && this.fields[i].value !== s) this.fields[i].value = s;
+    }
+    const reach = rig.reach[this.side];
+    const text = reach.status === "ok" ? "reached" : `unreachable — ${fixed(reach.distance * 1000, 0)} mm short`;
+    if (this.status.textContent !== text) {
+      this.status.textContent = text;
+      this.status.classList.toggle("unreachable", reach.status !== "ok");
+    }
+    const a = settings.articulator;
+    const av = a.kind === "landmark" ? a.name : CLICKED;
+    if (this.articulatorSelect.value !== av) this.articulatorSelect.value = av;
+    const b = settings.binding;
+    const bv = b.kind === "free" ? "" : b.kind === "landmark" ? b.name : CLICKED;
+    if (this.snapSelect.value !== bv) this.snapSelect.value = bv;
+    if (this.modeSelect.value !== settings.mode) this.modeSelect.value = settings.mode;
+    for (const c of this.controls) c.sync();
+    this.syncReadout();
+  }
+
+  private syncReadout(): void {
+    const ik = this.store.rig.ik[this.side];
+    const d = (r: number) => `${fixed(r * DEG, 2)}°`;
+    const rows: [string, string][] = [
+      ["elevation", d(ik.elevation)],
+      ["elbow γ", d(ik.elbow)],
+      ["wrist", `${d(ik.wrist[0])} ${d(ik.wrist[1])} ${d(ik.wrist[2])}`],
+      ["φs, θs", `${d(ik.phiS)} ${d(ik.thetaS)}`],
+      ["φa, θa", `${d(ik.phiA)} ${d(ik.thetaA)}`],
+      ["target", `${fixed(ik.target[0], 3)} ${fixed(ik.target[1], 3)} ${fixed(ik.target[2], 3)}`],
+    ];
+    const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join("");
+    if (this.readout.innerHTML !== html) this.readout.innerHTML = html;
+  }
+}

@@ -1,0 +1,69 @@
+/** The toolbar: camera views, undo/redo, reset, mirror, copy an arm, the rotate gizmo, help. */
+import type { DocumentStore } from "../state/documentStore.ts";
+import { copyArm, mirrorPose, resetDocument } from "../state/poseEdits.ts";
+import type { CameraPreset, UiState } from "../state/uiState.ts";
+import { button, el } from "./dom.ts";
+import { guarded } from "./statusBar.ts";
+
+const VIEWS: [CameraPreset, string][] = [
+  ["front", "Front"],
+  ["side", "Side"],
+  ["top", "Top"],
+  ["perspective", "Perspective"],
+];
+
+export class Toolbar {
+  readonly element: HTMLElement;
+  private readonly viewButtons = new Map<string, HTMLButtonElement>();
+  private readonly undoButton: HTMLButtonElement;
+  private readonly redoButton: HTMLButtonElement;
+  private readonly gizmoButton: HTMLButtonElement;
+
+  constructor(
+    private readonly store: DocumentStore,
+    private readonly ui: UiState,
+    actions: { undo(): void; redo(): void; help(): void },
+  ) {
+    const views = el("div", { class: "group", role: "group", "aria-label": "Views" });
+    for (const [preset, label] of VIEWS) {
+      const b = button(label, () => ui.update({ camera: preset, layout: "single" }), { "aria-pressed": "false" });
+      this.viewButtons.set(preset, b);
+      views.append(b);
+    }
+    const split = button("Front + Side", () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }), { "aria-pressed": "false" });
+    this.viewButtons.set("split", split);
+    views.append(split);
+
+    this.undoButton = button("Undo", actions.undo, { title: "Ctrl+Z" });
+    this.redoButton = button("Redo", actions.redo, { title: "Ctrl+Shift+Z" });
+    const edits = el("div", { class: "group", role: "group", "aria-label": "Edit" }, [
+      this.undoButton,
+      this.redoButton,
+      button("Reset", () => guarded(() => store.apply(resetDocument, {})), { title: "Shift+R" }),
+      button("Mirror L↔R", () => guarded(() => store.apply(mirrorPose, {})), { title: "M" }),
+      button("Copy L→R", () => guarded(() => store.apply(copyArm, { from: "left" })), { title: "Copy the left arm's pose to the right arm" }),
+      button("Copy R→L", () => guarded(() => store.apply(copyArm, { from: "right" })), { title: "Copy the right arm's pose to the left arm" }),
+    ]);
+    this.gizmoButton = button("Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view" });
+    this.element = el("div", { class: "toolbar", role: "toolbar", "aria-label": "Tools" }, [
+      views,
+      edits,
+      el("div", { class: "group" }, [this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
+    ]);
+    ui.subscribe(() => this.sync());
+    this.sync();
+  }
+
+  sync(): void {
+    const v = this.ui.value;
+    for (const [k, b] of this.viewButtons) {
+      const on = k === "split" ? v.layout === "split" : v.layout === "single" && v.camera === k;
+      b.setAttribute("aria-pressed", String(on));
+    }
+    this.gizmoButton.setAttribute("aria-pressed", String(v.gizmo));
+    this.undoButton.disabled = !this.store.canUndo;
+    this.redoButton.disabled = !this.store.canRedo;
+    this.undoButton.title = this.store.undoLabel ? `Undo ${this.store.undoLabel} (Ctrl+Z)` : "Nothing to undo";
+    this.redoButton.title = this.store.redoLabel ? `Redo ${this.store.redoLabel} (Ctrl+Shift+Z)` : "Nothing to redo";
+  }
+}
