@@ -1,0 +1,22 @@
+/**
+ * Between projects and clips. Export samples a project at its frame rate (or a given one).
+ * Import keys every frame of a clip on every track ("body" keys at frame times): arm keys get
+ * their IK parameters by recovery from the frame's pose (`keyPose` runs core `recoverArm`), so an
+ * animator can change an imported arm's elevation or move its hand path and the rest stays put.
+ */
+import { keyPose } from "../../animation/index.ts";
+import { type Project, createProject } from "../projectDocument.ts";
+import { sampleProject } from "../sampleProject.ts";
+import type { MotionClip } from "./motionClip.ts";
+
+export function clipFromProject(project: Project, fps: number = project.fps): MotionClip {
+  return { fps, frames: sampleProject(project, fps).map((f) => f.pose) };
+}
+
+/** A new project of a figure of `stature` with one key per track and frame of `clip`. */
+export function projectFromClip(clip: MotionClip, stature?: number): Project {
+  const project = createProject(stature);
+  project.fps = clip.fps;
+  clip.frames.forEach((pose, i) => keyPose(project.animation, { part: "body", time: i / clip.fps, pose }));
+  return project;
+}
