@@ -1,0 +1,119 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import { type FkData, createFkData, createPose, distance3, forwardKinematics } from "../src/core/index.ts";
+import { animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
+import { type Project, parseProject } from "../src/formats/projectDocument.ts";
+
+const FPS = 120;
+
+interface Sampled {
+  project: Project;
+  times: number[];
+  /** Landmark positions per frame, by name. */
+  at: (frame: number, landmark: string) => Float64Array;
+}
+
+function sample(name: string): Sampled {
+  const project = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
+  const { model, animation } = project;
+  const evaluator = createEvaluator(model);
+  const pose = createPose(model);
+  const fk: FkData = createFkData(model);
+  const frames: Float64Array[][] = [];
+  const times: number[] = [];
+  const end = animationDuration(animation);
+  for (let i = 0; i <= Math.round(end * FPS); i++) {
+    const t = Math.min(end, i / FPS);
+    evaluate(animation, t, pose, evaluator);
+    expect(evaluator.status.left).not.toBe("unreachable");
+    expect(evaluator.status.right).not.toBe("unreachable");
+    forwardKinematics(model, pose, fk);
+    frames.push(fk.landmarkPosition.map((p) => p.slice()));
+    times.push(t);
+  }
+  return { project, times, at: (f, l) => frames[f][model.landmarkIndex.get(l)!] };
+}
+
+/** Runs of consecutive frames where `inside` holds: [first, last] frame indices. */
+function episodes(count: number, inside: (frame: number) => boolean): [number, number][] {
+  const out: [number, number][] = [];
+  for (let f = 0; f < count; f++) {
+    if (!inside(f)) continue;
+    if (out.length > 0 && out[out.length - 1][1] === f - 1) out[out.length - 1][1] = f;
+    else out.push([f, f]);
+  }
+  return out;
+}
+
+function expectTaps(name: string, articulators: string[], target: string) {
+  const s = sample(name);
+  const gap = (f: number) => Math.min(...articulators.map((a) => distance3(s.at(f, a), s.at(f, target))));
+  const touches = episodes(s.times.length, (f) => gap(f) < 0.01);
+  expect(touches.length).toBe(2);
+  // Apart between the taps, and the taps ≈0.4 s apart.
+  const between = Math.max(...Array.from({ length: touches[1][0] - touches[0][1] }, (_, k) => gap(touches[0][1] + k)));
+  expect(between).toBeGreaterThan(0.03);
+  const mid = (e: [number, number]) => (s.times[e[0]] + s.times[e[1]]) / 2;
+  expect(mid(touches[1]) - mid(touches[0])).toBeCloseTo(0.4, 1);
+}
+
+describe("sign examples, checked by their contacts", () => {
+  it("FOOD: the flat-O fingertips come within 1 cm of the mouth twice, ≈0.4 s a tap", () => {
+    expectTaps("food", ["rightIndexTip", "rightMiddleTip"], "mouth");
+  });
+
+  it("MOTHER: the thumb tip of the 5 hand taps the chin twice", () => {
+    expectTaps("mother", ["rightThumbTip"], "chin");
+  });
+
+  it("FATHER: the thumb tip of the 5 hand taps the forehead twice", () => {
+    expectTaps("father", ["rightThumbTip"], "forehead");
+  });
+
+  it("IDEA: the little fingertip starts at the side of the forehead and moves forward and up, ≈0.7 s", () => {
+    const s = sample("idea");
+    const last = s.times.length - 1;
+    expect(distance3(s.at(0, "rightLittleTip"), s.at(0, "rightTemple"))).toBeLessThan(0.01);
+    const start = s.at(0, "rightLittleTip"), end = s.at(last, "rightLittleTip");
+    expect(end[2] - start[2]).toBeGreaterThan(0.1);
+    expect(end[1] - start[1]).toBeGreaterThan(0.05);
+    expect(s.times[last]).toBeCloseTo(0.7, 1);
+  });
+
+  it("CLOTHES: both thumb tips stay within 2 cm of the upper chest while moving down, twice", () => {
+    const s = sample("clothes");
+    /** Distance of a point from the chest's front plane (through both upper-chest landmarks and the sternum). */
+    const offChest = (f: number, p: Float64Array) => {
+      const a = s.at(f, "rightUpperChest"), b = s.at(f, "leftUpperChest"), c = s.at(f, "sternum");
+      const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+      const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+      const len = Math.hypot(n[0], n[1], n[2]);
+      return Math.abs(((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]) / len);
+    };
+    const onChest = (f: number, thumb: string) => {
+      const p = s.at(f, thumb), sternum = s.at(f, "sternum");
+      return offChest(f, p) < 0.02 && Math.abs(p[0] - sternum[0]) < 0.16 && Math.abs(p[1] - sternum[1]) < 0.1;
+    };
+    const brushes = episodes(s.times.length, (f) => onChest(f, "rightThumbTip") && onChest(f, "leftThumbTip"));
+    expect(brushes.length).toBe(2);
+    // Each brush moves down the chest steadily to its lowest point (the lift may begin on the chest).
+    for (const [first, last] of brushes) {
+      for (const thumb of ["rightThumbTip", "leftThumbTip"]) {
+        let lowest = first;
+        for (let f = first; f <= last; f++) if (s.at(f, thumb)[1] < s.at(lowest, thumb)[1]) lowest = f;
+        expect(s.at(first, thumb)[1] - s.at(lowest, thumb)[1]).toBeGreaterThan(0.05);
+        for (let f = first + 1; f <= lowest; f++) expect(s.at(f, thumb)[1]).toBeLessThanOrEqual(s.at(f - 1, thumb)[1] + 1e-9);
+      }
+    }
+    expect(s.times.at(-1)).toBeCloseTo(1.1, 1);
+  });
+
+  it("THANK-YOU: the flat hand's fingertips start at the chin and move forward and down", () => {
+    const s = sample("thank-you");
+    const last = s.times.length - 1;
+    expect(distance3(s.at(0, "rightMiddleTip"), s.at(0, "chin"))).toBeLessThan(0.01);
+    const start = s.at(0, "rightMiddleTip"), end = s.at(last, "rightMiddleTip");
+    expect(end[2] - start[2]).toBeGreaterThan(0.15);
+    expect(start[1] - end[1]).toBeGreaterThan(0.05);
+  });
+});
