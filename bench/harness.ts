@@ -241,7 +241,8 @@ export async function measure(group: string, name: string, fn: BenchFn, options:
   }
   samples.sort((a, b) => a - b);
 
-  const allocationCalls = options.allocationCalls ?? Math.max(200, Math.min(20_000, Math.round(2e8 / Math.max(perCall, 1) / 100)));
+  // Rounds of about 20 ms (at least 3 calls, at most 20 000): long enough to see one allocation per call.
+  const allocationCalls = options.allocationCalls ?? Math.max(3, Math.min(20_000, Math.round(2e7 / Math.max(perCall, 1))));
   const alloc = await allocationPerCall(fn, allocationCalls);
   const median = quantile(samples, 0.5);
   return {

@@ -10,6 +10,8 @@ export interface MachineInfo {
   readonly v8: string;
   readonly platform: string;
   readonly arch: string;
+  /** 1-minute load average when the run started: other work on the machine skews timings. */
+  readonly loadAverage: number;
 }
 
 export interface Results {
@@ -31,5 +33,6 @@ export function machineInfo(): MachineInfo {
     v8: process.versions.v8,
     platform: `${os.type()} ${os.release()}`,
     arch: process.arch,
+    loadAverage: Math.round(os.loadavg()[0] * 100) / 100,
   };
 }
