@@ -12,6 +12,7 @@ import {
   createArticulator,
   createElevationIntervals,
   createLimitModel,
+  createPose,
   feasibleElevation,
   rangeExcess,
   shoulderExcessOfPose,
@@ -25,6 +26,7 @@ const { model } = rig;
 const limits: LimitModel = createLimitModel(model);
 const deg = Math.PI / 180;
 const excess: ShoulderExcess = { cone: 0, twist: 0 };
+const poseAtRest = createPose(model);
 
 /** Direct evaluation: are the arm's shoulder, elbow and wrist of `pose` inside their limits? */
 function armWithinLimits(pose: Pose, side: Side): boolean {
@@ -111,4 +113,88 @@ describe("feasible elevation", () => {
     expect(partial).toBeGreaterThan(runs / 3);
     console.log(`grid comparison: ${partial} of ${runs} cases partly feasible, ${arcs} intervals`);
   });
+});
+
+/** The largest single interval of the feasible set, radians (an interval split at ±π counts whole). */
+function widest(set: ElevationIntervals): { width: number; from: number; to: number } {
+  let best = { width: 0, from: Number.NaN, to: Number.NaN };
+  for (let i = 0; i < set.count; i++) {
+    let from = set.from[i], to = set.to[i];
+    if (to === Math.PI) for (let j = 0; j < set.count; j++) if (set.from[j] === -Math.PI) to = set.to[j] + 2 * Math.PI;
+    if (from === -Math.PI && set.count > 1) for (let j = 0; j < set.count; j++) if (set.to[j] === Math.PI && j !== i) from = Number.NaN;
+    if (Number.isNaN(from)) continue;
+    if (to - from > best.width) best = { width: to - from, from, to };
+  }
+  return best;
+}
+
+describe("narrow feasible arcs", () => {
+  const side: Side = "right";
+  const chain = rig.chains[side];
+  const art = createArticulator(model, side, "rightIndexTip");
+  const shoulder = articulatorWorld(rig, clonePose(createPoseWithBentElbow()), { joint: chain.shoulder, offset: new Float64Array(3) });
+  const base = articulatorWorld(rig, createPoseWithBentElbow(), art);
+
+  function createPoseWithBentElbow(): Pose {
+    const p = clonePose(poseAtRest);
+    p.angles[model.joints[chain.elbow].dofOffset] = 70 * deg;
+    p.angles[model.joints[chain.shoulder].dofOffset] = 60 * deg; // swung forward
+    return p;
+  }
+
+  /** The target turned about the shoulder by λ about a world axis, and its feasible set. */
+  function setAt(axis: [number, number, number], lambda: number, ik: ReturnType<typeof createArmIk>, set: ElevationIntervals) {
+    const c = Math.cos(lambda), s = Math.sin(lambda);
+    const v = [base[0] - shoulder[0], base[1] - shoulder[1], base[2] - shoulder[2]];
+    const k = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+    const x = [axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]];
+    for (let i = 0; i < 3; i++) ik.target[i] = shoulder[i] + v[i] * c + x[i] * s + axis[i] * k * (1 - c); // Rodrigues
+    feasibleElevation(model, chain, createPoseWithBentElbow(), rig.data, ik, set, limits);
+    return widest(set);
+  }
+
+  const within = (ik: ReturnType<typeof createArmIk>, e: number) => {
+    const pose = createPoseWithBentElbow();
+    ik.elevation = e;
+    solveArm(model, chain, pose, rig.data, ik);
+    return armWithinLimits(pose, side);
+  };
+
+  for (const { axis, width } of [
+    { axis: [1, 0, 0] as [number, number, number], width: 0.4 * deg },
+    { axis: [0, 1, 0] as [number, number, number], width: 0.05 * deg },
+    { axis: [1, 0, 0] as [number, number, number], width: 0.001 * deg },
+    { axis: [0, 1, 0] as [number, number, number], width: 0.2 * deg },
+    { axis: [0, 1, 0] as [number, number, number], width: 1e-5 * deg },
+  ]) {
+    it(`finds an arc ${(width / deg).toFixed(3)}° wide (target turned about [${axis.join(", ")}])`, () => {
+      const ik = createArmIk(side, art);
+      const set = createElevationIntervals();
+      // Construction: scan λ for where the widest arc falls below `width`, then bisect to it.
+      let lo = Number.NaN, hi = Number.NaN;
+      for (let l = 0; l <= 2 * Math.PI && Number.isNaN(hi); l += 0.5 * deg) {
+        const w = setAt(axis, l, ik, set).width;
+        if (w >= width) lo = l;
+        else if (!Number.isNaN(lo) && w < width) hi = l;
+      }
+      expect(Number.isNaN(hi)).toBe(false);
+      for (let i = 0; i < 60; i++) {
+        const mid = 0.5 * (lo + hi);
+        if (setAt(axis, mid, ik, set).width >= width) lo = mid;
+        else hi = mid;
+      }
+      const arc = setAt(axis, lo, ik, set);
+      expect(arc.width).toBeGreaterThan(0);
+      expect(arc.width).toBeLessThan(0.5 * deg);
+      // Checked by direct evaluation of the solved poses, not by the analytic set.
+      const eps = 1e-7;
+      expect(within(ik, 0.5 * (arc.from + arc.to))).toBe(true);
+      expect(within(ik, arc.from - eps)).toBe(false);
+      expect(within(ik, arc.to + eps)).toBe(false);
+      if (arc.width > 2 * eps) {
+        expect(within(ik, arc.from + eps)).toBe(true);
+        expect(within(ik, arc.to - eps)).toBe(true);
+      }
+    });
+  }
 });
