@@ -185,7 +185,7 @@ describe("solve", () => {
       [{ ...ok, arm: "middle" }, 'arm: expected "left" or "right", got "middle"'],
       [{ ...ok, target: [0.3, 1.3] }, "target: expected 3 numbers ([x, y, z], a world point in metres), got 2"],
       [{ ...ok, target: [0.3, "1", 0.3] }, 'target[1]: expected a finite number of metres, got "1"'],
-      [{ ...ok, target: [1e300, 0, 0] }, "target[0]: expected metres within ±1000000, got 1e+300"],
+      [{ ...ok, target: [1e300, 0, 0] }, "target[0]: expected metres within ±10000, got 1e+300"],
       [{ ...ok, target: "mouth" }, 'target: expected [x, y, z] in metres or { "landmark": name }, got "mouth"'],
       [{ ...ok, elevation: Number.NaN }, "elevation: expected the elevation in degrees, got NaN"],
       [{ ...ok, elevation: 720 }, "elevation: expected degrees within ±360, got 720"],

@@ -58,7 +58,7 @@ describe("pose document → Pose", () => {
     expect(errorOf({ joints: { leftHand: { angles: [361, 0, 0] } } })).toBe("pose.joints.leftHand.angles[0]: expected degrees within ±360, got 361");
     expect(errorOf({ joints: { leftHand: {} } })).toMatch(/^pose\.joints\.leftHand\.angles: expected an array of 3 numbers \(twist, flexion, deviation\), got nothing/);
     expect(errorOf({ root: { position: [0, 1] } })).toMatch(/^pose\.root\.position: expected 3 numbers .*, got 2$/);
-    expect(errorOf({ root: { position: [0, 1e7, 0] } })).toBe("pose.root.position[1]: expected metres within ±1000000, got 10000000");
+    expect(errorOf({ root: { position: [0, 2e4, 0] } })).toBe("pose.root.position[1]: expected metres within ±10000, got 20000");
     expect(errorOf({ rot: {} })).toMatch(/^pose: unknown field "rot" \(did you mean "root"\?\)/);
     expect(errorOf(null)).toMatch(/^pose: expected a pose .*got null$/);
     expect(errorOf({ joints: { hips: { angles: [0] } } })).toMatch(/^pose\.joints\.hips\.angles: expected an empty array/);

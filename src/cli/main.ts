@@ -58,7 +58,7 @@ async function readAll(stream: Readable): Promise<string> {
   return Buffer.concat(chunks).toString("utf8");
 }
 
-function write(stream: Writable, text: string): Promise<void> {
+function write(stream: Writable, text: string | Uint8Array): Promise<void> {
   return new Promise((resolve, reject) => {
     stream.write(text, (error) => (error ? reject(error) : resolve()));
   });
@@ -87,7 +87,21 @@ async function runLines(command: Command, io: Io): Promise<number> {
   return EXIT_OK;
 }
 
-export async function main(argv: readonly string[], io: Io): Promise<number> {
+/** Takes `--name value` / `--name=value` for the value options some commands declare out of argv. */
+function valueOptions(argv: readonly string[]): { rest: string[]; options: Record<string, string> } {
+  const known = new Set(Object.values(commands).flatMap((c) => c.options ?? []));
+  const rest: string[] = [];
+  const options: Record<string, string> = {};
+  for (let i = 0; i < argv.length; i++) {
+    const m = /^--([a-z]+)(?:=(.*))?$/.exec(argv[i]);
+    if (m && known.has(m[1])) options[m[1]] = m[2] ?? argv[++i] ?? "";
+    else rest.push(argv[i]);
+  }
+  return { rest, options };
+}
+
+export async function main(argvAll: readonly string[], io: Io): Promise<number> {
+  const { rest: argv, options } = valueOptions(argvAll);
   const flags = argv.filter((a) => a.startsWith("-"));
   const names = argv.filter((a) => !a.startsWith("-"));
   if (flags.includes("--help") || flags.includes("-h") || names.length === 0) {
@@ -103,6 +117,22 @@ export async function main(argv: readonly string[], io: Io): Promise<number> {
   if (!command) {
     await write(io.stderr, `command: unknown command "${names[0]}"${suggestName(names[0], Object.keys(commands))}; commands: ${Object.keys(commands).join(", ")}\n`);
     return EXIT_BAD_INPUT;
+  }
+  const given = Object.keys(options);
+  if (given.length > 0) {
+    const unknown = given.find((o) => !command.options?.includes(o));
+    if (unknown !== undefined || !command.stream) {
+      await write(io.stderr, `usage: ${names[0]} takes no option --${unknown ?? given[0]}; elbowroom --help lists the commands\n`);
+      return EXIT_BAD_INPUT;
+    }
+    try {
+      const out = await command.stream(io.stdin.isTTY ? "" : await readAll(io.stdin), options);
+      await write(io.stdout, out);
+      return EXIT_OK;
+    } catch (e) {
+      await write(io.stderr, errorText(e) + "\n");
+      return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
+    }
   }
   if (flags.includes("--lines")) return runLines(command, io);
 

@@ -33,9 +33,19 @@ export const articulatorField = z.unknown().optional();
 /** Checked by `resolveTarget`, which knows the arm and the pose. */
 export const targetField = z.unknown().optional();
 
-/** Validates a request object whose fields are `shape`; `what` describes it for errors. */
-export function parseRequest<S extends z.ZodRawShape>(shape: S, what: string, request: unknown) {
-  return asRequestError("", () => parseDocument(closedObject(shape, what), request, ""));
+/** Compiled request schemas by description and field names: building one costs more than a solve. */
+const requestSchemas = new Map<string, z.ZodType>();
+
+/**
+ * Validates a request object whose fields are `shape`; `what` describes it for errors and, with
+ * the field names, identifies the request type (its schema is built once).
+ */
+export function parseRequest<S extends z.ZodRawShape>(shape: S, what: string, request: unknown): z.output<z.ZodObject<S, z.core.$strict>> {
+  const key = `${what}\u0000${Object.keys(shape).join(",")}`;
+  let schema = requestSchemas.get(key);
+  if (!schema) requestSchemas.set(key, (schema = closedObject(shape, what)));
+  const s = schema;
+  return asRequestError("", () => parseDocument(s, request, "")) as z.output<z.ZodObject<S, z.core.$strict>>;
 }
 
 export function requirePresent<T>(value: T | undefined, field: string, expected: string): T {

@@ -7,10 +7,12 @@ import { z } from "zod";
 import { suggestName } from "./documentError.ts";
 
 /**
- * Largest coordinate accepted, metres. Beyond it double precision (about 1e-16 relative) can no
- * longer keep the solver's 1e-9 m reach guarantee with a margin, and squares start to overflow.
+ * Largest coordinate accepted, metres (10 km from the origin). Positions carry about 2e-16 of
+ * their size in rounding through every joint of the chain; the fuzz test measured reach errors
+ * near 1e-9 m with the root at 1e6 m, so this keeps the solver's 1e-9 m guarantee with a wide
+ * margin — and keeps squares of coordinates far from overflow.
  */
-export const MAX_COORDINATE = 1e6;
+export const MAX_COORDINATE = 1e4;
 
 /** Radians per degree: JSON documents are in degrees, the core in radians. */
 export const DEG = Math.PI / 180;
@@ -22,7 +24,9 @@ export const DEG = Math.PI / 180;
  */
 export function toDegrees(radians: number): number {
   const degrees = radians / DEG;
-  for (let digits = 12; digits <= 17; digits++) {
+  const micro = Math.round(degrees * 1e6) / 1e6; // most angles people type
+  if (micro * DEG === radians) return micro;
+  for (let digits = 15; digits <= 16; digits++) {
     const short = Number(degrees.toPrecision(digits));
     if (short * DEG === radians) return short;
   }

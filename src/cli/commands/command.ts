@@ -6,4 +6,11 @@ export interface Command {
   /** One line for `--help`. */
   readonly summary: string;
   readonly run: (request: unknown) => object;
+  /** Options taking a value (`--format bvh`), for commands with a `stream` form. */
+  readonly options?: readonly string[];
+  /**
+   * The raw form, used when any of `options` is given: stdin's text → stdout's text or bytes
+   * (a BVH file, a .glb) instead of JSON. Bad input throws a RequestError, as in `run`.
+   */
+  readonly stream?: (input: string, options: Readonly<Record<string, string>>) => Promise<string | Uint8Array>;
 }

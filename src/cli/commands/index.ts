@@ -2,7 +2,9 @@
  * The CLI's commands by name. A new command is one file in this folder and one line here.
  */
 import type { Command } from "./command.ts";
+import { exportCommand } from "./export.ts";
 import { fkCommand } from "./fk.ts";
+import { importCommand } from "./import.ts";
 import { recoverCommand } from "./recover.ts";
 import { sampleCommand } from "./sample.ts";
 import { skeletonCommand } from "./skeleton.ts";
@@ -16,4 +18,6 @@ export const commands: Readonly<Record<string, Command>> = {
   solve: solveCommand,
   recover: recoverCommand,
   sample: sampleCommand,
+  export: exportCommand,
+  import: importCommand,
 };

@@ -4,12 +4,13 @@
  */
 import { ikJson } from "../armJson.ts";
 import { recoverRequestArm } from "../armRequest.ts";
+import { feasibleElevationJson, violationsJson } from "../limitsJson.ts";
 import { modelContext } from "../modelContext.ts";
 import { armField, articulatorField, elevationModeField, parseRequest, poseField, requestPose, requirePresent, statureField } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 export const recoverCommand: Command = {
-  summary: '{ "pose", "arm", "articulator", "elevationMode"? } → { "ik" }: the IK parameters of a pose',
+  summary: '{ "pose", "arm", "articulator", "elevationMode"? } → { "ik", "violations" }: the IK parameters of a pose',
   run(request) {
     const req = parseRequest(
       { stature: statureField, pose: poseField, arm: armField, articulator: articulatorField, elevationMode: elevationModeField },
@@ -19,6 +20,6 @@ export const recoverCommand: Command = {
     const context = modelContext(req.stature);
     const pose = requestPose(context, requirePresent(req.pose, "pose", 'a pose { "root"?, "joints"? }'));
     const { ik } = recoverRequestArm(context, pose, req.arm, req.articulator, req.elevationMode);
-    return { ik: ikJson(ik) };
+    return { ik: { ...ikJson(ik), feasibleElevation: feasibleElevationJson(context, pose, ik) }, violations: violationsJson(context, pose) };
   },
 };

@@ -4,11 +4,13 @@
  * `wrist` keeps the pose's own and moving the target moves only what it must; omitting `target`
  * keeps the articulator where it is (so `wrist` or `elevation` alone turn the arm about it).
  */
-import { type ArmIk, type Pose, add3, forwardKinematics, rotateVec3, solveArm, vec3 } from "../../core/index.ts";
+import { z } from "zod";
+import { type ArmIk, type LimitedArmStatus, type Pose, add3, forwardKinematics, rotateVec3, solveArmWithLimits, vec3 } from "../../core/index.ts";
 import { DEG } from "../../formats/jsonValues.ts";
 import { ikJson } from "../armJson.ts";
 import { recoverRequestArm } from "../armRequest.ts";
 import { bodyJson, vecJson } from "../bodyJson.ts";
+import { feasibleElevationJson, violationsJson } from "../limitsJson.ts";
 import { type ModelContext, modelContext } from "../modelContext.ts";
 import {
   armField,
@@ -34,25 +36,40 @@ export const solveRequestShape = {
   elevation: elevationField,
   elevationMode: elevationModeField,
   wrist: wristField,
+  /** Joint limits: "off" (default) ignores them, "clamp" keeps the arm within them (core `solveArmWithLimits`). */
+  limits: z.enum(["off", "clamp"], { error: 'expected "off" or "clamp"' }).optional(),
 };
 
 const _p = vec3();
 
-/** The solved arm's response: status, the posed body, the IK parameters, the articulator's world point. */
-export function solveResponse(context: ModelContext, pose: Pose, ik: ArmIk) {
+/**
+ * The solved arm's response: status, the posed body, the IK parameters (with the feasible
+ * elevation intervals), the articulator's world point, and the limits the pose breaks.
+ */
+export function solveResponse(context: ModelContext, pose: Pose, ik: ArmIk, status: LimitedArmStatus = ik.status) {
   const body = bodyJson(context, pose);
   const fk = context.fk;
   const a = ik.articulator;
   add3(_p, rotateVec3(_p, fk.worldRotation[a.joint], a.offset), fk.worldPosition[a.joint]);
-  return { status: ik.status, distance: ik.distance, pose: body.pose, ik: ikJson(ik), articulator: vecJson(_p), positions: body.positions, landmarks: body.landmarks };
+  const ikOut = { ...ikJson(ik), status, feasibleElevation: feasibleElevationJson(context, pose, ik) };
+  return {
+    status,
+    distance: ik.distance,
+    pose: body.pose,
+    ik: ikOut,
+    articulator: vecJson(_p),
+    positions: body.positions,
+    landmarks: body.landmarks,
+    violations: violationsJson(context, pose),
+  };
 }
 
 export const solveCommand: Command = {
-  summary: '{ "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"? } → the solved pose',
+  summary: '{ "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "limits"? } → the solved pose',
   run(request) {
     const req = parseRequest(
       solveRequestShape,
-      `a solve request { "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "stature"? }`,
+      `a solve request { "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "limits"?, "stature"? }`,
       request,
     );
     const context = modelContext(req.stature);
@@ -63,7 +80,7 @@ export const solveCommand: Command = {
     ik.target.set(req.target === undefined ? ik.target : resolveTarget(context, fk, req.arm, req.target));
     if (req.elevation !== undefined) ik.elevation = req.elevation * DEG;
     if (req.wrist !== undefined) for (let k = 0; k < 3; k++) ik.wrist[k] = req.wrist[k] * DEG;
-    solveArm(model, context.chains[req.arm], pose, fk, ik);
-    return solveResponse(context, pose, ik);
+    const status = solveArmWithLimits(model, context.chains[req.arm], pose, fk, ik, { limits: req.limits ?? "off" });
+    return solveResponse(context, pose, ik, status);
   },
 };

@@ -1,0 +1,61 @@
+/**
+ * `import --format bvh [--stature m] [--scale m-per-unit]`: a BVH file on stdin → a project on
+ * stdout, retargeted onto the model (see bvhImport.ts) and keyed every frame with recovered arm
+ * IK. A malformed file exits 2 with `line N: …` on stderr and writes nothing. As a JSON request:
+ * `{ "bvh": "<file text>", "stature"?, "scale"? }` → `{ "project", "mapping", "missing", "ignored", "scale" }`.
+ */
+import { z } from "zod";
+import { createBodyModel } from "../../core/index.ts";
+import { importBvh } from "../../formats/bvh/bvhImport.ts";
+import { parseBvh } from "../../formats/bvh/bvhParse.ts";
+import { projectFromClip } from "../../formats/bvh/projectClip.ts";
+import { DocumentError } from "../../formats/documentError.ts";
+import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
+import { RequestError, asRequestError } from "../requestError.ts";
+import { parseRequest, requirePresent } from "../requestFields.ts";
+import type { Command } from "./command.ts";
+
+function positive(text: string | undefined, field: string, what: string): number | undefined {
+  if (text === undefined) return undefined;
+  const v = Number(text);
+  if (!(v > 0) || !Number.isFinite(v)) throw new RequestError(field, `expected ${what}, got "${text}"`);
+  return v;
+}
+
+/** A BVH file, or a RequestError naming its line (under `field` in a JSON request). */
+function readBvh(text: string, field: string) {
+  try {
+    return parseBvh(text);
+  } catch (e) {
+    if (!(e instanceof DocumentError)) throw e;
+    throw field === "" ? new RequestError(e.path, e.message.slice(e.path.length + 2)) : new RequestError(field, e.message);
+  }
+}
+
+function convert(text: string, stature: number | undefined, scale: number | undefined, field: string) {
+  const doc = readBvh(text, field);
+  const model = asRequestError("stature", () => createBodyModel(stature === undefined ? {} : { stature }));
+  const result = asRequestError("scale", () => importBvh(model, doc, scale === undefined ? {} : { scale }));
+  return { project: projectFromClip(result.clip, model.stature), result };
+}
+
+export const importCommand: Command = {
+  summary: '--format bvh [--stature m] [--scale m]: BVH on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
+  options: ["format", "stature", "scale"],
+  run(request) {
+    const req = parseRequest(
+      { bvh: z.string().optional(), stature: z.number().optional(), scale: z.number().optional() },
+      'an import request { "bvh", "stature"?, "scale"? }',
+      request,
+    );
+    const text = requirePresent(req.bvh, "bvh", "the text of a BVH file");
+    const { project, result } = convert(text, req.stature, req.scale, "bvh");
+    return { project: projectToJson(project), mapping: result.mapping, missing: result.missing, ignored: result.ignored, scale: result.scale };
+  },
+  async stream(input, options) {
+    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);
+    const stature = positive(options.stature, "--stature", "a standing height in metres");
+    const scale = positive(options.scale, "--scale", "metres per unit of the file");
+    return serializeProject(convert(input, stature, scale, "").project);
+  },
+};
