@@ -112,7 +112,7 @@ describe("solve", () => {
     expect(res.ik.wrist).toEqual([10, -20, 5]);
     expect(res.pose.joints.leftHand.angles).toEqual([10, -20, 5]);
     expect(res.ik.elbow).toBeCloseTo(res.pose.joints.leftLowerArm.angles[0], 12);
-    expect(Object.keys(res.ik).sort()).toEqual(["distance", "elbow", "elevation", "elevationMode", "phiA", "phiS", "status", "target", "thetaA", "thetaS", "wrist"]);
+    expect(Object.keys(res.ik).sort()).toEqual(["distance", "elbow", "elevation", "elevationMode", "feasibleElevation", "phiA", "phiS", "status", "target", "thetaA", "thetaS", "wrist"]);
     // Fingers and the other arm are held.
     expect(res.pose.joints.leftIndexProximal.angles).toEqual([5, 30]);
     expect(res.pose.joints.rightUpperArm.angles).toEqual([30, -40, 0]);
