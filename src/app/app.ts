@@ -34,6 +34,7 @@ export interface App {
   readonly menuBar: MenuBar;
   readonly viewport: Viewport;
   readonly figure: Figure;
+  readonly handles: IkHandles;
   readonly pointer: PointerTools;
   /** Call after changing anything the panels show outside a store edit. */
   requestSync(): void;
@@ -152,5 +153,5 @@ export function createApp(host: HTMLElement): App {
   showHint(status, hints.select);
   syncScene();
 
-  return { model, store, ui, layout, menuBar, viewport, figure, pointer, requestSync: syncScene };
+  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, requestSync: syncScene };
 }

@@ -55,6 +55,21 @@ export function createDevHook(app: App) {
       const r = viewport.raycaster.ray;
       return { origin: [r.origin.x, r.origin.y, r.origin.z] as V3, direction: [r.direction.x, r.direction.y, r.direction.z] as V3 };
     },
+    /**
+     * What a press at a page pixel would hit: a handle ("right target", "left elbow" …) if one is
+     * there — handles take the press first — and the figure's joint and surface point, or nulls.
+     */
+    hitAt: (x: number, y: number) => {
+      viewport.rayAt(x, y);
+      const h = viewport.raycaster.intersectObjects(app.handles.pickables, false)[0];
+      const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];
+      const tag = h ? (h.object.userData as { side: string; handle: string }) : null;
+      return {
+        handle: tag ? `${tag.side} ${tag.handle}` : null,
+        joint: hit ? model.joints[hit.object.userData.joint as number].name : null,
+        point: hit ? (hit.point.toArray() as V3) : null,
+      };
+    },
     /** The plane of the last target/elbow drag and its grab offset. */
     lastDrag: () => ({
       side: pointer.lastDrag.side,

@@ -26,6 +26,8 @@ function onTop(material: THREE.Material): THREE.Material {
 class ArmHandles {
   readonly target: THREE.Mesh;
   readonly elbow: THREE.Mesh;
+  /** The ring's press area: an invisible disc filling it, so a press in its middle grabs it. */
+  readonly elbowGrip: THREE.Mesh;
   readonly articulator: THREE.Mesh;
   readonly axis: THREE.Line;
   private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.85 });
@@ -41,6 +43,9 @@ class ArmHandles {
     this.elbow = new THREE.Mesh(new THREE.TorusGeometry(0.045, 0.008, 8, 28), onTop(new THREE.MeshBasicMaterial({ color: 0x58a6ff, opacity: 0.9 })));
     this.elbow.userData = { handle: "elbow", side } satisfies HandleTag;
     this.elbow.renderOrder = 10;
+    this.elbowGrip = new THREE.Mesh(new THREE.SphereGeometry(0.05, 12, 8), new THREE.MeshBasicMaterial({ visible: false }));
+    this.elbowGrip.userData = this.elbow.userData;
+    this.elbow.add(this.elbowGrip);
     this.articulator = new THREE.Mesh(new THREE.SphereGeometry(0.007, 12, 8), onTop(new THREE.MeshBasicMaterial({ color: 0xffd33d })));
     this.articulator.renderOrder = 11;
     const geom = new THREE.BufferGeometry();
@@ -85,7 +90,7 @@ export class IkHandles {
 
   /** Meshes that pointer picking tests first. */
   get pickables(): THREE.Object3D[] {
-    return [this.arms.left.target, this.arms.right.target, this.arms.left.elbow, this.arms.right.elbow];
+    return [this.arms.left.target, this.arms.right.target, this.arms.left.elbowGrip, this.arms.right.elbowGrip];
   }
 
   update(rig: Rig): void {

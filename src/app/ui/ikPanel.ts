@@ -57,7 +57,7 @@ export class ArmIkPanel {
       const v = this.articulatorSelect.value;
       if (v !== CLICKED) guarded(() => store.apply(setArticulator, { side, articulator: { kind: "landmark", name: v } }));
     });
-    this.pickButton = button("Pick on hand", () => this.togglePick("articulator"), { "aria-pressed": "false", title: "Click a point of the hand to make it the articulator (A)" });
+    this.pickButton = button("Pick on hand", () => this.togglePick("articulator"), { "aria-pressed": "false", "aria-label": `${side} pick articulator on hand`, title: "Click a point of the hand to make it the articulator (A)" });
 
     this.snapSelect = el("select", { "aria-label": `${side} snap target` });
     this.snapSelect.append(option("", "free (no snap)"));
@@ -73,7 +73,7 @@ export class ArmIkPanel {
       if (v === CLICKED) return;
       guarded(() => store.apply(bindTarget, { side, binding: v === "" ? { kind: "free" } : { kind: "landmark", name: v } }));
     });
-    this.snapButton = button("Snap to clicked point", () => this.togglePick("snap"), { "aria-pressed": "false", title: "Click the body to snap this target there (B)" });
+    this.snapButton = button("Snap to clicked point", () => this.togglePick("snap"), { "aria-pressed": "false", "aria-label": `${side} snap target to clicked point`, title: "Click the body to snap this target there (B)" });
 
     const elevationPayload = { side, elevation: 0 };
     const elevation = new AngleControl(store, {

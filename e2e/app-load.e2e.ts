@@ -1,0 +1,70 @@
+// The app loads cleanly, draws the figure in every view, and labels every FK control.
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { figureCoverage } from "./support/figurePixels.ts";
+
+let app: OpenApp;
+
+beforeAll(async () => {
+  app = await openApp();
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+describe("posing app: load and views", () => {
+  it("loads with no console errors and no failed requests", async () => {
+    await settled(app.page);
+    expect(app.errors).toEqual([]);
+    expect(app.failedRequests).toEqual([]);
+  });
+
+  for (const [button, name] of [
+    ["Front", "front"],
+    ["Side", "side"],
+    ["Top", "top"],
+    ["Perspective", "perspective"],
+  ] as const) {
+    it(`draws the figure in the ${name} view`, async () => {
+      await app.page.getByRole("button", { name: button, exact: true }).click();
+      await settled(app.page);
+      expect(await app.page.evaluate(() => window.__elbowroom!.ui().camera)).toBe(name);
+      const c = await figureCoverage(app.page);
+      await app.screenshot(`view-${name}`);
+      // At least 3% of the figure's box is skin; the background and grid have none.
+      expect(c.skin / c.box).toBeGreaterThan(0.03);
+    });
+  }
+
+  it("draws the figure in both halves of the split Front + Side view", async () => {
+    await app.page.getByRole("button", { name: "Front + Side", exact: true }).click();
+    await settled(app.page);
+    expect(await app.page.evaluate(() => window.__elbowroom!.ui().layout)).toBe("split");
+    for (const view of [0, 1]) {
+      const c = await figureCoverage(app.page, view);
+      expect(c.skin / c.box).toBeGreaterThan(0.03);
+    }
+    await app.screenshot("view-split");
+    expect(app.errors).toEqual([]);
+  });
+
+  it("renders on demand: no frames while idle", async () => {
+    await settled(app.page);
+    const before = await app.page.evaluate(() => window.__elbowroom!.frames());
+    await app.page.waitForTimeout(400);
+    expect(await app.page.evaluate(() => window.__elbowroom!.frames())).toBe(before);
+  });
+
+  it("finds every FK control by its accessible name, with the DOF's range in degrees", async () => {
+    const dofs = await app.page.evaluate(() => window.__elbowroom!.dofs());
+    expect(dofs.length).toBeGreaterThan(60);
+    for (const d of dofs) {
+      const slider = app.page.getByRole("slider", { name: `${d.joint} ${d.dof}`, exact: true });
+      await expect.poll(() => slider.count()).toBe(1);
+      expect(Number(await slider.getAttribute("min"))).toBeCloseTo(d.min, 1);
+      expect(Number(await slider.getAttribute("max"))).toBeCloseTo(d.max, 1);
+      await expect.poll(() => app.page.getByRole("spinbutton", { name: `${d.joint} ${d.dof} value`, exact: true }).count()).toBe(1);
+    }
+  });
+});
