@@ -94,13 +94,19 @@ function writeAngles(pose: Pose, dofs: Int32Array, values: ArrayLike<number>): v
   for (let k = 0; k < dofs.length; k++) pose.angles[dofs[k]] = values[k];
 }
 
-function writeMix(pose: Pose, dofs: Int32Array, a: ArrayLike<number>, b: ArrayLike<number>, s: number): void {
+/** Angles mixed by the current segment parameter `_s[0]`. */
+function writeMix(pose: Pose, dofs: Int32Array, a: ArrayLike<number>, b: ArrayLike<number>): void {
+  const s = _s[0];
   for (let k = 0; k < dofs.length; k++) pose.angles[dofs[k]] = mix(a[k], b[k], s);
 }
 
-/** The segment parameter at `time`: keys[i] → keys[i + 1], eased. */
-function segmentParameter(a: Key, b: Key, time: number): number {
-  return ease(a.interpolation.ease, (time - a.time) / (b.time - a.time));
+// Doubles passed to or returned from calls V8 does not inline are boxed on the heap; the eased
+// segment parameter is handed over through this instead.
+const _s = new Float64Array(1);
+
+/** The eased parameter at `time` of the segment a → b, into `_s[0]`. */
+function segmentParameter(a: Key, b: Key, time: number): void {
+  _s[0] = ease(a.interpolation.ease, (time - a.time) / (b.time - a.time));
 }
 
 function evaluateFkTrack(track: Track, time: number, pose: Pose): void {
@@ -117,8 +123,9 @@ function evaluateFkTrack(track: Track, time: number, pose: Pose): void {
     return;
   }
   const b = keys[i + 1];
-  const s = segmentParameter(a, b, time);
-  writeMix(pose, track.dofs, a.angles, b.angles, s);
+  segmentParameter(a, b, time);
+  const s = _s[0];
+  writeMix(pose, track.dofs, a.angles, b.angles);
   if (a.root && b.root) {
     for (let c = 0; c < 3; c++) pose.rootPosition[c] = mix(a.root.position[c], b.root.position[c], s);
     slerpQuat(pose.rootRotation, a.root.rotation, b.root.rotation, s);
@@ -135,14 +142,13 @@ function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 
   return arm.contact ? contactPoint(ev.model, pose, ev.fk, arm.contact, out) : copy3(out, arm.target);
 }
 
-/** Solves the arm with key `k`'s articulator, mode, elevation and wrist at `target`. */
-function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, elevation: number): void {
+/** Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in `ev.ik[side]`). */
+function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3): void {
   const ik = ev.ik[side];
   const arm = k.arm!;
   ik.articulator = arm.articulator;
   ik.mode = arm.mode;
   copy3(ik.target, target);
-  ik.elevation = elevation;
   solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
   ev.status[side] = ik.status;
 }
@@ -153,7 +159,8 @@ function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   const arm = k.arm!;
   if (!arm.contact) return;
   ev.ik[side].wrist.set(arm.wrist);
-  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.elevation);
+  ev.ik[side].elevation = arm.elevation;
+  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA));
 }
 
 function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
@@ -167,11 +174,12 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     return;
   }
   const b = keys[i + 1];
-  const s = segmentParameter(a, b, time);
+  segmentParameter(a, b, time);
+  const s = _s[0];
   const armA = a.arm!, armB = b.arm!;
   // The collar always interpolates by angle; the rest of the mix is the solve's seed (it picks the
   // elbow root nearest to it) or, in joint mode, the answer.
-  writeMix(pose, track.dofs, a.angles, b.angles, s);
+  writeMix(pose, track.dofs, a.angles, b.angles);
   const pinned = armA.contact !== null && armB.contact !== null && sameContact(armA.contact, armB.contact);
   const solved = (a.interpolation.mode === "path" || pinned) && sameArticulator(armA.articulator, armB.articulator);
   if (solved) {
@@ -187,7 +195,8 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     }
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
-    solveWith(ev, side, pose, a, target, armA.elevation + s * turnBetween(armA.elevation, armB.elevation));
+    ev.ik[side].elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
+    solveWith(ev, side, pose, a, target);
     return;
   }
   if (!armA.contact && !armB.contact) return;
@@ -196,7 +205,7 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
   // moved since it was keyed.
   placeEnd(ev, side, pose, track.dofs, a, ev.endA);
   placeEnd(ev, side, pose, track.dofs, b, ev.endB);
-  writeMix(pose, track.dofs, ev.endA, ev.endB, s);
+  writeMix(pose, track.dofs, ev.endA, ev.endB);
 }
 
 /** Key `k`'s arm below the collar (the collar keeps this frame's value), solved onto its contact if any; copied to `out`. */
@@ -206,7 +215,8 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   const arm = k.arm!;
   if (arm.contact) {
     ev.ik[side].wrist.set(arm.wrist);
-    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.elevation);
+    ev.ik[side].elevation = arm.elevation;
+    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA));
   }
   for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];
 }

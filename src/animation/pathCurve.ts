@@ -5,7 +5,7 @@
  * property that makes hand paths look traced rather than wobbly. Both pass through their ends
  * exactly (s = 0 and s = 1 return the endpoints themselves). Allocation-free.
  */
-import { type ReadonlyVec3, type Vec3, copy3, distance3 } from "../core/math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, copy3 } from "../core/math/vec3.ts";
 
 /** Below this two control points count as one (metres). */
 const COINCIDENT = 1e-12;
@@ -17,6 +17,12 @@ export function linePoint(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3, s: number
   out[1] = a[1] + (b[1] - a[1]) * s;
   out[2] = a[2] + (b[2] - a[2]) * s;
   return out;
+}
+
+/** Euclidean distance. Not `Math.hypot`: on Node 20 each call of that allocates (~100 bytes), and this runs every frame. */
+function distance(a: ReadonlyVec3, b: ReadonlyVec3): number {
+  const x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return Math.sqrt(x * x + y * y + z * z);
 }
 
 const _p0 = new Float64Array(3);
@@ -37,13 +43,13 @@ function reflect(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3): Vec3 {
 export function catmullRomPoint(out: Vec3, p0: ReadonlyVec3 | null, p1: ReadonlyVec3, p2: ReadonlyVec3, p3: ReadonlyVec3 | null, s: number): Vec3 {
   if (s <= 0) return copy3(out, p1);
   if (s >= 1) return copy3(out, p2);
-  const d12 = distance3(p1, p2);
+  const d12 = distance(p1, p2);
   if (d12 < COINCIDENT) return copy3(out, p1);
-  const a = p0 === null || distance3(p0, p1) < COINCIDENT ? reflect(_p0, p1, p2) : copy3(_p0, p0);
-  const b = p3 === null || distance3(p3, p2) < COINCIDENT ? reflect(_p3, p2, p1) : copy3(_p3, p3);
-  const t1 = Math.sqrt(distance3(a, p1));
+  const a = p0 === null || distance(p0, p1) < COINCIDENT ? reflect(_p0, p1, p2) : copy3(_p0, p0);
+  const b = p3 === null || distance(p3, p2) < COINCIDENT ? reflect(_p3, p2, p1) : copy3(_p3, p3);
+  const t1 = Math.sqrt(distance(a, p1));
   const t2 = t1 + Math.sqrt(d12);
-  const t3 = t2 + Math.sqrt(distance3(p2, b));
+  const t3 = t2 + Math.sqrt(distance(p2, b));
   const t = t1 + s * (t2 - t1);
   for (let i = 0; i < 3; i++) {
     const a1 = ((t1 - t) * a[i] + t * p1[i]) / t1;
