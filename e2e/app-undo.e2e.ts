@@ -44,7 +44,7 @@ describe("posing app: undo and redo", () => {
       () => slider("spine lateralBend", 5),
       () => page.getByRole("button", { name: "Mirror L↔R", exact: true }).click(),
       () => slider("left IK wrist flexion", 20),
-      () => page.getByRole("combobox", { name: "right snap target" }).selectOption("chin"),
+      async () => void (await page.getByRole("combobox", { name: "right snap target" }).selectOption("chin")),
       () => slider("neck twist", 10),
       () => page.getByRole("button", { name: "Copy R→L", exact: true }).click(),
     ];
