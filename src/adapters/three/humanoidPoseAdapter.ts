@@ -141,6 +141,12 @@ export class HumanoidPoseAdapter {
     return new HumanoidPoseAdapter(model, bones);
   }
 
+  /** A point of the model's world (metres) in the character's world: rest + s·R·(p − p_rest). */
+  modelToCharacter(p: ArrayLike<number>, out: Vector3): Vector3 {
+    const r = this.modelHipsRest;
+    return out.set(p[0] - r[0], p[1] - r[1], p[2] - r[2]).applyQuaternion(this.frame).multiplyScalar(this.scale).add(this.hipsRest);
+  }
+
   /** Puts the character in `pose`. Allocation-free. */
   setPose(pose: Pose): void {
     forwardKinematics(this.model, pose, this.fk);
@@ -150,9 +156,7 @@ export class HumanoidPoseAdapter {
       const parent = node.parent;
       if (parent) parent.updateWorldMatrix(true, false);
       if (b.joint === 0) {
-        // Hips position: rest + s·R·(p − p_rest), in the parent's frame.
-        const p = pose.rootPosition, r = this.modelHipsRest;
-        _v.set(p[0] - r[0], p[1] - r[1], p[2] - r[2]).applyQuaternion(frame).multiplyScalar(this.scale).add(this.hipsRest);
+        this.modelToCharacter(pose.rootPosition, _v);
         node.position.copy(parent ? parent.worldToLocal(_v) : _v);
       }
       const w = this.fk.worldRotation[b.joint];
