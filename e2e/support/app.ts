@@ -68,8 +68,12 @@ const TYPES: Record<string, string> = {
   ".vrm": "application/octet-stream",
 };
 
-/** Serves `dir` on 127.0.0.1 at a free port. */
-export async function serve(dir: string): Promise<{ url: string; server: Server }> {
+/**
+ * Serves `dir` on 127.0.0.1 at a free port. `isolated` adds the cross-origin isolation headers,
+ * which give the page microsecond `performance.now()` (the benchmark needs it).
+ */
+export async function serve(dir: string, isolated = false): Promise<{ url: string; server: Server }> {
+  const isolation = isolated ? { "cross-origin-opener-policy": "same-origin", "cross-origin-embedder-policy": "require-corp" } : {};
   const server = createServer((req, res) => {
     const url = new URL(req.url ?? "/", "http://localhost");
     let file = path.normalize(path.join(dir, decodeURIComponent(url.pathname)));
@@ -82,7 +86,7 @@ export async function serve(dir: string): Promise<{ url: string; server: Server 
       res.writeHead(404).end("not found");
       return;
     }
-    res.writeHead(200, { "content-type": TYPES[path.extname(file)] ?? "application/octet-stream" });
+    res.writeHead(200, { "content-type": TYPES[path.extname(file)] ?? "application/octet-stream", ...isolation });
     res.end(readFileSync(file));
   });
   await new Promise<void>((resolve) => server.listen(0, "127.0.0.1", resolve));
@@ -90,7 +94,7 @@ export async function serve(dir: string): Promise<{ url: string; server: Server 
   return { url: `http://127.0.0.1:${port}/`, server };
 }
 
-export async function launchBrowser(): Promise<Browser> {
+export async function launchBrowser(extraArgs: readonly string[] = []): Promise<Browser> {
   return chromium.launch({
     executablePath: CHROMIUM,
     headless: true,
@@ -103,6 +107,7 @@ export async function launchBrowser(): Promise<Browser> {
       "--use-angle=swiftshader",
       "--enable-unsafe-swiftshader",
       "--ignore-gpu-blocklist",
+      ...extraArgs,
     ],
   });
 }
@@ -125,13 +130,17 @@ export interface OpenOptions {
   readonly path?: string;
   readonly width?: number;
   readonly height?: number;
+  /** More Chromium flags. */
+  readonly chromiumArgs?: readonly string[];
+  /** Serve with cross-origin isolation (fine-grained timers). */
+  readonly isolated?: boolean;
 }
 
 /** Builds if needed, serves, opens the page and waits for the dev hook. */
 export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
   const dir = buildApp();
-  const { url, server } = await serve(dir);
-  const browser = await launchBrowser();
+  const { url, server } = await serve(dir, options.isolated);
+  const browser = await launchBrowser(options.chromiumArgs);
   const page = await browser.newPage({ viewport: { width: options.width ?? 1440, height: options.height ?? 900 } });
   const errors: string[] = [];
   const failedRequests: string[] = [];

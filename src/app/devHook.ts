@@ -89,6 +89,12 @@ export function createDevHook(app: App) {
       viewport.renderNow();
       return performance.now() - t0;
     },
+    /** Times one whole frame as the next animation frame would run it (panel sync + draw), ms. */
+    timeFrame: () => {
+      const t0 = performance.now();
+      viewport.drawFrame();
+      return performance.now() - t0;
+    },
     sides: () => [...sides],
   };
 }

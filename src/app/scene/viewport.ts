@@ -131,9 +131,14 @@ export class Viewport {
 
   private readonly frame = (): void => {
     this.frameRequested = false;
+    this.drawFrame();
+  };
+
+  /** One whole frame: the before-render work (panel sync) and the draw. */
+  drawFrame(): void {
     for (const fn of this.beforeRender) fn();
     this.renderNow();
-  };
+  }
 
   /** Draws at once (the benchmark times this apart from the pointer-move work). */
   renderNow(): void {
