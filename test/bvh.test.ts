@@ -22,7 +22,7 @@ import { bvhExportName } from "../src/formats/bvh/bvhNames.ts";
 import { importBvh } from "../src/formats/bvh/bvhImport.ts";
 import { parseBvh } from "../src/formats/bvh/bvhParse.ts";
 import type { MotionClip } from "../src/formats/bvh/motionClip.ts";
-import { applyKeyframe, fkFrames, randomClip } from "./support/interchange.ts";
+import { fkFrames, player, randomClip } from "./support/interchange.ts";
 
 const model = createBodyModel();
 const clip = randomClip(model, 21, 24);
@@ -32,14 +32,14 @@ const tips = ["Thumb", "Index", "Middle", "Ring", "Little"].flatMap((f) => [`lef
 describe("BVH export", () => {
   const text = exportBvh(model, clip);
 
-  it("reads in three.js's BVHLoader with every joint and End Site where FK puts it, every frame (1e-5 m)", () => {
+  it("reads in three.js's BVHLoader and plays in its AnimationMixer with every joint and End Site where FK puts it, every frame (1e-5 m)", () => {
     const loaded = new BVHLoader().parse(text);
     const bones = new Map(loaded.skeleton.bones.map((b) => [b.name, b]));
     const root = loaded.skeleton.bones[0];
+    const play = player(root, loaded.clip);
     let worst = 0;
     for (let f = 0; f < clip.frames.length; f++) {
-      applyKeyframe(loaded.clip.tracks, bones, f);
-      root.updateMatrixWorld(true);
+      play.at(f / clip.fps);
       for (const joint of model.joints) {
         const bone = bones.get(bvhExportName[joint.name]);
         expect(bone, joint.name).toBeDefined();

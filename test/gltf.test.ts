@@ -3,7 +3,7 @@ import { type GLTF, GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js"
 import { describe, expect, it } from "vitest";
 import { createBodyModel, distance3 } from "../src/core/index.ts";
 import { exportGlb } from "../src/formats/gltf/glbExport.ts";
-import { applyKeyframe, fkFrames, randomClip } from "./support/interchange.ts";
+import { fkFrames, player, randomClip } from "./support/interchange.ts";
 
 const model = createBodyModel();
 const clip = randomClip(model, 41, 16);
@@ -14,7 +14,7 @@ function load(buffer: ArrayBuffer): Promise<GLTF> {
 }
 
 describe("glTF export", () => {
-  it("opens in three.js's GLTFLoader as a skinned figure with the bones where FK puts them, every frame (1e-5 m)", async () => {
+  it("opens in three.js's GLTFLoader and plays in its AnimationMixer as a skinned figure with the bones where FK puts them, every frame (1e-5 m)", async () => {
     const buffer = await exportGlb(model, clip);
     expect(new TextDecoder().decode(new Uint8Array(buffer, 0, 4))).toBe("glTF");
     const gltf = await load(buffer);
@@ -28,10 +28,10 @@ describe("glTF export", () => {
     expect(gltf.animations).toHaveLength(1);
     const animation = gltf.animations[0];
     expect(animation.duration).toBeCloseTo((clip.frames.length - 1) / clip.fps, 5);
+    const play = player(gltf.scene, animation);
     let worst = 0;
     for (let f = 0; f < clip.frames.length; f++) {
-      applyKeyframe(animation.tracks, bones, f);
-      gltf.scene.updateMatrixWorld(true);
+      play.at(f / clip.fps);
       for (const joint of model.joints) {
         const bone = bones.get(joint.name);
         expect(bone, joint.name).toBeDefined();

@@ -1,6 +1,6 @@
 /** Shared pieces of the interchange tests (BVH, glTF, adapter): seeded clips and FK lookups. */
 import fc from "fast-check";
-import type { Bone, KeyframeTrack } from "three";
+import { type AnimationClip, AnimationMixer, LoopOnce, type Object3D } from "three";
 import { type BodyModel, type Pose, clonePose, createFkData, forwardKinematics } from "../../src/core/index.ts";
 import type { MotionClip } from "../../src/formats/bvh/motionClip.ts";
 import { poseArb } from "./arbitraries.ts";
@@ -18,15 +18,20 @@ export function fkFrames(model: BodyModel, clip: MotionClip): { joints: Float64A
   });
 }
 
-/** Sets every bone of a three.js clip's tracks to keyframe `frame` (no interpolation). */
-export function applyKeyframe(tracks: readonly KeyframeTrack[], bones: ReadonlyMap<string, Bone>, frame: number): void {
-  for (const track of tracks) {
-    const [name, property] = track.name.split(".");
-    const bone = bones.get(name);
-    if (!bone) continue;
-    const size = track.getValueSize();
-    const v = track.values.subarray(frame * size, (frame + 1) * size);
-    if (property === "quaternion") bone.quaternion.set(v[0], v[1], v[2], v[3]);
-    else if (property === "position") bone.position.set(v[0], v[1], v[2]);
-  }
+/**
+ * A three.js AnimationMixer playing `clip` once on `root`, posed at a time by `at(seconds)` —
+ * the way an application would play a loaded file.
+ */
+export function player(root: Object3D, clip: AnimationClip): { at(seconds: number): void } {
+  const mixer = new AnimationMixer(root);
+  const action = mixer.clipAction(clip);
+  action.setLoop(LoopOnce, 1);
+  action.clampWhenFinished = true;
+  action.play();
+  return {
+    at(seconds: number) {
+      mixer.setTime(seconds);
+      root.updateMatrixWorld(true);
+    },
+  };
 }
