@@ -51,6 +51,7 @@ export function createDevHook(app: App) {
     project: (world: V3, view = 0) => viewport.project(new THREE.Vector3(...world), view),
     /** The picking ray through a page pixel. */
     ray: (x: number, y: number) => {
+      viewport.refreshRect();
       viewport.rayAt(x, y);
       const r = viewport.raycaster.ray;
       return { origin: [r.origin.x, r.origin.y, r.origin.z] as V3, direction: [r.direction.x, r.direction.y, r.direction.z] as V3 };
@@ -60,6 +61,7 @@ export function createDevHook(app: App) {
      * there — handles take the press first — and the figure's joint and surface point, or nulls.
      */
     hitAt: (x: number, y: number) => {
+      viewport.refreshRect();
       viewport.rayAt(x, y);
       const h = viewport.raycaster.intersectObjects(app.handles.pickables, false)[0];
       const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];

@@ -23,6 +23,8 @@ export class Viewport {
   private layout: ViewLayout = "single";
   private frameRequested = false;
   private readonly beforeRender: (() => void)[] = [];
+  /** The canvas's page rectangle, refreshed on resize and on every press (a drag reads it per move). */
+  private rect: DOMRect;
   /** Frames drawn so far (the dev hook reads it to show rendering is on demand). */
   frames = 0;
 
@@ -38,6 +40,8 @@ export class Viewport {
     this.place(side, "side");
     this.splitCameras = [front, side];
     this.place(this.camera, "perspective");
+    this.rect = this.renderer.domElement.getBoundingClientRect();
+    this.renderer.domElement.addEventListener("pointerdown", () => this.refreshRect(), { capture: true });
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(...cameraPresets.perspective.target);
     this.controls.update();
@@ -75,9 +79,13 @@ export class Viewport {
     return this.layout;
   }
 
+  refreshRect(): void {
+    this.rect = this.renderer.domElement.getBoundingClientRect();
+  }
+
   /** The camera under a page point and its normalised device coordinates (into `ndc`). */
   cameraAt(clientX: number, clientY: number, ndc: THREE.Vector2): THREE.PerspectiveCamera {
-    const r = this.renderer.domElement.getBoundingClientRect();
+    const r = this.rect;
     if (this.layout === "single") {
       ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
       return this.camera;
@@ -98,7 +106,8 @@ export class Viewport {
 
   /** Page coordinates of a world point in view `view` (0: main or split front, 1: split side). */
   project(world: THREE.Vector3, view = 0): { x: number; y: number } {
-    const r = this.renderer.domElement.getBoundingClientRect();
+    this.refreshRect();
+    const r = this.rect;
     const cam = this.layout === "single" ? this.camera : this.splitCameras[view];
     _v.copy(world).project(cam);
     if (this.layout === "single") return { x: r.left + ((_v.x + 1) / 2) * r.width, y: r.top + ((1 - _v.y) / 2) * r.height };
@@ -120,6 +129,7 @@ export class Viewport {
     this.renderer.setSize(w, h, false);
     this.renderer.domElement.style.width = `${w}px`;
     this.renderer.domElement.style.height = `${h}px`;
+    this.refreshRect();
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     for (const c of this.splitCameras) {

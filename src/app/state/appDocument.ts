@@ -10,6 +10,7 @@ import type { ElevationMode } from "../../core/armIk.ts";
 import type { BodyModel } from "../../core/bodyModel.ts";
 import type { BoneName, Side } from "../../core/boneNames.ts";
 import { type Pose, createPose } from "../../core/pose.ts";
+import { type ProjectJson, createProject, projectToJson } from "../../formats/projectDocument.ts";
 import { defaultPose } from "./defaultPose.ts";
 
 /** The point of the hand that IK puts on the target: a named hand landmark or a clicked point. */
@@ -35,6 +36,8 @@ export interface ArmSettings {
 export interface AppDocument {
   readonly pose: Pose;
   readonly arms: Record<Side, ArmSettings>;
+  /** The animation and its settings, as the project document it is saved as (src/app/timeline). */
+  project: ProjectJson;
 }
 
 export const FREE_TARGET: TargetBinding = Object.freeze({ kind: "free" });
@@ -48,7 +51,7 @@ export function createArmSettings(side: Side): ArmSettings {
 export function createAppDocument(model: BodyModel): AppDocument {
   const pose = createPose(model);
   defaultPose(model, pose);
-  return { pose, arms: { left: createArmSettings("left"), right: createArmSettings("right") } };
+  return { pose, arms: { left: createArmSettings("left"), right: createArmSettings("right") }, project: projectToJson(createProject(model.stature)) };
 }
 
 export function cloneDocument(doc: AppDocument): AppDocument {
