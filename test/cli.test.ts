@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { createBodyModel, createFkData, createPose, forwardKinematics, multiplyQuat, quat, rotateVec3 } from "../src/core/index.ts";
+import { createBodyModel, createFkData, createPose, forwardKinematics, multiplyQuat, quat, rotateVec3, swingQuat, vec3 } from "../src/core/index.ts";
 import { commands } from "../src/cli/commands/index.ts";
 import { RequestError } from "../src/cli/requestError.ts";
 import { readPose } from "../src/formats/poseDocument.ts";
@@ -199,6 +199,25 @@ describe("solve", () => {
     ];
     for (const [request, message] of cases) expect(errorOf("solve", request).message.startsWith(message), `${errorOf("solve", request).message} ≠ ${message}`).toBe(true);
     expect(errorOf("solve", { arm: "left", target: [0, 1, 0] }).message).toMatch(/^articulator: expected a left-hand landmark name .*got nothing/);
+  });
+});
+
+describe("subnormal input (a counterexample of the fuzz test, seed 20261214)", () => {
+  it("solves an upside-down figure whose root quaternion has a subnormal component without NaN", () => {
+    const pose = { root: { rotation: [1, 0, 5e-323, 0] } };
+    const shoulder = run("fk", { pose }).positions.rightUpperArm;
+    // Straight ahead in the world is straight behind the shoulder of the upside-down figure.
+    const res = run("solve", { pose, arm: "right", articulator: { joint: "rightHand", offset: [0, 0, 0] }, target: [shoulder[0], shoulder[1], shoulder[2] + 4.17] });
+    expect(res.status).toBe("unreachable");
+    expect(res.pose.joints.rightUpperArm.angles.every(Number.isFinite)).toBe(true);
+    expect(Math.abs(dist(res.articulator, [shoulder[0], shoulder[1], shoulder[2] + 4.17]) - res.distance)).toBeLessThanOrEqual(1e-9);
+  });
+
+  it("swingQuat turns by a subnormal cross product into a unit quaternion", () => {
+    const q = quat();
+    expect(swingQuat(q, vec3(0, 0, 1), vec3(5e-323, 0, -1))).toBe(true);
+    expect(Math.hypot(q[0], q[1], q[2], q[3])).toBeCloseTo(1, 15);
+    expect(Array.from(q).map((v) => Math.abs(v))).toEqual([0, 1, 0, Math.abs(q[3])]);
   });
 });
 

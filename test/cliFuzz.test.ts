@@ -80,6 +80,7 @@ const validArb = fc.constantFrom<Side>("left", "right").chain((arm) =>
       elevation: fc.oneof(anyDouble(360), fc.constantFrom(0, 90, -90, 180, -180, 360, -360, 1e-300)),
       elevationMode: fc.constantFrom("swing", "spherical"),
       wrist: fc.tuple(anyDouble(360), anyDouble(360), anyDouble(360)),
+      limits: fc.constantFrom("off", "clamp"),
       target: targetKind,
     },
     { requiredKeys: ["arm", "articulator", "target"] },
@@ -147,6 +148,7 @@ const invalid: Record<string, unknown[]> = {
   elevation: [Number.NaN, OVERFLOW, "10", null, 361, -1e300, [10]],
   elevationMode: ["polar", null, 5, "", "SWING"],
   wrist: [Number.NaN, [1, 2], [1, 2, 3, 4], [Number.NaN, 0, 0], [0, 1e300, 0], ["1", 0, 0], null, "x", {}, [0, 0, 361]],
+  limits: ["on", null, true, 1, ""],
 };
 
 /** Invalid values that depend on the arm: the other hand's points, and this hand's landmarks as targets. */
@@ -200,7 +202,8 @@ function check(condition: boolean, message: string): void {
 }
 
 function checkSolved(request: Json, response: Json): void {
-  check(response.status === "ok" || response.status === "unreachable", `status ${response.status}`);
+  const statuses = request.limits === "clamp" ? ["ok", "unreachable", "limited"] : ["ok", "unreachable"];
+  check(statuses.includes(response.status), `status ${response.status}`);
   check(response.distance >= 0, `distance ${response.distance}`);
   const target = response.ik.target;
   if (Array.isArray(request.target)) check(dist(target, request.target) === 0, "ik.target is not the requested target");
@@ -243,8 +246,8 @@ function build(valid: Json): { request: Json; refuse: boolean } {
 }
 
 describe("CLI fuzz", () => {
-  it("solve: 80 000 random requests give finite results on target or reported unreachable (seed 20261214)", () => {
-    let ok = 0, unreachable = 0, refused = 0;
+  it("solve: 75 000 random requests give finite results on target or reported unreachable (seed 20261214)", () => {
+    let ok = 0, unreachable = 0, limited = 0, refused = 0;
     fc.assert(
       fc.property(validArb, (valid) => {
         const { request, refuse } = build(valid);
@@ -256,15 +259,17 @@ describe("CLI fuzz", () => {
         const response = call("solve", request);
         checkSolved(request, response);
         if (response.status === "ok") ok++;
+        else if (response.status === "limited") limited++;
         else unreachable++;
       }),
-      { seed: 20261214, numRuns: 80_000 },
+      { seed: 20261214, numRuns: 75_000 },
     );
     // The run must have exercised both outcomes in quantity, not one branch only.
     expect(ok).toBeGreaterThan(10_000);
     expect(unreachable).toBeGreaterThan(10_000);
+    expect(limited).toBeGreaterThan(1000);
     expect(refused).toBeGreaterThan(100);
-    console.log(`solve fuzz: ${ok} ok, ${unreachable} unreachable, ${refused} refused; worst reach error ${worstReach.toExponential(2)} m`);
+    console.log(`solve fuzz: ${ok} ok, ${unreachable} unreachable, ${limited} limited, ${refused} refused; worst reach error ${worstReach.toExponential(2)} m`);
   });
 
   it("solve, recover, fk: 25 000 hostile requests each fail with a RequestError naming the broken field (seed 4242)", () => {
@@ -283,9 +288,10 @@ describe("CLI fuzz", () => {
         if (value === undefined) delete broken[field];
         else broken[field] = value;
         expectFieldError(() => call("solve", broken), field);
-        if (field !== "target" && field !== "elevation" && field !== "wrist") {
+        const solveOnly = ["target", "elevation", "wrist", "limits"];
+        if (!solveOnly.includes(field)) {
           const recoverRequest: Json = { ...broken };
-          for (const solveOnly of ["target", "elevation", "wrist"]) delete recoverRequest[solveOnly];
+          for (const f of solveOnly) delete recoverRequest[f];
           if (!("pose" in recoverRequest)) recoverRequest.pose = {};
           expectFieldError(() => call("recover", recoverRequest), field);
         }

@@ -172,6 +172,14 @@ export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3): bool
     return true;
   }
   const half = 0.5 * Math.atan2(s, c);
+  if (s < 1e-150) {
+    // A subnormal |from × to| (inputs with subnormal components): 1/s would overflow to
+    // Infinity, so take the axis direction from the cross product scaled up exactly by 2^600.
+    const ux = cx * 2 ** 600, uy = cy * 2 ** 600, uz = cz * 2 ** 600;
+    const k = Math.sin(half) / Math.hypot(ux, uy, uz);
+    setQuat(out, ux * k, uy * k, uz * k, Math.cos(half));
+    return true;
+  }
   const k = Math.sin(half) / s;
   setQuat(out, cx * k, cy * k, cz * k, Math.cos(half));
   return true;
