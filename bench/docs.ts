@@ -76,6 +76,10 @@ export function writeDocs(results: Results, docsDir: string): string[] {
     }
     out.push(`<sub>Source: \`bench/${r.file}.bench.ts\`; ${r.seconds.toFixed(1)} s.</sub>`, "");
   }
+  const failures = results.failures ?? [];
+  if (failures.length) {
+    out.push("## Failed in this run", "", ...failures.map((f) => `- \`${f.where}\`: ${f.error.split("\n")[0]}`), "");
+  }
   const md = path.join(docsDir, "benchmarks.md");
   writeFileSync(md, out.join("\n"));
   written.unshift(md);

@@ -10,7 +10,7 @@
  *
  * Allocation. Run under `node --expose-gc` with a large young generation (see scripts/bench.mjs):
  * after the warm-up, gc(), read `process.memoryUsage().heapUsed`, make N calls, read it again;
- * bytes per call = (delta − the same for an empty loop) / N, the median of several rounds. A
+ * bytes per call = (delta − the same for an empty loop) / N, the median of 5 rounds. A
  * garbage collection inside a round would hide allocation, so rounds are sized to stay far below
  * the young generation, and a `gc` PerformanceObserver flags any round a collection ran in
  * (`gcDuringAllocation`). Zero means nothing reached the JS heap per call in steady state
@@ -180,9 +180,8 @@ export function quantile(sorted: ArrayLike<number>, q: number): number {
   return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo);
 }
 
-async function allocationPerCall(fn: BenchFn, calls: number): Promise<{ bytes: number | null; gcSeen: boolean }> {
+async function allocationPerCall(fn: BenchFn, calls: number, rounds: number): Promise<{ bytes: number | null; gcSeen: boolean }> {
   if (!gc) return { bytes: null, gcSeen: false };
-  const rounds = 5;
   const perRound: number[] = [];
   let gcSeen = false;
   for (let r = 0; r < rounds; r++) {
@@ -235,15 +234,16 @@ export async function measure(group: string, name: string, fn: BenchFn, options:
 
   const samples: number[] = [];
   const end = Date.now() + timeMs;
-  while (Date.now() < end || samples.length < 15) {
+  while (Date.now() < end || samples.length < 5) {
     samples.push(runBatch(fn, i, calls) / calls);
     i += calls;
   }
   samples.sort((a, b) => a - b);
 
   // Rounds of about 20 ms (at least 3 calls, at most 20 000): long enough to see one allocation per call.
-  const allocationCalls = options.allocationCalls ?? Math.max(3, Math.min(20_000, Math.round(2e7 / Math.max(perCall, 1))));
-  const alloc = await allocationPerCall(fn, allocationCalls);
+  // (A call of more than 10 ms gets one call per round and 2 rounds: it is not a hot path.)
+  const allocationCalls = options.allocationCalls ?? Math.max(perCall > 1e7 ? 1 : 3, Math.min(20_000, Math.round(2e7 / Math.max(perCall, 1))));
+  const alloc = await allocationPerCall(fn, allocationCalls, perCall > 1e7 ? 2 : 5);
   const median = quantile(samples, 0.5);
   return {
     group,

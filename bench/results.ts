@@ -20,6 +20,8 @@ export interface Results {
   readonly quick: boolean;
   readonly filter: string | null;
   readonly benches: readonly BenchResult[];
+  /** Benchmark files that failed to load and reports that threw. */
+  readonly failures: readonly { readonly where: string; readonly error: string }[];
   readonly reports: readonly (ReportResult & { readonly id: string; readonly title: string; readonly file: string; readonly seconds: number })[];
 }
 

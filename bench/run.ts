@@ -54,6 +54,19 @@ function formatNs(ns: number): string {
   return `${ns.toFixed(ns < 100 ? 1 : 0)} ns`;
 }
 
+/**
+ * The results as JSON, one line per top-level entry, numbers to 6 significant digits: the file is
+ * committed, so it stays small and diffs by section.
+ */
+function serialise(results: Results): string {
+  const round = (_key: string, v: unknown) => (typeof v === "number" && !Number.isInteger(v) && Number.isFinite(v) ? Number(v.toPrecision(6)) : v);
+  const entries = Object.entries(results).map(([k, v]) => {
+    const value = Array.isArray(v) ? `[\n${v.map((x) => `  ${JSON.stringify(x, round)}`).join(",\n")}\n ]` : JSON.stringify(v, round);
+    return ` ${JSON.stringify(k)}: ${value}`;
+  });
+  return `{\n${entries.join(",\n")}\n}\n`;
+}
+
 export function benchTable(results: readonly BenchResult[]) {
   return {
     columns: ["group", "case", "median", "p95", "calls/s", "bytes/call"],
@@ -74,9 +87,16 @@ async function main(): Promise<void> {
   const files = readdirSync(benchDir)
     .filter((f) => f.endsWith(".bench.ts"))
     .sort();
+  const failures: { readonly where: string; readonly error: string }[] = [];
   for (const f of files) {
     setCurrentFile(f.replace(/\.bench\.ts$/, ""));
-    await import(pathToFileURL(path.join(benchDir, f)).href);
+    try {
+      await import(pathToFileURL(path.join(benchDir, f)).href);
+    } catch (e) {
+      // One broken benchmark file must not hide every other result.
+      failures.push({ where: f, error: String(e instanceof Error ? e.stack ?? e.message : e) });
+      process.stderr.write(`bench: ${f} failed to load: ${String(e)}\n`);
+    }
   }
   const { benches, reports } = registered();
   const settings = { quick: args.quick };
@@ -99,7 +119,14 @@ async function main(): Promise<void> {
     if (!matches(args.filter, r.id, r.title, r.file)) continue;
     process.stderr.write(`report: ${r.title}\n`);
     const t0 = Date.now();
-    const result: ReportResult = await r.run(context);
+    let result: ReportResult;
+    try {
+      result = await r.run(context);
+    } catch (e) {
+      failures.push({ where: `${r.file}: ${r.title}`, error: String(e instanceof Error ? e.stack ?? e.message : e) });
+      process.stderr.write(`report ${r.id} failed: ${String(e)}\n`);
+      continue;
+    }
     reportResults.push({ id: r.id, title: r.title, file: r.file, seconds: (Date.now() - t0) / 1000, ...result });
     console.log(`\n## ${r.title}`);
     for (const t of result.tables) printTable(t);
@@ -112,9 +139,10 @@ async function main(): Promise<void> {
     filter: args.filter,
     benches: benchResults,
     reports: reportResults,
+    failures,
   };
   if (args.json) {
-    writeFileSync(args.json, JSON.stringify(results, null, 1) + "\n");
+    writeFileSync(args.json, serialise(results));
     console.log(`\nresults: ${path.relative(process.cwd(), args.json)}`);
   }
   if (args.docs) {
@@ -122,6 +150,10 @@ async function main(): Promise<void> {
     console.log(`docs: ${written.map((w) => path.relative(process.cwd(), w)).join(", ")}`);
   }
   if (!benchResults.length && !reportResults.length) console.log(formatTable({ columns: ["nothing matched"], rows: [] }));
+  if (failures.length) {
+    console.log(`\n${failures.length} benchmark file(s) or report(s) failed:\n${failures.map((f) => `- ${f.where}: ${f.error.split("\n")[0]}`).join("\n")}`);
+    process.exitCode = 1;
+  }
 }
 
 await main();

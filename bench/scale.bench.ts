@@ -84,11 +84,11 @@ report({
       rows.push([
         n,
         Math.round(solvesPerSecond),
-        nsPerSolve,
+        Math.round(nsPerSolve),
         nsPerSolve / oneFigureNs,
         withFk.medianNs / 1e6,
         Math.round(1e9 / withFk.medianNs),
-        Math.round(bytesPerFigure),
+        n >= 100 ? Math.round(bytesPerFigure) : null, // one figure is below the heap measurement's noise
       ]);
       solvePoints.push([n, nsPerSolve]);
       framePoints.push([n, withFk.medianNs / n]);

@@ -24,12 +24,15 @@ function esc(s: string): string {
 
 function tickText(v: number): string {
   const a = Math.abs(v);
-  if (a !== 0 && (a >= 1e4 || a < 1e-2)) return v.toExponential(0);
+  if (a !== 0 && (a >= 1e6 || a < 1e-2)) return v.toExponential(0);
   return String(Number(v.toPrecision(3)));
 }
 
+const LEVELS = 48;
+
 function heatmap(p: HeatmapPlot): string {
-  const cellW = 640 / p.lon.length, cellH = 320 / p.lat.length;
+  // Whole-pixel cells: each colour level is one path of cell squares, which keeps the file small.
+  const cellW = Math.max(1, Math.round(640 / p.lon.length)), cellH = Math.max(1, Math.round(320 / p.lat.length));
   const left = 60, top = 40, w = cellW * p.lon.length, h = cellH * p.lat.length;
   const flat = p.values.flat().filter((v): v is number => v !== null && Number.isFinite(v));
   const tf = (v: number) => (p.logScale ? Math.log10(Math.max(v, 1e-12)) : v);
@@ -40,15 +43,19 @@ function heatmap(p: HeatmapPlot): string {
   const out: string[] = [];
   out.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${left + w + 110}" height="${top + h + 50}" font-family="sans-serif" font-size="11">`);
   out.push(`<text x="${left}" y="20" font-size="13">${esc(p.title)}</text>`);
+  const paths: string[][] = Array.from({ length: LEVELS + 1 }, () => []); // the last: no value
   // Rows from the top: highest latitude first.
   for (let r = 0; r < p.lat.length; r++) {
     const y = top + (p.lat.length - 1 - r) * cellH;
     for (let c = 0; c < p.lon.length; c++) {
       const v = p.values[r][c];
-      const fill = v === null || !Number.isFinite(v) ? "#e8e8e8" : colour((tf(v) - lo) / (hi - lo));
-      out.push(`<rect x="${(left + c * cellW).toFixed(1)}" y="${y.toFixed(1)}" width="${(cellW + 0.3).toFixed(1)}" height="${(cellH + 0.3).toFixed(1)}" fill="${fill}"/>`);
+      const level = v === null || !Number.isFinite(v) ? LEVELS : Math.min(LEVELS - 1, Math.max(0, Math.floor(((tf(v) - lo) / (hi - lo)) * LEVELS)));
+      paths[level].push(`M${left + c * cellW} ${y}h${cellW}v${cellH}h-${cellW}z`);
     }
   }
+  paths.forEach((d, level) => {
+    if (d.length) out.push(`<path fill="${level === LEVELS ? "#e8e8e8" : colour((level + 0.5) / LEVELS)}" d="${d.join("")}"/>`);
+  });
   out.push(`<rect x="${left}" y="${top}" width="${w}" height="${h}" fill="none" stroke="#333"/>`);
   const lonMin = p.lon[0] - (p.lon[1] - p.lon[0]) / 2, lonMax = p.lon[p.lon.length - 1] + (p.lon[1] - p.lon[0]) / 2;
   const latMin = p.lat[0] - (p.lat[1] - p.lat[0]) / 2, latMax = p.lat[p.lat.length - 1] + (p.lat[1] - p.lat[0]) / 2;

@@ -7,8 +7,8 @@ export function cellText(c: Cell): string {
   if (!Number.isFinite(c)) return String(c);
   if (c === 0) return "0";
   const a = Math.abs(c);
+  if (Number.isInteger(c) && a < 1e15) return c.toLocaleString("en-US");
   if (a >= 1e5 || a < 1e-3) return c.toExponential(2);
-  if (Number.isInteger(c)) return String(c);
   return c.toPrecision(4);
 }
 

@@ -49,8 +49,10 @@ describe("benchmark rendering", () => {
     });
     expect(svg.startsWith("<svg")).toBe(true);
     expect(svg).toContain("a &lt; b");
-    expect(svg.match(/fill="#e8e8e8"/g)?.length).toBe(1);
-    expect(svg.match(/<rect /g)!.length).toBe(4 + 1 + 40); // cells, frame, colour bar
+    expect(svg.match(/<path fill="#e8e8e8" d="M[^"]*"/g)?.length).toBe(1);
+    expect(svg.match(/<path /g)!.length).toBe(4); // 1, 10 and 100 are three colour levels, plus the grey
+    expect(svg.match(/h\d+v\d+h-\d+z/g)!.length).toBe(4); // one square per cell
+    expect(svg.match(/<rect /g)!.length).toBe(1 + 40); // frame, colour bar
   });
 
   it("a line plot draws one polyline per series", () => {
