@@ -50,6 +50,28 @@ describe("three.js humanoid adapter", () => {
     });
   }
 
+  it("drives a character that lacks some bones (no upperChest, no fingers) and reads them back at rest", () => {
+    const character = createAPoseCharacter(model);
+    const present = boneNames.filter((b) => b !== "upperChest" && !/Thumb|Index|Middle|Ring|Little/.test(b));
+    const adapter = new HumanoidPoseAdapter(model, Object.fromEntries(present.map((b) => [b, character.bones[b]])));
+    expect(adapter.missing).toHaveLength(boneNames.length - present.length);
+    const hipsAtRest = character.bones.hips.getWorldPosition(new Vector3());
+    const uc = model.joints[model.jointIndex.upperChest];
+    for (const original of clip.frames) {
+      // The character cannot bend where it has no joint, so the poses keep the upperChest straight.
+      const pose = { ...original, angles: original.angles.slice().fill(0, uc.dofOffset, uc.dofOffset + uc.dofs.length) };
+      adapter.setPose(pose);
+      forwardKinematics(model, pose, fk);
+      for (const b of ["leftHand", "rightHand", "head"] as const) {
+        expect(character.bones[b].getWorldPosition(new Vector3()).distanceTo(expected(model.jointIndex[b], 1, 0, hipsAtRest))).toBeLessThan(1e-5);
+      }
+      const back = adapter.getPose();
+      const finger = model.joints[model.jointIndex.leftIndexProximal].dofOffset;
+      expect(back.angles[finger]).toBe(0);
+      expect(Math.abs(back.angles[model.joints[model.jointIndex.rightLowerArm].dofOffset] - pose.angles[model.joints[model.jointIndex.rightLowerArm].dofOffset])).toBeLessThan(1e-9);
+    }
+  });
+
   it("resetPose puts the character back in its own rest (the A-pose)", () => {
     const character = createAPoseCharacter(model);
     const hand = character.bones.rightHand;

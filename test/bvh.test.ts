@@ -15,6 +15,7 @@ import {
   multiplyQuatConj,
   quat,
   rotateVec3,
+  rotateVec3Inverse,
   vec3,
 } from "../src/core/index.ts";
 import { exportBvh } from "../src/formats/bvh/bvhExport.ts";
@@ -78,6 +79,14 @@ describe("BVH export", () => {
       expect(distance3(pose.rootPosition, original.rootPosition)).toBeLessThan(1e-7);
       expect(angleBetweenQuat(pose.rootRotation, original.rootRotation)).toBeLessThan(1e-6);
     });
+  });
+
+  it("refuses a clip it cannot write, naming the field", () => {
+    const bad = createPose(model);
+    bad.angles[3] = NaN;
+    expect(() => exportBvh(model, { fps: 30, frames: [bad] })).toThrow("clip.frames[0].angles[3]: expected a finite number, got NaN");
+    expect(() => exportBvh(model, { fps: 0, frames: [bad] })).toThrow(/^clip.fps: /);
+    expect(() => exportBvh(model, { fps: 30, frames: [] })).toThrow(/^clip.frames: /);
   });
 
   it("writes metres when asked", () => {
@@ -195,6 +204,89 @@ describe("BVH import with retargeting", () => {
     const restImport = importBvh(model, parseBvh(aPoseBvh(rest)));
     const pose = restImport.clip.frames[0];
     expect(Math.max(...pose.angles.map(Math.abs))).toBeLessThan(1e-6);
+  });
+});
+
+/**
+ * A CMU-like file in inches, Y X Z channel order, with joints the model lacks: a turning `Root`
+ * above the hips and a `Neck1` between neck and head, both moving. Their rotations must reach the
+ * mapped joints below them.
+ */
+function extraJointsBvh(source: MotionClip): string {
+  const inch = 1 / 0.0254;
+  type Src = { name: string; parent: number; offset: ArrayLike<number>; world: (f: number) => Float64Array; end?: ArrayLike<number>; root?: boolean };
+  const fkData = createFkData(model);
+  const worlds = source.frames.map((pose) => forwardKinematics(model, pose, fkData).worldRotation.map((q) => q.slice()));
+  const rootTurn = (f: number) => axisAngleQuat(quat(), [0, 1, 0], 0.3 * f);
+  const neck1Turn = (f: number) => axisAngleQuat(quat(), [1, 0, 0], 0.5 * Math.sin(f));
+  const src: Src[] = [{ name: "Root", parent: -1, offset: [0, 0, 0], world: rootTurn, root: true }];
+  const index = new Map<number, number>();
+  for (const j of model.joints) {
+    const parent = j.parent < 0 ? 0 : index.get(j.parent)!;
+    if (j.name === "head") {
+      src.push({ name: "Neck1", parent, offset: j.offset, world: neck1Turn });
+      index.set(j.index, src.length);
+      src.push({ name: "Head", parent: src.length - 1, offset: [0, 0, 0], world: (f) => worlds[f][j.index], end: model.landmarks[model.landmarkIndex.get("topOfHead")!].offset });
+      continue;
+    }
+    const tip = model.landmarks.find((l) => l.joint === j.index && tips.includes(l.name));
+    index.set(j.index, src.length);
+    src.push({ name: bvhExportName[j.name], parent, offset: j.parent < 0 ? [0, 0, 0] : j.offset, world: (f) => worlds[f][j.index], end: tip?.offset, root: j.parent < 0 });
+  }
+  const lines = ["HIERARCHY"];
+  const write = (s: number, depth: number) => {
+    const j = src[s];
+    const pad = "  ".repeat(depth);
+    lines.push(`${pad}${s === 0 ? "ROOT" : "JOINT"} ${j.name}`, `${pad}{`, `${pad}  OFFSET ${[...j.offset].map((v) => (v * inch).toFixed(8)).join(" ")}`);
+    lines.push(`${pad}  CHANNELS ${j.root ? "6 Xposition Yposition Zposition" : "3"} Yrotation Xrotation Zrotation`);
+    src.forEach((c, k) => c.parent === s && write(k, depth + 1));
+    if (j.end) lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${[...j.end].map((v) => (v * inch).toFixed(8)).join(" ")}`, `${pad}  }`);
+    lines.push(`${pad}}`);
+  };
+  write(0, 0);
+  lines.push("MOTION", `Frames: ${source.frames.length}`, `Frame Time: ${1 / source.fps}`);
+  const euler = new Euler();
+  const local = quat(), position = vec3();
+  source.frames.forEach((pose, f) => {
+    const row: number[] = [];
+    const visit = (s: number) => {
+      const j = src[s];
+      if (j.root) {
+        // Root at the origin; the hips' position channels put them where the pose has them.
+        if (s === 0) position.fill(0);
+        else rotateVec3Inverse(position, rootTurn(f), pose.rootPosition);
+        row.push(...[...position].map((v) => v * inch));
+      }
+      if (j.parent < 0) local.set(j.world(f));
+      else multiplyConjQuat(local, src[j.parent].world(f), j.world(f));
+      euler.setFromQuaternion(new Quaternion(local[0], local[1], local[2], local[3]), "YXZ");
+      row.push(...[euler.y, euler.x, euler.z].map((v) => (v * 180) / Math.PI));
+      src.forEach((c, k) => c.parent === s && visit(k));
+    };
+    visit(0);
+    lines.push(row.map((v) => v.toFixed(10)).join(" "));
+  });
+  return lines.join("\n");
+}
+
+describe("BVH import of a file with joints the model lacks", () => {
+  const result = importBvh(model, parseBvh(extraJointsBvh(clip)));
+
+  it("passes the rotations of unmapped joints on to the mapped ones below them", () => {
+    expect(result.ignored).toEqual(["Root", "Neck1"]);
+    expect(result.missing).toEqual([]);
+    expect(result.scale).toBeCloseTo(0.0254, 9);
+    const fkData = createFkData(model);
+    let worst = 0;
+    result.clip.frames.forEach((pose, f) => {
+      forwardKinematics(model, pose, fkData);
+      for (const name of [...tips, "topOfHead"]) {
+        const l = model.landmarkIndex.get(name)!;
+        worst = Math.max(worst, distance3(fkData.landmarkPosition[l], fk[f].landmarks[l]));
+      }
+      expect(maxAngleDifference(pose, clip.frames[f])).toBeLessThan(1e-6);
+    });
+    expect(worst).toBeLessThan(1e-6);
   });
 });
 

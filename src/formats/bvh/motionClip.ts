@@ -23,5 +23,9 @@ export function assertClip(clip: MotionClip, dofCount: number): void {
   if (clip.frames.length === 0) throw new RangeError("clip.frames: expected at least one frame, got none");
   clip.frames.forEach((f, i) => {
     if (f.angles.length !== dofCount) throw new RangeError(`clip.frames[${i}].angles: expected ${dofCount} angles, got ${f.angles.length}`);
+    for (const [field, values] of [["angles", f.angles], ["rootPosition", f.rootPosition], ["rootRotation", f.rootRotation]] as const) {
+      const k = values.findIndex((v) => !Number.isFinite(v));
+      if (k >= 0) throw new RangeError(`clip.frames[${i}].${field}[${k}]: expected a finite number, got ${String(values[k])}`);
+    }
   });
 }
