@@ -30,6 +30,7 @@ describe("the elbowroom process", () => {
       [["solve"], '{ "arm": "left", "articulator": "leftPalm", "target": [1e400, 0, 0] }', /^target\[0\]: expected a finite number of metres, got Infinity/],
       [["solv"], "{}", /^command: unknown command "solv" \(did you mean "solve"\?\)/],
       [["fk", "--line"], "{}", /^usage: unknown option "--line"/],
+      [["--lines"], "{}", /^usage: elbowroom <command> \[--lines\], a command expected \(skeleton, fk, solve, recover/],
     ];
     for (const [args, input, message] of cases) {
       const r = cli(args, input);

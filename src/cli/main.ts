@@ -104,9 +104,13 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
   const { rest: argv, options } = valueOptions(argvAll);
   const flags = argv.filter((a) => a.startsWith("-"));
   const names = argv.filter((a) => !a.startsWith("-"));
-  if (flags.includes("--help") || flags.includes("-h") || names.length === 0) {
-    await write(names.length === 0 && !flags.length ? io.stderr : io.stdout, usage() + "\n");
-    return names.length === 0 && !flags.length ? EXIT_BAD_INPUT : EXIT_OK;
+  if (flags.includes("--help") || flags.includes("-h")) {
+    await write(io.stdout, usage() + "\n");
+    return EXIT_OK;
+  }
+  if (names.length === 0) {
+    await write(io.stderr, `usage: elbowroom <command> [--lines], a command expected (${Object.keys(commands).join(", ")}); elbowroom --help tells more\n`);
+    return EXIT_BAD_INPUT;
   }
   const bad = flags.find((f) => f !== "--lines");
   if (bad !== undefined || names.length > 1) {
