@@ -237,10 +237,10 @@ function extraJointsBvh(source: MotionClip): string {
   const write = (s: number, depth: number) => {
     const j = src[s];
     const pad = "  ".repeat(depth);
-    lines.push(`${pad}${s === 0 ? "ROOT" : "JOINT"} ${j.name}`, `${pad}{`, `${pad}  OFFSET ${[...j.offset].map((v) => (v * inch).toFixed(8)).join(" ")}`);
+    lines.push(`${pad}${s === 0 ? "ROOT" : "JOINT"} ${j.name}`, `${pad}{`, `${pad}  OFFSET ${Array.from(j.offset, (v) => v).map((v) => (v * inch).toFixed(8)).join(" ")}`);
     lines.push(`${pad}  CHANNELS ${j.root ? "6 Xposition Yposition Zposition" : "3"} Yrotation Xrotation Zrotation`);
     src.forEach((c, k) => c.parent === s && write(k, depth + 1));
-    if (j.end) lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${[...j.end].map((v) => (v * inch).toFixed(8)).join(" ")}`, `${pad}  }`);
+    if (j.end) lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${Array.from(j.end, (v) => v).map((v) => (v * inch).toFixed(8)).join(" ")}`, `${pad}  }`);
     lines.push(`${pad}}`);
   };
   write(0, 0);
