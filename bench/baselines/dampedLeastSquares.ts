@@ -38,6 +38,8 @@ export interface DlsOptions {
 export interface DlsSolver {
   /** Sets the arm's start state and geometry from `pose` (torso, collar, wrist, fingers as posed). */
   start(pose: Pose): void;
+  /** Changes the held wrist angles [twist, flexion, deviation] without touching the arm's state. */
+  setWrist(angles: ArrayLike<number>): void;
   /** Iterates towards world point (x, y, z); returns the remaining distance, metres. */
   solve(x: number, y: number, z: number): number;
   /** Iterations the last solve took. */
@@ -76,7 +78,9 @@ export function createDlsSolver(model: BodyModel, side: Side, data: FkData, opti
 
   const collarRot = quat();
   const shoulderPos = vec3();
-  const hand = vec3(); // wrist → articulator in the forearm's frame (the held wrist and fingers applied)
+  const handLocal = vec3(); // wrist → articulator in the hand's frame (fingers as posed)
+  const hand = vec3(); // the same in the forearm's frame (the held wrist applied)
+  const qw = quat();
   const qs = quat(); // shoulder local rotation
   let gamma = 0;
   let iterations = 0;
@@ -116,9 +120,14 @@ export function createDlsSolver(model: BodyModel, side: Side, data: FkData, opti
       tmp[0] = tip[0] - wristPos[0];
       tmp[1] = tip[1] - wristPos[1];
       tmp[2] = tip[2] - wristPos[2];
+      rotateVec3Inverse(handLocal, data.worldRotation[wristJ], tmp);
       rotateVec3Inverse(hand, data.worldRotation[elbowJ], tmp);
       jointRotation(qs, model.joints[shoulderJ], pose.angles);
       gamma = pose.angles[model.joints[elbowJ].dofOffset];
+    },
+    setWrist(angles) {
+      jointRotation(qw, model.joints[wristJ], angles, 0);
+      rotateVec3(hand, qw, handLocal);
     },
     solve(x, y, z) {
       tmp[0] = x - shoulderPos[0];
