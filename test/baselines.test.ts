@@ -99,6 +99,25 @@ describe("damped least squares baseline", () => {
     expect(Math.hypot(tip[0] - t[0], tip[1] - t[1], tip[2] - t[2])).toBeLessThan(1e-9);
   });
 
+  it("setWrist changes the held wrist: a target made with a bent wrist is reached after it", () => {
+    const dls = createDlsSolver(model, "right", createFkData(model));
+    const goal = createPose(model);
+    goal.angles.set([30 * deg, 10 * deg, 0], model.joints[f.chain.shoulder].dofOffset);
+    goal.angles[model.joints[f.chain.elbow].dofOffset] = 50 * deg;
+    const wrist = [25 * deg, 50 * deg, -15 * deg];
+    goal.angles.set(wrist, model.joints[f.chain.wrist].dofOffset);
+    const t = tipOf(goal);
+    const pose = createPose(model);
+    pose.angles[model.joints[f.chain.elbow].dofOffset] = 0.3;
+    dls.start(pose); // wrist straight
+    dls.setWrist(wrist);
+    expect(dls.solve(t[0], t[1], t[2])).toBeLessThan(1e-9);
+    pose.angles.set(wrist, model.joints[f.chain.wrist].dofOffset);
+    dls.writePose(pose);
+    const tip = tipOf(pose);
+    expect(Math.hypot(tip[0] - t[0], tip[1] - t[1], tip[2] - t[2])).toBeLessThan(1e-9);
+  });
+
   it("keeps the elbow inside its range", () => {
     const dls = createDlsSolver(model, "right", createFkData(model), { maxIterations: 50 });
     const pose = createPose(model);
