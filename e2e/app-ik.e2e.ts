@@ -61,6 +61,17 @@ describe("posing app: IK", () => {
     expect((await hook((h) => h.history())).undoLabel).toBe("Move IK target");
   });
 
+  it("shows an unreachable target on its handle and in the panel, with the arm pointing at it", async () => {
+    await page.getByRole("spinbutton", { name: "right target x", exact: true }).fill("-1.5");
+    await page.getByRole("spinbutton", { name: "right target x", exact: true }).press("Enter");
+    await settled(page);
+    const ik = await hook((h) => h.ik().right);
+    expect(ik.status).toBe("unreachable");
+    expect(ik.shownTarget[0]).toBeCloseTo(-1.5, 9);
+    expect(await page.getByRole("status", { name: "right target status" }).textContent()).toMatch(/^unreachable/);
+    await app.screenshot("unreachable-target");
+  });
+
   it("sets the articulator to the finger whose fingertip pixel is clicked", async () => {
     await page.getByRole("button", { name: "right pick articulator on hand", exact: true }).click();
     // Find a fingertip of the right hand that is visible (its pixel hits that finger, no handle on top).

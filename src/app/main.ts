@@ -1,9 +1,11 @@
 /** Entry point of the posing app page. */
 import { createApp } from "./app.ts";
 import { createDevHook } from "./devHook.ts";
+import { mountTimeline } from "./timeline/mountTimeline.ts";
 import "./styles.css";
 
 const host = document.getElementById("app");
 if (!host) throw new Error("index.html: missing <div id=\"app\">");
 const app = createApp(host);
+mountTimeline(app);
 if (import.meta.env.DEV || import.meta.env.MODE === "test") window.__elbowroom = createDevHook(app);

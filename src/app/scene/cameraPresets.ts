@@ -10,8 +10,8 @@ export interface CameraPlacement {
 export const FOCUS: readonly [number, number, number] = [0, 1.3, 0];
 
 export const cameraPresets: Readonly<Record<CameraPreset, CameraPlacement>> = {
-  front: { position: [0, 1.3, 3.9], target: FOCUS },
-  side: { position: [3.9, 1.3, 0], target: FOCUS },
+  front: { position: [0, 1.3, 3.4], target: FOCUS },
+  side: { position: [3.4, 1.3, 0], target: FOCUS },
   top: { position: [0, 4.6, 0.001], target: [0, 1.2, 0] },
   perspective: { position: [2.2, 1.9, 3.1], target: FOCUS },
 };

@@ -1,0 +1,34 @@
+/**
+ * Mounts the animation features into the app: the timeline panel (bottom), project files and
+ * the Examples menu, autosave, and reference footage. Returns the pieces for tests and the page.
+ */
+import type { App } from "../app.ts";
+import { showBottomPanel } from "../ui/layout.ts";
+import { Autosave } from "./autosave.ts";
+import { Playback } from "./playback.ts";
+import { ProjectFiles } from "./projectFiles.ts";
+import { ReferenceFootage } from "./referenceFootage.ts";
+import { TimelinePanel } from "./timelinePanel.ts";
+import { TimelineState } from "./timelineState.ts";
+import "./timeline.css";
+
+export interface Timeline {
+  readonly state: TimelineState;
+  readonly playback: Playback;
+  readonly panel: TimelinePanel;
+  readonly files: ProjectFiles;
+  readonly autosave: Autosave;
+  readonly footage: ReferenceFootage;
+}
+
+export function mountTimeline(app: App): Timeline {
+  const state = new TimelineState();
+  const playback = new Playback(app, state);
+  const footage = new ReferenceFootage(app, state);
+  const panel = new TimelinePanel(app, state, playback, [footage.controls]);
+  app.layout.bottomPanel.append(panel.element);
+  showBottomPanel(app.layout);
+  const files = new ProjectFiles(app, state, playback);
+  const autosave = new Autosave(app, files);
+  return { state, playback, panel, files, autosave, footage };
+}
