@@ -24,6 +24,7 @@ import {
   type BoneName,
   type Pose,
   add3,
+  axisAngleQuat,
   boneNames,
   createPose,
   jointRotation,
@@ -124,12 +125,7 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
       joint.channels.forEach((c, k) => {
         const v = doc.values[row + joint.channelOffset + k];
         if (c.endsWith("position")) translation[AXIS_INDEX[c[0] as "X" | "Y" | "Z"]] += v;
-        else {
-          const h = (v * Math.PI) / 360;
-          const axis = AXES[c[0] as "X" | "Y" | "Z"];
-          step.set([axis[0] * Math.sin(h), axis[1] * Math.sin(h), axis[2] * Math.sin(h), Math.cos(h)]);
-          multiplyQuat(local, local, step);
-        }
+        else multiplyQuat(local, local, axisAngleQuat(step, AXES[c[0] as "X" | "Y" | "Z"], (v * Math.PI) / 180));
       });
       if (joint.parent < 0) {
         srcWorld[s].set(local);

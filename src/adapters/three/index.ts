@@ -1,0 +1,2 @@
+export * from "./humanoidPoseAdapter.ts";
+export * from "./vrmPoseAdapter.ts";

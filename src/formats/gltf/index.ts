@@ -1,0 +1,3 @@
+export * from "./figureScene.ts";
+export * from "./glbExport.ts";
+export * from "./nodeShims.ts";
