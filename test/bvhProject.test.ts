@@ -1,6 +1,18 @@
 import { describe, expect, it } from "vitest";
 import { allKeys } from "../src/animation/index.ts";
-import { angleBetweenQuat, createBodyModel, createFkData, distance3, forwardKinematics, maxAngleDifference } from "../src/core/index.ts";
+import {
+  angleBetweenQuat,
+  clonePose,
+  createArmChain,
+  createArmIk,
+  createBodyModel,
+  createFkData,
+  distance3,
+  forwardKinematics,
+  maxAngleDifference,
+  recoverArm,
+  solveArm,
+} from "../src/core/index.ts";
 import { exportBvh } from "../src/formats/bvh/bvhExport.ts";
 import { importBvh } from "../src/formats/bvh/bvhImport.ts";
 import { parseBvh } from "../src/formats/bvh/bvhParse.ts";
@@ -35,6 +47,29 @@ describe("BVH ↔ project", () => {
       forwardKinematics(model, clip.frames[frame], fk);
       const tip = model.landmarkIndex.get(key.arm!.articulator.landmark!)!;
       expect(distance3(key.arm!.target, fk.landmarkPosition[tip])).toBeLessThan(1e-9);
+    }
+  });
+
+  it("an imported arm's elbow elevation can be changed from its key with the hand staying on its target (1e-9 m)", () => {
+    const imported = importBvh(model, parseBvh(exportBvh(model, clip))).clip;
+    const keys = allKeys(projectFromClip(imported).animation).filter((k) => k.track === "rightArm");
+    const chain = createArmChain(model, "right");
+    const fk = createFkData(model);
+    for (const key of keys) {
+      const pose = clonePose(imported.frames[Math.round(key.time * clip.fps)]);
+      const ik = createArmIk("right", key.arm!.articulator, key.arm!.mode);
+      ik.target.set(key.arm!.target);
+      ik.wrist.set(key.arm!.wrist);
+      ik.elevation = key.arm!.elevation + 0.3;
+      solveArm(model, chain, pose, fk, ik);
+      expect(ik.status).toBe("ok"); // the elevation swings the elbow about the shoulder–target line: the reach is unchanged
+      forwardKinematics(model, pose, fk);
+      const tip = model.landmarkIndex.get(key.arm!.articulator.landmark!)!;
+      expect(distance3(fk.landmarkPosition[tip], key.arm!.target)).toBeLessThan(1e-9);
+      const back = recoverArm(model, chain, pose, fk, createArmIk("right", ik.articulator, ik.mode));
+      const turn = 2 * Math.PI;
+      const diff = back.elevation - ik.elevation;
+      expect(Math.abs(diff - turn * Math.round(diff / turn))).toBeLessThan(1e-9);
     }
   });
 });
