@@ -16,16 +16,18 @@ export class RequestError extends Error {
 
 /**
  * Runs `fn`, turning a DocumentError, or a core TypeError/RangeError about `field` (the core
- * names the field at the start of its message), into a RequestError. Other errors pass through.
+ * names the field at the start of its message: `field: …`, `field.sub: …`), into a
+ * RequestError. Other errors — bugs — pass through. With `field` "" only DocumentErrors convert.
  */
 export function asRequestError<T>(field: string, fn: () => T): T {
   try {
     return fn();
   } catch (e) {
     if (e instanceof DocumentError) throw new RequestError(e.path || "request", e.message.slice(e.path.length + 2));
-    if ((e instanceof TypeError || e instanceof RangeError) && e.message.startsWith(field)) {
+    if (field !== "" && (e instanceof TypeError || e instanceof RangeError)) {
       const colon = e.message.indexOf(": ");
-      throw new RequestError(e.message.slice(0, colon), e.message.slice(colon + 2));
+      const about = colon < 0 ? "" : e.message.slice(0, colon);
+      if (about === field || about.startsWith(`${field}.`) || about.startsWith(`${field}[`)) throw new RequestError(about, e.message.slice(colon + 2));
     }
     throw e;
   }

@@ -15,9 +15,8 @@ import {
   isInHand,
   vec3,
 } from "../core/index.ts";
-import { suggestName } from "../formats/documentError.ts";
+import { parseDocument, suggestName } from "../formats/documentError.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "../formats/jsonValues.ts";
-import { parseDocument } from "../formats/documentError.ts";
 import { poseDocumentSchema, poseFromDocument } from "../formats/poseDocument.ts";
 import type { ModelContext } from "./modelContext.ts";
 import { RequestError, asRequestError } from "./requestError.ts";
@@ -79,6 +78,7 @@ export function resolveArticulator(context: ModelContext, side: Side, spec: unkn
   return asRequestError("articulator", () => createArticulator(model, side, parsed));
 }
 
+const pointTarget = point3("[x, y, z], a world point in metres");
 const landmarkTarget = closedObject({ landmark: z.string({ error: "expected a landmark name" }) }, `a target { "landmark": name }`);
 
 /**
@@ -88,7 +88,7 @@ const landmarkTarget = closedObject({ landmark: z.string({ error: "expected a la
 export function resolveTarget(context: ModelContext, fk: FkData, side: Side, spec: unknown): Vec3 {
   const { model } = context;
   if (Array.isArray(spec)) {
-    const p = asRequestError("", () => parseDocument(point3("[x, y, z], a world point in metres"), spec, "target"));
+    const p = asRequestError("", () => parseDocument(pointTarget, spec, "target"));
     return vec3(p[0], p[1], p[2]);
   }
   if (spec === null || typeof spec !== "object") {
