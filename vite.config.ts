@@ -1,6 +1,6 @@
 // The posing app (index.html) plus every example page under examples/*/index.html, each its own
 // entry, so adding an example page needs no change here.
-import { existsSync, readdirSync } from "node:fs";
+import { existsSync, readFileSync, readdirSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { defineConfig } from "vite";
@@ -19,8 +19,19 @@ function pages(): Record<string, string> {
   return input;
 }
 
+/** The example pages with their <title>s, for the app's Examples menu (`__EXAMPLE_PAGES__`). */
+function examplePages(): { path: string; title: string }[] {
+  return Object.entries(pages())
+    .filter(([name]) => name.startsWith("examples/"))
+    .map(([name, file]) => {
+      const title = /<title>([^<]*)<\/title>/.exec(readFileSync(file, "utf8"))?.[1]?.replace(/^elbowroom\s*[—-]\s*/, "") ?? name;
+      return { path: `${name}/`, title };
+    });
+}
+
 export default defineConfig({
   root,
+  define: { __EXAMPLE_PAGES__: JSON.stringify(examplePages()) },
   build: {
     target: "es2022",
     chunkSizeWarningLimit: 1500,

@@ -63,6 +63,7 @@ export function createApp(host: HTMLElement): App {
 
   const menuBar = new MenuBar(["File", "Examples"]);
   menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(model, store.doc.pose), null, 2))));
+  for (const page of __EXAMPLE_PAGES__) menuBar.menu("Examples").addLink(page.title, page.path);
   layout.header.append(menuBar.element);
 
   const undo = () => {
