@@ -182,8 +182,8 @@ const projectSchema = closedObject(
   `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"? }`,
 );
 
-type ProjectJson = z.output<typeof projectSchema>;
-type KeyJson = ProjectJson["keys"][number];
+type ParsedProject = z.output<typeof projectSchema>;
+type KeyJson = ParsedProject["keys"][number];
 
 /**
  * Brings a document of any version this code knows to the current one, or says why it cannot.
@@ -330,6 +330,9 @@ function keyJson(model: BodyModel, key: Key) {
   out.interpolation = { ...key.interpolation };
   return out;
 }
+
+/** A project document as written by `projectToJson`: plain JSON data. */
+export type ProjectJson = ReturnType<typeof projectToJson>;
 
 /** The project as a JSON-ready document of the current version. */
 export function projectToJson(project: Project) {
