@@ -14,6 +14,7 @@ import {
   quat,
   rotateVec3,
   swingQuat,
+  toRotationVector,
 } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 
@@ -57,19 +58,7 @@ export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, 
     fromRotationVector(_swing, Math.PI * (u0 * a0[0] + u1 * a1[0]), Math.PI * (u0 * a0[1] + u1 * a1[1]), Math.PI * (u0 * a0[2] + u1 * a1[2]));
   }
   multiplyConjQuat(_twist, _swing, q); // twist = swing⁻¹ · q, a rotation about t
-  // Swing rotation vector (shorter way; swings are below 180° everywhere the arm can go).
-  let sx = _swing[0], sy = _swing[1], sz = _swing[2], sw = _swing[3];
-  if (sw < 0) {
-    sx = -sx;
-    sy = -sy;
-    sz = -sz;
-    sw = -sw;
-  }
-  const sn = Math.hypot(sx, sy, sz);
-  const k = sn > 1e-300 ? (2 * Math.atan2(sn, sw)) / sn : 2;
-  _v[0] = sx * k;
-  _v[1] = sy * k;
-  _v[2] = sz * k;
+  toRotationVector(_v, _swing); // the shorter way: swings stay below 180° wherever the arm can go
   out[outOffset] = dot3(_v, a0);
   out[outOffset + 1] = dot3(_v, a1);
   out[outOffset + 2] = twistAngle(_twist, t);

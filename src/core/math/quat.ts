@@ -111,7 +111,7 @@ export function toRotationVector(out: Vec3, q: ReadonlyQuat): Vec3 {
   }
   const s = Math.hypot(x, y, z);
   const angle = 2 * Math.atan2(s, w);
-  const k = s > 1e-12 ? angle / s : 2 / Math.max(w, 1e-300);
+  const k = s > 0 ? angle / s : 2;
   out[0] = x * k;
   out[1] = y * k;
   out[2] = z * k;
