@@ -294,6 +294,16 @@ describe("BVH parse errors", () => {
   const text = exportBvh(model, { fps: 30, frames: clip.frames.slice(0, 3) });
   const lines = text.split("\n");
 
+  it("reads joint names with spaces, as 3ds Max writes them", () => {
+    const spaced = text.replace("JOINT LeftArm", "JOINT Bip01 L UpperArm").replace("JOINT RightForeArm\n", "JOINT Bip01 R Forearm {\n");
+    const doc = parseBvh(spaced.replace(/(JOINT Bip01 R Forearm \{\n\s*)\{\n/, "$1"));
+    expect(doc.joints.map((j) => j.name)).toContain("Bip01 L UpperArm");
+    expect(doc.joints.map((j) => j.name)).toContain("Bip01 R Forearm");
+    const result = importBvh(model, doc);
+    expect(result.mapping.leftUpperArm).toBe("Bip01 L UpperArm");
+    expect(result.mapping.rightLowerArm).toBe("Bip01 R Forearm");
+  });
+
   it("names the line of a misspelt keyword", () => {
     const bad = lines.slice();
     const i = bad.findIndex((l) => l.includes("OFFSET") && l.includes("\t\t"));

@@ -97,6 +97,9 @@ export function parseBvh(text: string): BvhDocument {
   const readJoint = (keyword: Token, parent: number): void => {
     const nameToken = t.next("a joint name");
     if (nameToken.text === "{") throw new DocumentError(`line ${nameToken.line}`, `expected a joint name after "${keyword.text}", got "{"`);
+    // Names may hold spaces (3ds Max writes "Bip01 L UpperArm"): the rest of the keyword's line.
+    let name = nameToken.text;
+    for (let next = t.peek(); next && next.line === keyword.line && next.text !== "{"; next = t.peek()) name += ` ${t.next("").text}`;
     t.expect("{");
     const offset = readOffset();
     const channelsToken = t.expect("CHANNELS");
@@ -114,7 +117,7 @@ export function parseBvh(text: string): BvhDocument {
       channels.push(c.text as BvhChannel);
     }
     const index = joints.length;
-    const joint = { name: nameToken.text, parent, offset, channels, channelOffset: channelCount, endSite: null as [number, number, number] | null, line: keyword.line };
+    const joint = { name, parent, offset, channels, channelOffset: channelCount, endSite: null as [number, number, number] | null, line: keyword.line };
     joints.push(joint);
     channelCount += count;
     for (;;) {
@@ -122,7 +125,8 @@ export function parseBvh(text: string): BvhDocument {
       if (next.text === "}") return;
       if (next.text === "JOINT") readJoint(next, index);
       else if (next.text === "End") {
-        t.expect("Site");
+        const site = t.next('"Site"');
+        if (site.text.toLowerCase() !== "site") throw new DocumentError(`line ${site.line}`, `expected "Site" after "End", got ${quote(site.text)}`);
         t.expect("{");
         if (joint.endSite) throw new DocumentError(`line ${next.line}`, `joint ${quote(joint.name)} has a second End Site`);
         joint.endSite = readOffset();
