@@ -144,6 +144,30 @@ describe("posing app: IK", () => {
     expect(after.elev).toBeGreaterThan(before.elev);
   });
 
+  it("a target snapped to a clicked body point follows that body part", async () => {
+    await page.getByRole("button", { name: "right snap target to clicked point", exact: true }).click();
+    const px = await page.evaluate(() => {
+      const h = window.__elbowroom!;
+      const s = h.landmarks().leftUpperChest;
+      return h.project([s[0], s[1] + 0.05, s[2]]);
+    });
+    const hit = await page.evaluate(({ x, y }) => window.__elbowroom!.hitAt(x, y), px);
+    expect(hit.joint).toBe("upperChest");
+    await page.mouse.click(px.x, px.y);
+    await settled(page);
+    const settings = await hook((h) => h.settings().right);
+    expect(settings.binding.kind).toBe("bodyPoint");
+    const a0 = await hook((h) => ({ a: h.articulators().right, s: h.landmarks().sternum, status: h.ik().right.status }));
+    expect(a0.status).toBe("ok");
+    expect(dist(a0.a, hit.point!)).toBeLessThan(1e-6);
+    await setSlider("chest twist", 12);
+    await setSlider("spine flexion", 10);
+    const a1 = await hook((h) => ({ a: h.articulators().right, s: h.landmarks().sternum }));
+    expect(dist(a1.s, a0.s)).toBeGreaterThan(0.02);
+    // Rigid with the chest: the same distance from the sternum.
+    expect(Math.abs(dist(a1.a, a1.s) - dist(a0.a, a0.s))).toBeLessThan(1e-6);
+  });
+
   it("a target snapped to the chin follows it when the spine bends: the fingertip stays on the chin", async () => {
     await page.getByRole("combobox", { name: "right snap target" }).selectOption("chin");
     await settled(page);
