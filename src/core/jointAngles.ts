@@ -36,6 +36,7 @@ const _r = vec3();
 const _v = vec3();
 const _c = vec3();
 const _cols = [vec3(), vec3(), vec3()];
+
 const _angles = new Float64Array(3);
 const _jtj = new Float64Array(9);
 const _jtr = new Float64Array(3);
@@ -72,21 +73,21 @@ const IDENTITY = quat();
  * exact (three orthonormal axes); otherwise `out` holds a starting point (zeros if a0 ⊥̸ a1).
  */
 function taitBryan(out: Float64Array, a0: ReadonlyVec3, a1: ReadonlyVec3, a2: ReadonlyVec3 | null, q: ReadonlyQuat): boolean {
-  out.fill(0);
+  out[0] = out[1] = out[2] = 0;
   if (Math.abs(dot3(a0, a1)) > ORTHO_TOLERANCE) return false;
-  const third = cross3(_c, a0, a1);
+  const c = cross3(_c, a0, a1);
   let sign = 1;
   if (a2) {
-    const d = dot3(third, a2);
+    const d = dot3(c, a2);
     if (Math.abs(Math.abs(d) - 1) > ORTHO_TOLERANCE) return false;
     sign = d > 0 ? 1 : -1; // a left-handed triple: R(a2, θ) = R(−a2, −θ) and −a2 completes a right-handed one
   }
   // In the basis (a0, a1, c) the rotation is Rx(θ0)·Ry(θ1)·Rz(sign·θ2); m_ij = b_i · (q · b_j).
-  _cols[0].set(a0);
-  _cols[1].set(a1);
-  _cols[2].set(third);
-  const m = (i: number, j: number) => dot3(_cols[i], rotateVec3(_v, q, _cols[j]));
-  const m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m12 = m(1, 2), m22 = m(2, 2);
+  const m00 = dot3(a0, rotateVec3(_v, q, a0));
+  const m01 = dot3(a0, rotateVec3(_v, q, a1));
+  const m02 = dot3(a0, rotateVec3(_v, q, c));
+  const m12 = dot3(a1, _v);
+  const m22 = dot3(c, _v);
   const cosB = Math.hypot(m00, m01);
   out[1] = Math.atan2(m02, cosB);
   if (cosB > 1e-12) {
@@ -94,8 +95,8 @@ function taitBryan(out: Float64Array, a0: ReadonlyVec3, a1: ReadonlyVec3, a2: Re
     out[2] = sign * Math.atan2(-m01, m00);
   } else {
     // Gimbal lock: only θ0 ± θ2 is defined; put it all in θ0.
-    out[0] = Math.atan2(m(2, 1), m(1, 1));
-    out[2] = 0;
+    rotateVec3(_v, q, a1);
+    out[0] = Math.atan2(dot3(c, _v), dot3(a1, _v));
   }
   return a2 !== null;
 }
@@ -127,7 +128,8 @@ function refine(angles: Float64Array, joint: JointDef, q: ReadonlyQuat): void {
       angles[k] += step[k];
       size = Math.max(size, Math.abs(step[k]));
     }
-    if (size < 1e-15) break;
+    // Near a solution the steps shrink quadratically: one below 1e-12 rad leaves nothing to gain.
+    if (size < 1e-12) break;
   }
 }
 
