@@ -1,12 +1,13 @@
 /**
  * Builds the sign examples, examples/signs/*.json, with the library the app uses: the app's
  * signing posture, handshape presets, the arm solve onto points near body landmarks, and keys
- * with contacts and per-segment interpolation. Run: `npx tsx scripts/make-examples.ts`.
+ * with contacts and per-segment interpolation. Run: `npx tsx scripts/make-examples.ts`; a test
+ * checks that the committed files are exactly what this makes.
  * Signs and timings: ../shared/docs/anatomy.md (ASL-LEX 2.0 coding, dictionary prose).
  */
 import { writeFileSync } from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
+import { fileURLToPath, pathToFileURL } from "node:url";
 import {
   type Articulator,
   type ArmIk,
@@ -120,9 +121,11 @@ class Sign {
   }
 
   save(name: string): void {
-    writeFileSync(path.join(outDir, `${name}.json`), serializeProject(this.project));
+    built.push({ name, project: this.project });
   }
 }
+
+const built: { name: string; project: Project }[] = [];
 
 /** The app's default posture: arms lowered, elbows bent, hands in front of the body. */
 function signingPosture(sign: Sign): Pose {
@@ -224,9 +227,18 @@ function thankYou(): void {
     .save("thank-you");
 }
 
-food();
-idea();
-clothes();
-thumbTaps("mother", "chin", [70, 0, 0], -10);
-thumbTaps("father", "forehead", [70, 0, 0], -10);
-thankYou();
+/** Every sign example, built afresh. */
+export function buildSigns(): { name: string; project: Project }[] {
+  built.length = 0;
+  food();
+  idea();
+  clothes();
+  thumbTaps("mother", "chin", [70, 0, 0], -10);
+  thumbTaps("father", "forehead", [70, 0, 0], -10);
+  thankYou();
+  return [...built];
+}
+
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
+  for (const { name, project } of buildSigns()) writeFileSync(path.join(outDir, `${name}.json`), serializeProject(project));
+}

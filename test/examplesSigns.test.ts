@@ -2,7 +2,8 @@ import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { type FkData, createFkData, createPose, distance3, forwardKinematics } from "../src/core/index.ts";
 import { animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
-import { type Project, parseProject } from "../src/formats/projectDocument.ts";
+import { type Project, parseProject, serializeProject } from "../src/formats/projectDocument.ts";
+import { buildSigns } from "../scripts/make-examples.ts";
 
 const FPS = 120;
 
@@ -58,6 +59,14 @@ function expectTaps(name: string, articulators: string[], target: string) {
 }
 
 describe("sign examples, checked by their contacts", () => {
+  it("the committed files are what scripts/make-examples.ts makes", () => {
+    const signs = buildSigns();
+    expect(signs.map((s) => s.name)).toEqual(["food", "idea", "clothes", "mother", "father", "thank-you"]);
+    for (const { name, project } of signs) {
+      expect(serializeProject(project), name).toBe(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
+    }
+  });
+
   it("FOOD: the flat-O fingertips come within 1 cm of the mouth twice, ≈0.4 s a tap", () => {
     expectTaps("food", ["rightIndexTip", "rightMiddleTip"], "mouth");
   });
