@@ -1,7 +1,8 @@
 /**
  * Reference footage: a video or image of the sign from the front or the side, shown over that
  * view of the viewport at a chosen opacity (it lets pointer events through) and kept at the
- * timeline's time (clip time = offset + animation time). The project stores the file's name,
+ * timeline's time (clip time = offset + animation time): seeked while scrubbing, played at the
+ * real rate during playback and re-seeked only when it drifts. The project stores the file's name,
  * kind, opacity and offset; the media itself stays on the user's disk and is loaded again.
  */
 import type { ReferenceClip } from "../../formats/projectDocument.ts";
@@ -55,6 +56,7 @@ export class ReferenceFootage {
     app.store.subscribe(() => this.layout());
     app.ui.subscribe(() => this.layout());
     state.subscribe((changed) => {
+      if (changed.has("playing")) this.playOrPause();
       if (changed.has("time")) this.sync();
     });
     this.layout();
@@ -101,12 +103,26 @@ export class ReferenceFootage {
     this.note.textContent = clip ? `${clip.source}${this.media.has(this.currentView) ? "" : " (load the file again)"}` : "";
   }
 
+  /** Playing videos drift from the clock a little; more than this and they are re-seeked (seconds). */
+  private static readonly DRIFT = 0.1;
+
   private sync(): void {
+    const { playing, time } = this.state.value;
     for (const v of VIEWS) {
       const m = this.media.get(v);
       const clip = this.clip(v);
       if (!(m instanceof HTMLVideoElement) || !clip || !(m.duration > 0)) continue;
-      m.currentTime = Math.min(m.duration, Math.max(0, clip.offset + this.state.value.time));
+      const want = Math.min(m.duration, Math.max(0, clip.offset + time));
+      if (!playing || Math.abs(m.currentTime - want) > ReferenceFootage.DRIFT) m.currentTime = want;
     }
+  }
+
+  private playOrPause(): void {
+    for (const m of this.media.values()) {
+      if (!(m instanceof HTMLVideoElement)) continue;
+      if (this.state.value.playing) void m.play().catch(() => undefined);
+      else m.pause();
+    }
+    this.sync();
   }
 }
