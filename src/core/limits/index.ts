@@ -5,3 +5,4 @@ export * from "./violations.ts";
 export { type ArcSet, createArcSet, arcSetContains, nearestInArcSet } from "./circleArcs.ts";
 export * from "./feasibleElevation.ts";
 export * from "./limitedSolve.ts";
+export * from "./heldHand.ts";
