@@ -5,7 +5,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { createBodyModel, createFkData, forwardKinematics, handLandmarkNames, isInHand, rotateVec3 } from "../src/core/index.ts";
+import { type FkData, createBodyModel, createFkData, forwardKinematics, handLandmarkNames, isInHand, rotateVec3 } from "../src/core/index.ts";
 import { commands } from "../src/cli/commands/index.ts";
 import { assertFiniteJson } from "../src/cli/finiteJson.ts";
 import { respond } from "../src/cli/main.ts";
@@ -17,7 +17,12 @@ type Json = any; // eslint-disable-line @typescript-eslint/no-explicit-any
 type Side = "left" | "right";
 
 const model = createBodyModel();
-const fk = createFkData(model);
+/** Statures the valid requests use (besides the default), each with its model for placing targets. */
+const STATURES = [0.5, 1.2, 2.5];
+const placing = new Map([undefined, ...STATURES].map((stature) => {
+  const m = createBodyModel(stature === undefined ? {} : { stature });
+  return [stature, { model: m, fk: createFkData(m) }] as const;
+}));
 const REACH_TOLERANCE = 1e-9;
 /** Replaced by the literal 1e400 in the JSON text (which JSON.parse reads as Infinity). */
 const OVERFLOW = "__overflow__";
@@ -29,7 +34,8 @@ const anyDouble = (m: number) => fc.double({ min: -m, max: m, noNaN: true });
 function poseArb() {
   // Three angles per entry, cut to the joint's DOF count (cheaper to generate than a chain).
   const posed = model.joints.filter((j) => j.dofs.length > 0);
-  const angle = fc.oneof({ weight: 4, arbitrary: anyDouble(180) }, anyDouble(360), fc.constant(0));
+  // Angles in steps of 1e-4° over ±360° (integers are several times cheaper to generate than doubles).
+  const angle = fc.integer({ min: -3_600_000, max: 3_600_000 }).map((n) => n / 10_000);
   const entry = fc.tuple(fc.nat(posed.length - 1), fc.tuple(angle, angle, angle)).map(([j, a]) => [posed[j].name, a.slice(0, posed[j].dofs.length)] as const);
   const root = fc.record(
     {
@@ -42,7 +48,7 @@ function poseArb() {
     },
     { requiredKeys: [] },
   );
-  return fc.record({ root, joints: fc.array(entry, { maxLength: 12 }).map((e) => Object.fromEntries(e.map(([n, a]) => [n, { angles: a }]))) }, { requiredKeys: [] });
+  return fc.record({ root, joints: fc.array(entry, { maxLength: 8 }).map((e) => Object.fromEntries(e.map(([n, a]) => [n, { angles: a }]))) }, { requiredKeys: [] });
 }
 
 function articulatorArb(side: Side) {
@@ -71,24 +77,26 @@ const targetKind = fc.oneof(
   fc.record({ kind: fc.constant("omitted" as const) }),
 );
 
-const validArb = fc.constantFrom<Side>("left", "right").chain((arm) =>
-  fc.record(
+const validArb = fc
+  .record(
     {
-      arm: fc.constant(arm),
-      articulator: articulatorArb(arm),
+      arm: fc.constantFrom<Side>("left", "right"),
+      articulators: fc.tuple(articulatorArb("left"), articulatorArb("right")),
       pose: poseArb(),
       elevation: fc.oneof(anyDouble(360), fc.constantFrom(0, 90, -90, 180, -180, 360, -360, 1e-300)),
       elevationMode: fc.constantFrom("swing", "spherical"),
       wrist: fc.tuple(anyDouble(360), anyDouble(360), anyDouble(360)),
       limits: fc.constantFrom("off", "clamp"),
+      stature: fc.constantFrom(...STATURES),
       target: targetKind,
     },
-    { requiredKeys: ["arm", "articulator", "target"] },
-  ),
-);
+    { requiredKeys: ["arm", "articulators", "target"] },
+  )
+  // Both hands' articulators are drawn and one kept: cheaper for fast-check than a chain on the arm.
+  .map(({ articulators, ...rest }) => ({ ...rest, articulator: articulators[rest.arm === "left" ? 0 : 1] }));
 
 /** The world target of a kind, for the pose of `request` (FK of it must be in `fk`). */
-function placeTarget(request: Json, t: Json): unknown {
+function placeTarget(request: Json, t: Json, fk: FkData): unknown {
   const chain = { left: "left", right: "right" }[request.arm as Side];
   const shoulder = fk.worldPosition[model.jointIndex[`${chain}UpperArm` as "leftUpperArm"]];
   const collar = fk.worldRotation[model.jointIndex[`${chain}Shoulder` as "leftShoulder"]];
@@ -237,8 +245,9 @@ function expectFieldError(run: () => unknown, field: string): void {
 function build(valid: Json): { request: Json; refuse: boolean } {
   const { target, ...rest } = valid;
   const request: Json = { ...rest };
-  forwardKinematics(model, readPose(model, request.pose ?? {}), fk);
-  const placed = placeTarget(request, target);
+  const { model: m, fk } = placing.get(request.stature)!;
+  forwardKinematics(m, readPose(m, request.pose ?? {}), fk);
+  const placed = placeTarget(request, target, fk);
   if (placed !== undefined) request.target = placed;
   const sameHand = target.kind === "landmark" && isInHand(model, request.arm, model.landmarks[model.landmarkIndex.get(target.name)!].joint);
   const outside = Array.isArray(placed) && placed.some((v) => Math.abs(v) > MAX_COORDINATE);

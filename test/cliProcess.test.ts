@@ -62,6 +62,15 @@ describe("the elbowroom process", () => {
     expect(out[3].status).toBe("unreachable");
   });
 
+  it("reads a request file that starts with a byte-order mark, and an empty request as {}", () => {
+    const r = cli(["fk"], '\uFEFF{ "pose": {} }');
+    expect(r.code, r.stderr).toBe(0);
+    expect(JSON.parse(r.stdout).positions.hips).toEqual([0, 0.9275, 0]);
+    const s = cli(["skeleton"], "");
+    expect(s.code, s.stderr).toBe(0);
+    expect(JSON.parse(s.stdout).stature).toBe(1.75);
+  });
+
   it("lists the commands with --help", () => {
     const r = cli(["--help"], "");
     expect(r.code).toBe(0);

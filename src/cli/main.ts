@@ -42,8 +42,10 @@ export function usage(): string {
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
   let request: unknown;
+  // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
+  const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
   try {
-    request = text.trim() === "" ? {} : JSON.parse(text);
+    request = body.trim() === "" ? {} : JSON.parse(body);
   } catch (e) {
     throw new RequestError("request", `invalid JSON (${(e as Error).message})`);
   }
