@@ -20,13 +20,14 @@ function expected(j: number, s: number, facing: number, hipsAtRest: Vector3): Ve
 }
 
 describe("three.js humanoid adapter", () => {
-  for (const { scale, facing, names } of [
-    { scale: 1, facing: 0, names: "VRM" },
-    { scale: 1.7, facing: Math.PI, names: "Mixamo" },
+  for (const { scale, facing, names, palmTurn } of [
+    { scale: 1, facing: 0, names: "VRM", palmTurn: 0 },
+    { scale: 1.7, facing: Math.PI, names: "Mixamo", palmTurn: 0 },
+    { scale: 0.8, facing: 0.5, names: "VRM", palmTurn: Math.PI / 2 },
   ] as const) {
-    it(`puts the bones of an A-pose character with other bone axes where FK puts them (${names} names, scale ${scale}, 1e-5 m scaled)`, () => {
+    it(`puts the bones of an A-pose character with other bone axes where FK puts them (${names} names, scale ${scale}, palms turned ${palmTurn.toFixed(2)} rad, 1e-5 m scaled)`, () => {
       const name = names === "VRM" ? undefined : (b: BoneName) => `mixamorig:${bvhExportName[b]}`;
-      const character = createAPoseCharacter(model, { scale, facing, name });
+      const character = createAPoseCharacter(model, { scale, facing, name, palmTurn });
       const adapter = HumanoidPoseAdapter.fromObject(model, character.root);
       expect(adapter.missing).toEqual([]);
       expect(adapter.scale).toBeCloseTo(scale, 9);

@@ -1,6 +1,6 @@
 /**
  * A skinned three.js character built in code that is deliberately unlike the model's rest: arms
- * in an A-pose, every bone's local +Y along the bone with its own roll (the Blender/Mixamo habit,
+ * in an A-pose (hands optionally turned about the forearm), every bone's local +Y along the bone with its own roll (the Blender/Mixamo habit,
  * where the model's frames are world-aligned), any size, turned to face any way. The adapter
  * example poses it; the adapter test checks its bones against the model's FK.
  */
@@ -18,13 +18,15 @@ import {
 } from "three";
 import { mergeGeometries } from "three/examples/jsm/utils/BufferGeometryUtils.js";
 import { type BodyModel, type BoneName, boneNames } from "../../src/core/index.ts";
-import { directionTarget, modelRestPositions } from "../../src/formats/bvh/restAlignment.ts";
+import { directionTarget } from "../../src/formats/bvh/restAlignment.ts";
 
 export interface APoseCharacterOptions {
   /** Size relative to the model (default 1). */
   readonly scale?: number;
   /** How far the arms hang below horizontal, radians (default 40°). */
   readonly armDown?: number;
+  /** Turn of each hand about its forearm from palms-down, radians (default 0; positive turns the palms forward). */
+  readonly palmTurn?: number;
   /** Turn of the whole character about the vertical, radians (default 0: facing +Z). */
   readonly facing?: number;
   /** Name of each bone (default: the VRM name). */
@@ -40,25 +42,32 @@ export interface APoseCharacter {
 export function createAPoseCharacter(model: BodyModel, options: APoseCharacterOptions = {}): APoseCharacter {
   const scale = options.scale ?? 1;
   const armDown = options.armDown ?? (40 * Math.PI) / 180;
+  const palmTurn = options.palmTurn ?? 0;
   const name = options.name ?? ((b: BoneName) => b);
-  const modelRest = modelRestPositions(model);
 
-  // Rest world positions: the model's T-pose with each arm swung down about its shoulder.
-  const below = (j: number, side: string) => {
-    for (let k = model.joints[j].parent; k >= 0; k = model.joints[k].parent) if (model.joints[k].name === `${side}UpperArm`) return true;
+  // The rest: the model's T-pose with each arm swung down about its shoulder and each hand turned
+  // about its forearm. turn(j) is how bone j (from joint j onwards) is turned from the T-pose.
+  const armTurn = (side: "left" | "right") => new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), side === "left" ? -armDown : armDown);
+  const handTurn = (side: "left" | "right") => {
+    const forearm = new Vector3(side === "left" ? 1 : -1, 0, 0).applyQuaternion(armTurn(side));
+    return new Quaternion().setFromAxisAngle(forearm, side === "left" ? -palmTurn : palmTurn).multiply(armTurn(side));
+  };
+  const within = (j: number, ancestor: string) => {
+    for (let k = j; k >= 0; k = model.joints[k].parent) if (model.joints[k].name === ancestor) return true;
     return false;
   };
-  const turn = { left: new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), -armDown), right: new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), armDown) };
-  const aPose = (j: number, local?: ArrayLike<number>) => {
-    const p = new Vector3().fromArray(local ?? modelRest[j]);
+  const turn = model.joints.map((j) => {
     for (const side of ["left", "right"] as const) {
-      const shoulder = new Vector3().fromArray(modelRest[model.jointIndex[`${side}UpperArm`]]);
-      if (local === undefined && below(j, side)) return p.sub(shoulder).applyQuaternion(turn[side]).add(shoulder).multiplyScalar(scale);
-      if (local !== undefined && (below(j, side) || model.joints[j].name === `${side}UpperArm`)) return p.applyQuaternion(turn[side]).multiplyScalar(scale);
+      if (within(j.index, `${side}Hand`)) return handTurn(side);
+      if (within(j.index, `${side}UpperArm`)) return armTurn(side);
     }
-    return p.multiplyScalar(scale);
-  };
-  const position = model.joints.map((j) => aPose(j.index));
+    return new Quaternion();
+  });
+  const position: Vector3[] = [];
+  for (const j of model.joints) {
+    const offset = new Vector3().fromArray(j.offset).multiplyScalar(scale);
+    position.push(j.parent < 0 ? offset : offset.applyQuaternion(turn[j.parent]).add(position[j.parent]));
+  }
 
   // Bone frames: local +Y along the bone, rolled by a different angle for every bone.
   const rotation = model.joints.map((j) => {
@@ -68,7 +77,7 @@ export function createAPoseCharacter(model: BodyModel, options: APoseCharacterOp
         ? new Vector3(0, 1, 0)
         : "joint" in target
           ? position[target.joint].clone().sub(position[j.index])
-          : aPose(j.index, model.landmarks[target.landmark].offset);
+          : new Vector3().fromArray(model.landmarks[target.landmark].offset).applyQuaternion(turn[j.index]);
     const along = new Quaternion().setFromUnitVectors(new Vector3(0, 1, 0), d.normalize());
     return along.multiply(new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.37 * (j.index + 1)));
   });

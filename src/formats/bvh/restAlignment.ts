@@ -9,9 +9,31 @@
  * and A_p the parent's correction. Starting from the parent's correction means a hand already
  * turned by its arm's A-pose needs no swing of its own, and only what really differs is swung;
  * a bone whose direction the other skeleton does not give keeps its parent's correction.
- * The twist about each bone is the minimal one — what a rest pose made by swinging bones gives.
+ *
+ * A direction fixes all but the twist about the bone. Where a second direction across the bone
+ * is known in both skeletons — across the knuckles for a hand (palms down or palms in), from
+ * collar to collar for the upper chest — the correction is also turned about the bone until the
+ * two agree; elsewhere the twist is the minimal one, what a rest pose made by swinging bones has.
  */
-import { type BodyModel, type BoneName, type Quat, type ReadonlyVec3, distance3, multiplyQuat, normalize3, quat, rotateVec3, sub3, swingQuat, vec3 } from "../../core/index.ts";
+import {
+  type BodyModel,
+  type BoneName,
+  type Quat,
+  type ReadonlyVec3,
+  axisAngleQuat,
+  cross3,
+  distance3,
+  dot3,
+  length3,
+  multiplyQuat,
+  normalize3,
+  quat,
+  rotateVec3,
+  scale3,
+  sub3,
+  swingQuat,
+  vec3,
+} from "../../core/index.ts";
 
 /** What alignment needs of the other skeleton, all in one world frame at its rest. */
 export interface OtherRest {
@@ -72,9 +94,41 @@ export function restCorrections(model: BodyModel, other: OtherRest): Quat[] {
     normalize3(dOther, dOther);
     rotateVec3(dModel, parentCorrection, dModel);
     if (swingQuat(swing, dModel, dOther)) multiplyQuat(correction[b], swing, parentCorrection);
+    alignTwist(model, other, rest, b, dOther, correction[b]);
   }
   return correction;
 }
+
+/** Pairs of joints whose difference runs across bone `name` (first pair both skeletons have). */
+function acrossPairs(name: BoneName): [BoneName, BoneName][] {
+  const hand = /^(left|right)Hand$/.exec(name);
+  if (hand) {
+    const f = (finger: string) => `${hand[1]}${finger}Proximal` as BoneName;
+    return [[f("Little"), f("Index")], [f("Ring"), f("Index")], [f("Little"), f("Middle")], [f("Middle"), f("Index")]];
+  }
+  return name === "upperChest" ? [["rightShoulder", "leftShoulder"]] : [];
+}
+
+const _across = vec3(), _otherAcross = vec3(), _along = vec3(), _twist = quat(), _cross = vec3();
+
+/** Turns `correction` about the unit bone direction `axis` so that the bone's across-direction matches. */
+function alignTwist(model: BodyModel, other: OtherRest, rest: Float64Array[], b: number, axis: ReadonlyVec3, correction: Quat): void {
+  for (const [from, to] of acrossPairs(model.joints[b].name)) {
+    const i = model.jointIndex[from], j = model.jointIndex[to];
+    const p = other.joint(i), q = other.joint(j);
+    if (p === null || q === null) continue;
+    rotateVec3(_across, correction, sub3(_across, rest[j], rest[i]));
+    sub3(_otherAcross, q, p);
+    // Both across-directions made perpendicular to the bone; the turn is the angle between them.
+    const u = sub3(_across, _across, scale3(_along, axis, dot3(_across, axis)));
+    const w = sub3(_otherAcross, _otherAcross, scale3(_along, axis, dot3(_otherAcross, axis)));
+    if (!(length3(u) > 1e-9 && length3(w) > 1e-9)) continue;
+    const angle = Math.atan2(dot3(axis, cross3(_cross, u, w)), dot3(u, w));
+    multiplyQuat(correction, axisAngleQuat(_twist, axis, angle), correction);
+    return;
+  }
+}
+
 
 /**
  * Metres of the model per unit of the other skeleton: the ratio of the summed lengths of the
