@@ -3,7 +3,7 @@
  * so the next IK edit starts exactly where the pose is.
  */
 import { ikJson } from "../armJson.ts";
-import { recoverRequestArm } from "../armRequest.ts";
+import { recoveredArmIk } from "../armRequest.ts";
 import { feasibleElevationJson, violationsJson } from "../limitsJson.ts";
 import { modelContext } from "../modelContext.ts";
 import { armField, articulatorField, elevationModeField, parseRequest, poseField, requestPose, requirePresent, statureField } from "../requestFields.ts";
@@ -19,7 +19,7 @@ export const recoverCommand: Command = {
     );
     const context = modelContext(req.stature);
     const pose = requestPose(context, requirePresent(req.pose, "pose", 'a pose { "root"?, "joints"? }'));
-    const { ik } = recoverRequestArm(context, pose, req.arm, req.articulator, req.elevationMode);
+    const ik = recoveredArmIk(context, pose, req.arm, req.articulator, req.elevationMode);
     return { ik: { ...ikJson(ik), feasibleElevation: feasibleElevationJson(context, pose, ik) }, violations: violationsJson(context, pose) };
   },
 };

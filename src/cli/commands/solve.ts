@@ -8,7 +8,7 @@ import { z } from "zod";
 import { type ArmIk, type LimitedArmStatus, type Pose, add3, forwardKinematics, rotateVec3, solveArmWithLimits, vec3 } from "../../core/index.ts";
 import { DEG } from "../../formats/jsonValues.ts";
 import { ikJson } from "../armJson.ts";
-import { recoverRequestArm } from "../armRequest.ts";
+import { recoveredArmIk } from "../armRequest.ts";
 import { bodyJson, vecJson } from "../bodyJson.ts";
 import { feasibleElevationJson, violationsJson } from "../limitsJson.ts";
 import { type ModelContext, modelContext } from "../modelContext.ts";
@@ -75,7 +75,7 @@ export const solveCommand: Command = {
     const context = modelContext(req.stature);
     const { model, fk } = context;
     const pose = requestPose(context, req.pose);
-    const { ik } = recoverRequestArm(context, pose, req.arm, req.articulator, req.elevationMode);
+    const ik = recoveredArmIk(context, pose, req.arm, req.articulator, req.elevationMode);
     forwardKinematics(model, pose, fk);
     ik.target.set(req.target === undefined ? ik.target : resolveTarget(context, fk, req.arm, req.target));
     if (req.elevation !== undefined) ik.elevation = req.elevation * DEG;
