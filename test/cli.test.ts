@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { createBodyModel, createFkData, createPose, forwardKinematics, multiplyQuat, quat, rotateVec3, swingQuat, vec3 } from "../src/core/index.ts";
 import { commands } from "../src/cli/commands/index.ts";
+import { respond } from "../src/cli/main.ts";
 import { RequestError } from "../src/cli/requestError.ts";
 import { readPose } from "../src/formats/poseDocument.ts";
 
@@ -241,5 +242,13 @@ describe("recover", () => {
     const { ik } = run("recover", { pose: {}, arm: "right", articulator: "rightPalm" });
     expect(ik.elbow).toBe(0);
     expect(ik.wrist).toEqual([0, 0, 0]);
+  });
+});
+
+describe("the final output check", () => {
+  it("refuses to write a non-finite number, naming where it is (a bug, not output)", () => {
+    const broken = { summary: "", run: () => ({ ik: { wrist: [0, Number.NaN, 0] } }) };
+    expect(() => respond(broken, "{}")).toThrow("internal error: response.ik.wrist[1] is not a finite number");
+    expect(() => respond(broken, "{}")).not.toThrow(RequestError);
   });
 });

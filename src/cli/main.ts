@@ -66,8 +66,11 @@ function write(stream: Writable, text: string | Uint8Array): Promise<void> {
   });
 }
 
+/** One line: a RequestError's message, or anything else as an internal error (a bug). */
 function errorText(e: unknown): string {
-  return e instanceof RequestError ? e.message : `internal error: ${e instanceof Error ? e.stack ?? e.message : String(e)}`.split("\n")[0];
+  if (e instanceof RequestError) return e.message;
+  const message = (e instanceof Error ? e.message : String(e)).split("\n")[0];
+  return message.startsWith("internal error") ? message : `internal error: ${message}`;
 }
 
 async function runLines(command: Command, io: Io): Promise<number> {
