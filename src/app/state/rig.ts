@@ -8,7 +8,7 @@
 import { type ArmChain, createArmChain } from "../../core/armChain.ts";
 import { type ArmIk, type ArmStatus, createArmIk } from "../../core/armIk.ts";
 import { recoverArm } from "../../core/armRecovery.ts";
-import { solveArm } from "../../core/armSolver.ts";
+import { type LimitMode, solveArmWithLimits } from "../../core/limits/limitedSolve.ts";
 import { type Articulator, createArticulator } from "../../core/articulator.ts";
 import { type BodyModel, isInHand } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
@@ -30,6 +30,8 @@ export class Rig {
    */
   readonly shownTarget: Readonly<Record<Side, Vec3>>;
   readonly reach: Record<Side, { status: ArmStatus; distance: number }>;
+  /** Joint limits for IK solves and FK shoulder sliders: "clamp" keeps the arms within them (UI setting, not undone). */
+  limits: LimitMode = "off";
   private readonly held: Record<Side, boolean> = { left: false, right: false };
   private readonly cache = new WeakMap<ArticulatorRef, Articulator>();
   private readonly scratch = vec3();
@@ -49,7 +51,7 @@ export class Rig {
   /** Solves `side` onto `ik.target` as it stands and keeps the request for display until the next settle ends. */
   solve(doc: AppDocument, side: Side): void {
     const ik = this.ik[side];
-    solveArm(this.model, this.chains[side], doc.pose, this.fk, ik);
+    solveArmWithLimits(this.model, this.chains[side], doc.pose, this.fk, ik, { limits: this.limits });
     this.shownTarget[side].set(ik.target);
     this.reach[side].status = ik.status;
     this.reach[side].distance = ik.distance;

@@ -4,6 +4,7 @@
  * "leftLowerArm flexion". The selected joint's group is highlighted and scrolled into view.
  */
 import type { BodyModel } from "../../core/bodyModel.ts";
+import { stopAtLimit } from "../../core/limits/angleStop.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
 import { type SetAnglePayload, setAngle } from "../state/poseEdits.ts";
 import type { UiState } from "../state/uiState.ts";
@@ -27,7 +28,8 @@ export function fkControl(store: DocumentStore, dof: number, label: string, capt
     digits: 1,
     edit: setAngle,
     payload: (v) => {
-      payload.value = v / DEG;
+      // With joint limits on, the slider stops where the joint meets them (the shoulder's cone too).
+      payload.value = store.rig.limits === "clamp" ? stopAtLimit(model, store.doc.pose, dof, v / DEG) : v / DEG;
       return payload;
     },
     read: () => store.doc.pose.angles[dof] * DEG,

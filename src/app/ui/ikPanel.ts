@@ -5,6 +5,7 @@
  */
 import { handLandmarkNames } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
+import { createElevationIntervals, feasibleElevation } from "../../core/limits/feasibleElevation.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
 import { bindTarget, setArticulator, setElevation, setElevationMode, setIkWrist, setTarget } from "../state/ikEdits.ts";
 import type { UiState } from "../state/uiState.ts";
@@ -32,6 +33,9 @@ export class ArmIkPanel {
   private readonly snapButton: HTMLButtonElement;
   private readonly controls: { sync(): void }[] = [];
   private readonly readout: HTMLElement;
+  /** Under the elevation slider: its feasible stretches (joint limits) bright, the rest grey. */
+  private readonly feasibleBar: HTMLElement;
+  private readonly feasible = createElevationIntervals();
 
   constructor(
     private readonly store: DocumentStore,
@@ -113,6 +117,8 @@ export class ArmIkPanel {
       this.controls.push(c, f);
     });
     this.controls.push(elevation);
+    this.feasibleBar = el("div", { class: "feasible-bar", role: "img", "aria-label": `${side} feasible elevations` });
+    elevation.row.append(this.feasibleBar);
 
     this.readout = el("dl", { class: "readout", "aria-label": `${side} IK parameters` });
 
@@ -179,7 +185,29 @@ export class ArmIkPanel {
     if (this.snapSelect.value !== bv) this.snapSelect.value = bv;
     if (this.modeSelect.value !== settings.mode) this.modeSelect.value = settings.mode;
     for (const c of this.controls) c.sync();
+    this.syncFeasible();
     this.syncReadout();
+  }
+
+  /** The exact feasible elevations of the arm as it stands (its target, articulator and wrist). */
+  private syncFeasible(): void {
+    const rig = this.store.rig;
+    const set = feasibleElevation(this.store.model, rig.chains[this.side], this.store.doc.pose, rig.fk, rig.ik[this.side], this.feasible);
+    const pct = (r: number) => fixed(((r * DEG + 180) / 360) * 100, 2);
+    const stops: string[] = [];
+    const text: string[] = [];
+    for (let i = 0; i < set.count; i++) {
+      const a = pct(set.from[i]), b = pct(set.to[i]);
+      stops.push(`var(--limit-off) ${a}%`, `var(--ok) ${a}%`, `var(--ok) ${b}%`, `var(--limit-off) ${b}%`);
+      text.push(`${fixed(set.from[i] * DEG, 1)}…${fixed(set.to[i] * DEG, 1)}°`);
+    }
+    const background = stops.length ? `linear-gradient(to right, var(--limit-off) 0%, ${stops.join(", ")}, var(--limit-off) 100%)` : "var(--limit-off)";
+    if (this.feasibleBar.style.background !== background) this.feasibleBar.style.background = background;
+    const title = text.length ? `within joint limits: ${text.join(", ")}` : "no elevation is within the joint limits";
+    if (this.feasibleBar.title !== title) {
+      this.feasibleBar.title = title;
+      this.feasibleBar.dataset.intervals = JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG]));
+    }
   }
 
   private syncReadout(): void {

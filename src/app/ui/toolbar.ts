@@ -18,6 +18,7 @@ export class Toolbar {
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
   private readonly gizmoButton: HTMLButtonElement;
+  private readonly limitsButton: HTMLButtonElement;
 
   constructor(
     private readonly store: DocumentStore,
@@ -45,10 +46,18 @@ export class Toolbar {
       button("Copy R→L", () => guarded(() => store.apply(copyArm, { from: "right" })), { title: "Copy the right arm's pose to the left arm" }),
     ]);
     this.gizmoButton = button("Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view" });
+    this.limitsButton = button(
+      "Joint limits",
+      () => {
+        store.rig.limits = store.rig.limits === "clamp" ? "off" : "clamp";
+        this.sync();
+      },
+      { "aria-pressed": "false", title: "Keep IK solves and FK shoulder sliders within the anatomical joint limits" },
+    );
     this.element = el("div", { class: "toolbar", role: "toolbar", "aria-label": "Tools" }, [
       views,
       edits,
-      el("div", { class: "group" }, [this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
+      el("div", { class: "group" }, [this.limitsButton, this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
     ]);
     ui.subscribe(() => this.sync());
     this.sync();
@@ -61,6 +70,7 @@ export class Toolbar {
       b.setAttribute("aria-pressed", String(on));
     }
     this.gizmoButton.setAttribute("aria-pressed", String(v.gizmo));
+    this.limitsButton.setAttribute("aria-pressed", String(this.store.rig.limits === "clamp"));
     this.undoButton.disabled = !this.store.canUndo;
     this.redoButton.disabled = !this.store.canRedo;
     this.undoButton.title = this.store.undoLabel ? `Undo ${this.store.undoLabel} (Ctrl+Z)` : "Nothing to undo";

@@ -6,3 +6,4 @@ export { type ArcSet, createArcSet, arcSetContains, nearestInArcSet } from "./ci
 export * from "./feasibleElevation.ts";
 export * from "./limitedSolve.ts";
 export * from "./heldHand.ts";
+export * from "./angleStop.ts";
