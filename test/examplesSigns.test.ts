@@ -35,6 +35,17 @@ function sample(name: string): Sampled {
   return { project, times, at: (f, l) => frames[f][model.landmarkIndex.get(l)!] };
 }
 
+function expectSameJson(a: unknown, b: unknown, where: string): void {
+  if (typeof a === "number" && typeof b === "number") {
+    expect(Math.abs(a - b), where).toBeLessThanOrEqual(1e-9 * Math.max(1, Math.abs(b)));
+  } else if (a !== null && b !== null && typeof a === "object" && typeof b === "object") {
+    expect(Object.keys(a), where).toEqual(Object.keys(b));
+    for (const k of Object.keys(a)) expectSameJson((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], `${where}.${k}`);
+  } else {
+    expect(a, where).toEqual(b);
+  }
+}
+
 /** Runs of consecutive frames where `inside` holds: [first, last] frame indices. */
 function episodes(count: number, inside: (frame: number) => boolean): [number, number][] {
   const out: [number, number][] = [];
@@ -59,11 +70,14 @@ function expectTaps(name: string, articulators: string[], target: string) {
 }
 
 describe("sign examples, checked by their contacts", () => {
-  it("the committed files are what scripts/make-examples.ts makes", () => {
+  it("the committed files are what scripts/make-examples.ts makes (numbers within 1e-9)", () => {
     const signs = buildSigns();
     expect(signs.map((s) => s.name)).toEqual(["food", "idea", "clothes", "mother", "father", "thank-you"]);
     for (const { name, project } of signs) {
-      expect(serializeProject(project), name).toBe(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
+      const made = JSON.parse(serializeProject(project));
+      const committed = JSON.parse(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
+      // Exact up to rounding: a core change that moves the last digits must not fail this.
+      expectSameJson(made, committed, name);
     }
   });
 
