@@ -24,6 +24,7 @@ import {
 } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
+import { hypot2 } from "./math/hypot.ts";
 
 /** Below this a length counts as zero (metres) — far under any tolerance a user sees. */
 export const TINY = 1e-12;
@@ -101,7 +102,7 @@ export function articulatorAtRest(chain: ArmChain, b: ReadonlyVec3, gamma: numbe
  * pathological hand), where φs keeps its previous value.
  */
 export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
-  const h = Math.hypot(a0[1], a0[2]);
+  const h = hypot2(a0[1], a0[2]);
   if (h > TINY) ik.phiS = Math.atan2(-a0[2], a0[1]);
   ik.thetaS = Math.atan2(a0[0], h);
   rotationZQuat(out, ik.thetaS);
@@ -113,7 +114,7 @@ export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
  * reference's singular direction it keeps the previous aim (`ik.aim`). Also fills φa, θa.
  */
 export function aimRotation(dir: ReadonlyVec3, mode: ElevationMode, ik: ArmIk, out: Quat): Quat {
-  const rho = Math.hypot(dir[0], dir[1]);
+  const rho = hypot2(dir[0], dir[1]);
   // φa = asin(t_z/d), written as atan2 so that it stays exact near the poles.
   ik.phiA = Math.atan2(dir[2], rho);
   if (rho > TINY) ik.thetaA = Math.atan2(-dir[0], dir[1]);

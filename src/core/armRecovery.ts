@@ -16,6 +16,7 @@ import type { FkData } from "./forwardKinematics.ts";
 import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/quat.ts";
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
+import { hypot2, hypot3 } from "./math/hypot.ts";
 
 const _shoulder = vec3();
 const _b = vec3();
@@ -50,7 +51,7 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   multiplyQuatConj(_m, _m, chain.childToCanonical);
 
   rotateVec3(_t, _m, _a0); // t = M · A0
-  const d = Math.hypot(_t[0], _t[1], _t[2]);
+  const d = hypot3(_t[0], _t[1], _t[2]);
   if (d > TINY) {
     _dir[0] = _t[0] / d;
     _dir[1] = _t[1] / d;
@@ -66,7 +67,7 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   const sign = _r[3] < 0 ? -1 : 1;
   const delta = 2 * Math.atan2(sign * _r[1], sign * _r[3]);
   ik.elevation = -delta;
-  ik.elevationResidual = Math.hypot(_r[0], _r[2]);
+  ik.elevationResidual = hypot2(_r[0], _r[2]);
 
   canonicalToWorld(chain, collarRotation, _shoulder, _t, ik.target);
   ik.status = "ok";

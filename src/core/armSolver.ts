@@ -17,6 +17,7 @@ import { swingTwistAngles } from "./jointRotation.ts";
 import { multiplyQuat, quat, rotateVec3, rotationYQuat } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
+import { hypot2, hypot3 } from "./math/hypot.ts";
 
 /** A solve lands within this of the target or reports `unreachable` (metres). */
 export const REACH_TOLERANCE = 1e-9;
@@ -51,7 +52,7 @@ function wrapFrom(angle: number, lo: number): number {
 export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current: number): number {
   const L1 = chain.upperArm;
   const lo = chain.elbowMin, hi = chain.elbowMax;
-  const r = Math.hypot(b[1], b[2]);
+  const r = hypot2(b[1], b[2]);
   const alpha = Math.atan2(b[1], b[2]);
   const c = (d * d - L1 * L1 - dot3(b, b)) / (2 * L1);
   // Keep the current elbow when it already gives this reach: the root it is is ill-conditioned
@@ -60,7 +61,8 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
   if (r > TINY && Math.abs(c) <= r) {
     const k = Math.acos(Math.max(-1, Math.min(1, c / r)));
     let best = Number.NaN;
-    for (const root of [-alpha + k, -alpha - k]) {
+    for (let n = 0; n < 2; n++) {
+      const root = n === 0 ? -alpha + k : -alpha - k; // (an array literal here allocates per solve)
       const g = wrapFrom(root, lo - 1e-12);
       if (g > hi + 1e-12) continue;
       const clamped = Math.min(hi, Math.max(lo, g));
@@ -71,7 +73,8 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
   // Unreachable: |A0(γ)|² = L1² + |b|² + 2·L1·r·cos(γ + α) is extremal at γ = −α, π − α.
   let best = lo;
   let bestError = Infinity;
-  for (const candidate of [lo, hi, wrapFrom(-alpha, lo), wrapFrom(Math.PI - alpha, lo)]) {
+  for (let n = 0; n < 4; n++) {
+    const candidate = n === 0 ? lo : n === 1 ? hi : wrapFrom(n === 2 ? -alpha : Math.PI - alpha, lo);
     if (candidate < lo || candidate > hi) continue;
     const reach2 = L1 * L1 + dot3(b, b) + 2 * L1 * r * Math.cos(candidate + alpha);
     const error = Math.abs(Math.sqrt(Math.max(0, reach2)) - d);
@@ -103,13 +106,13 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  const d = Math.hypot(_t[0], _t[1], _t[2]);
+  const d = hypot3(_t[0], _t[1], _t[2]);
 
   forearmVector(model, chain, pose, data, ik, _b);
   const elbowIndex = model.joints[chain.elbow].dofOffset;
   const gamma = chooseElbow(chain, _b, d, pose.angles[elbowIndex]);
   articulatorAtRest(chain, _b, gamma, _a0);
-  const reach = Math.hypot(_a0[0], _a0[1], _a0[2]);
+  const reach = hypot3(_a0[0], _a0[1], _a0[2]);
 
   alignRotation(_a0, ik, _rs);
   if (d > TINY) {

@@ -17,6 +17,7 @@ import {
   toRotationVector,
 } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
+import { hypot2 } from "./math/hypot.ts";
 
 const _q = quat();
 const _v = vec3();
@@ -53,7 +54,7 @@ export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, 
   if (!swingQuat(_swing, t, _d)) {
     // Exactly reversed: a 180° swing about the previous swing direction (or axis0).
     const p0 = out[outOffset], p1 = out[outOffset + 1];
-    const n = Math.hypot(p0, p1);
+    const n = hypot2(p0, p1);
     const u0 = n > 0 ? p0 / n : 1, u1 = n > 0 ? p1 / n : 0;
     fromRotationVector(_swing, Math.PI * (u0 * a0[0] + u1 * a1[0]), Math.PI * (u0 * a0[1] + u1 * a1[1]), Math.PI * (u0 * a0[2] + u1 * a1[2]));
   }

@@ -3,6 +3,7 @@
  * column vectors (p_parent = q · p_child). Output first; `out` may alias any input.
  */
 import type { ReadonlyVec3, Vec3 } from "./vec3.ts";
+import { hypot3, hypot4 } from "./hypot.ts";
 
 export type Quat = Float64Array;
 export type ReadonlyQuat = Readonly<ArrayLike<number>>;
@@ -93,7 +94,7 @@ export function rotationZQuat(out: Quat, angle: number): Quat {
 
 /** Rotation vector (axis · angle, radians) to quaternion; exact near zero. */
 export function fromRotationVector(out: Quat, vx: number, vy: number, vz: number): Quat {
-  const angle = Math.hypot(vx, vy, vz);
+  const angle = hypot3(vx, vy, vz);
   const h = 0.5 * angle;
   // sin(h)/angle, written so that it stays exact as angle → 0.
   const k = angle > 1e-8 ? Math.sin(h) / angle : 0.5 - (angle * angle) / 48;
@@ -109,7 +110,7 @@ export function toRotationVector(out: Vec3, q: ReadonlyQuat): Vec3 {
     z = -z;
     w = -w;
   }
-  const s = Math.hypot(x, y, z);
+  const s = hypot3(x, y, z);
   const angle = 2 * Math.atan2(s, w);
   const k = s > 0 ? angle / s : 2;
   out[0] = x * k;
@@ -119,7 +120,7 @@ export function toRotationVector(out: Vec3, q: ReadonlyQuat): Vec3 {
 }
 
 export function normalizeQuat(out: Quat, a: ReadonlyQuat): Quat {
-  const len = Math.hypot(a[0], a[1], a[2], a[3]);
+  const len = hypot4(a[0], a[1], a[2], a[3]);
   if (!(len > 0)) return identityQuat(out);
   const s = 1 / len;
   return setQuat(out, a[0] * s, a[1] * s, a[2] * s, a[3] * s);
@@ -164,7 +165,7 @@ export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3): bool
   const cx = fy * tz - fz * ty;
   const cy = fz * tx - fx * tz;
   const cz = fx * ty - fy * tx;
-  const s = Math.hypot(cx, cy, cz);
+  const s = hypot3(cx, cy, cz);
   const c = fx * tx + fy * ty + fz * tz;
   if (s === 0) {
     if (c < 0) return false;
@@ -176,7 +177,7 @@ export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3): bool
     // A subnormal |from × to| (inputs with subnormal components): 1/s would overflow to
     // Infinity, so take the axis direction from the cross product scaled up exactly by 2^600.
     const ux = cx * 2 ** 600, uy = cy * 2 ** 600, uz = cz * 2 ** 600;
-    const k = Math.sin(half) / Math.hypot(ux, uy, uz);
+    const k = Math.sin(half) / hypot3(ux, uy, uz);
     setQuat(out, ux * k, uy * k, uz * k, Math.cos(half));
     return true;
   }
@@ -189,7 +190,7 @@ export function swingQuat(out: Quat, from: ReadonlyVec3, to: ReadonlyVec3): bool
 export function angleBetweenQuat(a: ReadonlyQuat, b: ReadonlyQuat): number {
   const sign = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0 ? -1 : 1;
   // 2·acos(dot) loses precision near 1; the chord form keeps it.
-  const chord = Math.hypot(a[0] - sign * b[0], a[1] - sign * b[1], a[2] - sign * b[2], a[3] - sign * b[3]);
+  const chord = hypot4(a[0] - sign * b[0], a[1] - sign * b[1], a[2] - sign * b[2], a[3] - sign * b[3]);
   return 4 * Math.asin(Math.min(1, chord / 2));
 }
 

@@ -2,6 +2,8 @@
  * Three-component vectors as Float64Array, gl-matrix style: the output comes first, every input
  * is read into locals before the output is written, so `out` may alias any input.
  */
+import { hypot3 } from "./hypot.ts";
+
 export type Vec3 = Float64Array;
 export type ReadonlyVec3 = Readonly<ArrayLike<number>>;
 
@@ -62,11 +64,11 @@ export function cross3(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3): Vec3 {
 }
 
 export function length3(a: ReadonlyVec3): number {
-  return Math.hypot(a[0], a[1], a[2]);
+  return hypot3(a[0], a[1], a[2]);
 }
 
 export function distance3(a: ReadonlyVec3, b: ReadonlyVec3): number {
-  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  return hypot3(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
 /** Unit vector along `a`; the zero vector stays zero (never NaN). */
