@@ -203,6 +203,8 @@ function call(name: string, request: unknown): Json {
 const dist = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 let worstReach = 0;
+/** Largest |FK miss − reported distance| (relative beyond 1 m): the response agrees with itself. */
+let worstDisagreement = 0;
 
 /** Plain checks (not `expect`) in the hot loop: fast-check reports the failing request. */
 function check(condition: boolean, message: string): void {
@@ -218,7 +220,9 @@ function checkSolved(request: Json, response: Json): void {
   const miss = dist(response.articulator, target);
   // The reported distance is the real miss (tiny for "ok", the remaining gap for "unreachable",
   // where the arm points at the target).
-  check(Math.abs(miss - response.distance) <= 1e-10 * Math.max(1, miss), `miss ${miss} but distance ${response.distance}`);
+  const disagreement = Math.abs(miss - response.distance);
+  worstDisagreement = Math.max(worstDisagreement, disagreement / Math.max(1, miss));
+  check(disagreement <= 1e-10 * Math.max(1, miss), `miss ${miss} but distance ${response.distance}`);
   if (response.status === "ok") {
     worstReach = Math.max(worstReach, miss);
     check(miss <= REACH_TOLERANCE, `status ok but ${miss} m from the target`);
@@ -278,7 +282,7 @@ describe("CLI fuzz", () => {
     expect(unreachable).toBeGreaterThan(10_000);
     expect(limited).toBeGreaterThan(1000);
     expect(refused).toBeGreaterThan(100);
-    console.log(`solve fuzz: ${ok} ok, ${unreachable} unreachable, ${limited} limited, ${refused} refused; worst reach error ${worstReach.toExponential(2)} m`);
+    console.log(`solve fuzz: ${ok} ok, ${unreachable} unreachable, ${limited} limited, ${refused} refused; worst reach error ${worstReach.toExponential(2)} m among "ok" (a target up to 1e-9 m past the reach is "ok"), worst |miss − distance| ${worstDisagreement.toExponential(2)}`);
   });
 
   it("solve, recover, fk: 25 000 hostile requests each fail with a RequestError naming the broken field (seed 4242)", () => {
