@@ -84,8 +84,7 @@ export function createDevHook(app: App) {
     history: () => ({ canUndo: store.canUndo, canRedo: store.canRedo, undoLabel: store.undoLabel ?? null, redoLabel: store.redoLabel ?? null }),
     /** Frames drawn so far: stays put while the app is idle (render on demand). */
     frames: () => viewport.frames,
-    /** Time of the last pointer-move handler (ms) and a timed synchronous render, for the benchmark. */
-    timing: () => ({ lastMoveMs: pointer.lastMoveMs }),
+    /** A timed synchronous draw, ms (benchmark and pixel tests). */
     timeRender: () => {
       const t0 = performance.now();
       viewport.renderNow();

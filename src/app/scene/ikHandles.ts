@@ -14,6 +14,8 @@ export interface HandleTag {
   readonly side: Side;
 }
 
+const RING_NORMAL = new THREE.Vector3(0, 0, 1);
+const _axis = new THREE.Vector3();
 const REACHED = 0x3ddc84;
 const UNREACHED = 0xff4d4d;
 
@@ -32,6 +34,7 @@ class ArmHandles {
   readonly axis: THREE.Line;
   private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.85 });
   private readonly axisPositions: THREE.BufferAttribute;
+  private reached = true;
 
   constructor(
     group: THREE.Group,
@@ -59,7 +62,11 @@ class ArmHandles {
   update(rig: Rig): void {
     const t = rig.shownTarget[this.side];
     this.target.position.set(t[0], t[1], t[2]);
-    this.targetMaterial.color.setHex(rig.reach[this.side].status === "ok" ? REACHED : UNREACHED);
+    const reached = rig.reach[this.side].status === "ok";
+    if (reached !== this.reached) {
+      this.reached = reached;
+      this.targetMaterial.color.setHex(reached ? REACHED : UNREACHED);
+    }
     const a = rig.articulatorPosition[this.side];
     this.articulator.position.set(a[0], a[1], a[2]);
     const chain = rig.chains[this.side];
@@ -67,7 +74,8 @@ class ArmHandles {
     const s = rig.fk.worldPosition[chain.shoulder];
     this.elbow.position.set(e[0], e[1], e[2]);
     // The ring lies in the plane of the elbow's circle: its normal is the shoulder–target axis.
-    this.elbow.lookAt(this.elbow.position.x + (t[0] - s[0]), this.elbow.position.y + (t[1] - s[1]), this.elbow.position.z + (t[2] - s[2]));
+    _axis.set(t[0] - s[0], t[1] - s[1], t[2] - s[2]);
+    if (_axis.lengthSq() > 1e-12) this.elbow.quaternion.setFromUnitVectors(RING_NORMAL, _axis.normalize());
     const p = this.axisPositions.array as Float32Array;
     p[0] = s[0];
     p[1] = s[1];

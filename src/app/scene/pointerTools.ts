@@ -50,8 +50,6 @@ export class PointerTools {
   private readonly elbowRadial0 = new THREE.Vector3();
   /** While any of these says true (e.g. the pointer is over the rotate gizmo), presses are left to others. */
   readonly blockers: (() => boolean)[] = [];
-  /** Time spent in the last pointer-move handler, ms (read by the benchmark). */
-  lastMoveMs = 0;
 
   constructor(
     private readonly viewport: Viewport,
@@ -162,7 +160,6 @@ export class PointerTools {
 
   private readonly onMove = (e: PointerEvent): void => {
     if (!this.tx || e.pointerId !== this.pointerId) return;
-    const t0 = performance.now();
     this.viewport.rayAt(e.clientX, e.clientY);
     if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
     const info = this.lastDrag;
@@ -186,7 +183,6 @@ export class PointerTools {
       p.elevation = this.elbowStart + (info.side === "right" ? -angle : angle);
       this.tx.apply(setElevation, p);
     }
-    this.lastMoveMs = performance.now() - t0;
   };
 
   private readonly onUp = (e: PointerEvent): void => {

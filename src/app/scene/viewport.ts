@@ -23,8 +23,11 @@ export class Viewport {
   private layout: ViewLayout = "single";
   private frameRequested = false;
   private readonly beforeRender: (() => void)[] = [];
-  /** The canvas's page rectangle, refreshed on resize and on every press (a drag reads it per move). */
-  private rect: DOMRect;
+  /**
+   * The canvas's page rectangle [left, top, width, height], refreshed on resize and on every press;
+   * a drag reads it per move, and plain numbers keep that read allocation-free.
+   */
+  private readonly rect = new Float64Array(4);
   /** Frames drawn so far (the dev hook reads it to show rendering is on demand). */
   frames = 0;
 
@@ -40,7 +43,7 @@ export class Viewport {
     this.place(side, "side");
     this.splitCameras = [front, side];
     this.place(this.camera, "perspective");
-    this.rect = this.renderer.domElement.getBoundingClientRect();
+    this.refreshRect();
     this.renderer.domElement.addEventListener("pointerdown", () => this.refreshRect(), { capture: true });
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(...cameraPresets.perspective.target);
@@ -80,20 +83,24 @@ export class Viewport {
   }
 
   refreshRect(): void {
-    this.rect = this.renderer.domElement.getBoundingClientRect();
+    const r = this.renderer.domElement.getBoundingClientRect();
+    this.rect[0] = r.left;
+    this.rect[1] = r.top;
+    this.rect[2] = r.width;
+    this.rect[3] = r.height;
   }
 
   /** The camera under a page point and its normalised device coordinates (into `ndc`). */
   cameraAt(clientX: number, clientY: number, ndc: THREE.Vector2): THREE.PerspectiveCamera {
-    const r = this.rect;
+    const left = this.rect[0], top = this.rect[1], width = this.rect[2], height = this.rect[3];
     if (this.layout === "single") {
-      ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+      ndc.set(((clientX - left) / width) * 2 - 1, -((clientY - top) / height) * 2 + 1);
       return this.camera;
     }
-    const half = r.width / 2;
-    const right = clientX - r.left >= half;
-    const x0 = right ? r.left + half : r.left;
-    ndc.set(((clientX - x0) / half) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    const half = width / 2;
+    const right = clientX - left >= half;
+    const x0 = right ? left + half : left;
+    ndc.set(((clientX - x0) / half) * 2 - 1, -((clientY - top) / height) * 2 + 1);
     return right ? this.splitCameras[1] : this.splitCameras[0];
   }
 
@@ -107,12 +114,12 @@ export class Viewport {
   /** Page coordinates of a world point in view `view` (0: main or split front, 1: split side). */
   project(world: THREE.Vector3, view = 0): { x: number; y: number } {
     this.refreshRect();
-    const r = this.rect;
+    const left = this.rect[0], top = this.rect[1], width = this.rect[2], height = this.rect[3];
     const cam = this.layout === "single" ? this.camera : this.splitCameras[view];
     _v.copy(world).project(cam);
-    if (this.layout === "single") return { x: r.left + ((_v.x + 1) / 2) * r.width, y: r.top + ((1 - _v.y) / 2) * r.height };
-    const half = r.width / 2;
-    return { x: r.left + view * half + ((_v.x + 1) / 2) * half, y: r.top + ((1 - _v.y) / 2) * r.height };
+    if (this.layout === "single") return { x: left + ((_v.x + 1) / 2) * width, y: top + ((1 - _v.y) / 2) * height };
+    const half = width / 2;
+    return { x: left + view * half + ((_v.x + 1) / 2) * half, y: top + ((1 - _v.y) / 2) * height };
   }
 
   private place(cam: THREE.PerspectiveCamera, preset: CameraPreset): void {
