@@ -21,7 +21,7 @@ import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts"
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
-import { ease } from "./interpolation.ts";
+import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
 import { catmullRomPoint, linePoint } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
@@ -101,12 +101,13 @@ function writeMix(pose: Pose, dofs: Int32Array, a: ArrayLike<number>, b: ArrayLi
 }
 
 // Doubles passed to or returned from calls V8 does not inline are boxed on the heap; the eased
-// segment parameter is handed over through this instead.
+// segment parameter is handed over through this array instead, so the frame loop allocates nothing.
 const _s = new Float64Array(1);
 
 /** The eased parameter at `time` of the segment a → b, into `_s[0]`. */
 function segmentParameter(a: Key, b: Key, time: number): void {
-  _s[0] = ease(a.interpolation.ease, (time - a.time) / (b.time - a.time));
+  _s[0] = (time - a.time) / (b.time - a.time);
+  easeInPlace(_s, a.interpolation.ease);
 }
 
 function evaluateFkTrack(track: Track, time: number, pose: Pose): void {

@@ -48,16 +48,22 @@ export function copyInterpolation(out: Interpolation, a: Readonly<Interpolation>
  * curves whose free end has slope 1, so they join a linear neighbour without a kink.
  */
 export function ease(easing: Easing, u: number): number {
-  if (u <= 0) return 0;
-  if (u >= 1) return 1;
-  switch (easing) {
-    case "linear":
-      return u;
-    case "in":
-      return u * u * (2 - u);
-    case "out":
-      return u * (1 + u - u * u);
-    case "inOut":
-      return u * u * (3 - 2 * u);
-  }
+  _u[0] = u;
+  easeInPlace(_u, easing);
+  return _u[0];
+}
+
+const _u = new Float64Array(1);
+
+/**
+ * `ease` on `values[0]`, in place. The frame loop uses this form: V8 boxes doubles passed to or
+ * returned from calls it does not inline, and an array element passes none.
+ */
+export function easeInPlace(values: Float64Array, easing: Easing): void {
+  const u = values[0];
+  if (u <= 0) values[0] = 0;
+  else if (u >= 1) values[0] = 1;
+  else if (easing === "in") values[0] = u * u * (2 - u);
+  else if (easing === "out") values[0] = u * (1 + u - u * u);
+  else if (easing === "inOut") values[0] = u * u * (3 - 2 * u);
 }
