@@ -109,6 +109,7 @@ report({
       if (list.length < 3 * SAMPLES_PER_CELL) list.push(p[0], p[1], p[2]);
     }
     const reachableCells = cellTargets.filter((l) => l.length > 0).length;
+    const behindReached = cellTargets[cellOf(179, 0)].length > 0 || cellTargets[cellOf(-179, 0)].length > 0;
 
     const random = seededRandom(1);
     const elevation = 0.4; // radians, the same for both references
@@ -218,7 +219,11 @@ report({
           "across the shoulder–hand line (a move along it changes the elbow's flexion, alike for every reference) and solved again at the same " +
           "elevation from the first solution. Value: the elbow's displacement divided by the hand's, the largest of the four moves.",
         "The spherical reference (the paper's φa, θa) is singular for the hand straight below or above the shoulder — the hanging arm is one " +
-          "of them; swing is singular only for the hand straight behind the shoulder (the canonical frame's −y, fixed to the collar).",
+          "of them; swing is singular only for the hand straight behind the shoulder (the canonical frame's −y, fixed to the collar). " +
+          (behindReached
+            ? "With this model's joint ranges (the shoulder swings back to −90°) the hand does reach straight behind the shoulder, so the swing " +
+              "singularity lies inside the sampled workspace: the hot spot at ±180° in the swing map, reached only with the arm pulled straight back."
+            : "No sample reached the cells straight behind the shoulder."),
       ],
       tables: [
         {
