@@ -10,7 +10,7 @@
  */
 import { execFileSync } from "node:child_process";
 import { createHash } from "node:crypto";
-import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, readFileSync, readdirSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
 import { createServer, type Server } from "node:http";
 import type { AddressInfo } from "node:net";
 import os from "node:os";
@@ -44,14 +44,29 @@ function sourceKey(): string {
   return h.digest("hex").slice(0, 16);
 }
 
-/** Builds the app (test mode) unless a build of the same sources exists; returns its directory. */
+/**
+ * Builds the app (test mode) unless a build of the same sources exists; returns its directory.
+ * Builds go to a private folder renamed into place, so test runs started side by side never see
+ * a half-written build; builds more than an hour old are removed.
+ */
 export function buildApp(): string {
-  const dir = path.join(os.tmpdir(), `elbowroom-e2e-${sourceKey()}`);
-  const done = path.join(dir, ".built");
-  if (existsSync(done)) return dir;
-  rmSync(dir, { recursive: true, force: true });
-  execFileSync("npx", ["vite", "build", "--mode", "test", "--outDir", dir, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
-  writeFileSync(done, new Date().toISOString());
+  const name = `elbowroom-e2e-${sourceKey()}`;
+  const dir = path.join(os.tmpdir(), name);
+  if (existsSync(path.join(dir, ".built"))) return dir;
+  const tmp = `${dir}.${process.pid}.tmp`;
+  rmSync(tmp, { recursive: true, force: true });
+  execFileSync("npx", ["vite", "build", "--mode", "test", "--outDir", tmp, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
+  writeFileSync(path.join(tmp, ".built"), new Date().toISOString());
+  try {
+    renameSync(tmp, dir);
+  } catch {
+    rmSync(tmp, { recursive: true, force: true }); // another run put the same build in place first
+  }
+  // Old builds go after an hour: a test run started side by side may still be serving a recent one.
+  for (const old of readdirSync(os.tmpdir())) {
+    const p = path.join(os.tmpdir(), old);
+    if (old.startsWith("elbowroom-e2e-") && old !== name && Date.now() - statSync(p).mtimeMs > 3_600_000) rmSync(p, { recursive: true, force: true });
+  }
   return dir;
 }
 
