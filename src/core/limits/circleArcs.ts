@@ -3,6 +3,7 @@
  * condition a·cos δ + b·sin δ ≥ c is one arc), and their intersection. Fixed capacity, no
  * allocation after creation.
  */
+import { hypot2 } from "../math/hypot.ts";
 const TURN = 2 * Math.PI;
 
 /** Capacity: the arm's conditions intersect to a handful of arcs (see `feasibleElevation.ts`). */
@@ -69,7 +70,7 @@ export function intersectArc(set: ArcSet, start: number, length: number): ArcSet
 
 /** Intersects `set` with the angles where A·cos x + B·sin x ≥ C. */
 export function intersectCosineCondition(set: ArcSet, A: number, B: number, C: number): ArcSet {
-  const R = Math.hypot(A, B);
+  const R = hypot2(A, B);
   if (C <= -R) return set; // holds everywhere (also A = B = 0 with C ≤ 0)
   if (C > R) {
     set.count = 0;

@@ -31,6 +31,7 @@ import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
 import { type ArcSet, createArcSet, intersectArc, intersectCosineCondition, setFullCircle, wrapFrom } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
+import { hypot3 } from "../math/hypot.ts";
 
 const TURN = 2 * Math.PI;
 
@@ -118,7 +119,7 @@ export function feasibleDeltaArcs(
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  const d = Math.hypot(_t[0], _t[1], _t[2]);
+  const d = hypot3(_t[0], _t[1], _t[2]);
   // The forearm vector reads the wrist from the pose: put the requested wrist there for the
   // call, as the solve does, and give the pose back its own.
   const own0 = pose.angles[wristOffset], own1 = pose.angles[wristOffset + 1], own2 = pose.angles[wristOffset + 2];

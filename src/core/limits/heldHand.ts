@@ -41,6 +41,7 @@ import type { Pose } from "../pose.ts";
 import { type ArcSet, createArcSet, intersectCosineCondition } from "./circleArcs.ts";
 import { type ElevationIntervals, arcsToElevationIntervals, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
+import { hypot4 } from "../math/hypot.ts";
 
 const _sub: ArmIk = createArmIk("right", { joint: 0, offset: vec3() });
 const _wristPoints = new Map<number, Articulator>();
@@ -68,7 +69,7 @@ function wristPoint(chain: ArmChain): Articulator {
 }
 
 function assertUnitQuat(q: ReadonlyQuat): void {
-  const n = q && q.length === 4 ? Math.hypot(q[0], q[1], q[2], q[3]) : Number.NaN;
+  const n = q && q.length === 4 ? hypot4(q[0], q[1], q[2], q[3]) : Number.NaN;
   if (!(Math.abs(n - 1) < 1e-6)) throw new TypeError("hand: expected a unit quaternion [x, y, z, w]");
 }
 

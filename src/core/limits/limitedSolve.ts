@@ -35,6 +35,7 @@ import { createArcSet, nearestInArcSet } from "./circleArcs.ts";
 import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { type ShoulderExcess, type ShoulderLimit, shoulderExcess } from "./shoulderLimit.ts";
+import { hypot2, hypot3 } from "../math/hypot.ts";
 
 export type LimitMode = "off" | "clamp";
 
@@ -96,7 +97,7 @@ function leastViolatingDelta(limit: ShoulderLimit, family: ShoulderFamily, reque
   _best = requested;
   _bestExcess = summedExcess(limit, family, requested);
   const A = family.coneA, B = family.coneB, C = family.coneC;
-  const R = Math.hypot(A, B);
+  const R = hypot2(A, B);
   const psi = Math.atan2(B, A);
   consider(limit, family, psi);
   if (R > 0 && Math.abs(C) <= R) {
@@ -115,11 +116,11 @@ export function projectShoulderOntoLimits(limit: ShoulderLimit, q: Quat): Quat {
   if (_excess.cone > 0) {
     rotateVec3(_d, q, limit.restDirection);
     cross3(_n, _d, limit.axis);
-    let n = Math.hypot(_n[0], _n[1], _n[2]);
+    let n = hypot3(_n[0], _n[1], _n[2]);
     if (n < 1e-12) {
       // Pointing straight away from the axis: every way back is as short; take any perpendicular.
       cross3(_n, _d, Math.abs(dot3(_d, X_AXIS)) < 0.9 ? X_AXIS : Z_AXIS);
-      n = Math.hypot(_n[0], _n[1], _n[2]);
+      n = hypot3(_n[0], _n[1], _n[2]);
     }
     _n[0] /= n;
     _n[1] /= n;
@@ -183,7 +184,7 @@ export function solveArmWithLimits(
   rotateVec3(_p, _m, _a0);
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  ik.distance = Math.hypot(_p[0] - _t[0], _p[1] - _t[1], _p[2] - _t[2]);
+  ik.distance = hypot3(_p[0] - _t[0], _p[1] - _t[1], _p[2] - _t[2]);
   ik.status = "unreachable";
   return "limited";
 }
