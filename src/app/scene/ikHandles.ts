@@ -32,7 +32,7 @@ class ArmHandles {
   readonly elbowGrip: THREE.Mesh;
   readonly articulator: THREE.Mesh;
   readonly axis: THREE.Line;
-  private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.85 });
+  private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.6 });
   private readonly axisPositions: THREE.BufferAttribute;
   private reached = true;
 
@@ -40,7 +40,7 @@ class ArmHandles {
     group: THREE.Group,
     readonly side: Side,
   ) {
-    this.target = new THREE.Mesh(new THREE.SphereGeometry(0.022, 20, 14), onTop(this.targetMaterial));
+    this.target = new THREE.Mesh(new THREE.SphereGeometry(0.015, 20, 14), onTop(this.targetMaterial));
     this.target.userData = { handle: "target", side } satisfies HandleTag;
     this.target.renderOrder = 10;
     this.elbow = new THREE.Mesh(new THREE.TorusGeometry(0.045, 0.008, 8, 28), onTop(new THREE.MeshBasicMaterial({ color: 0x58a6ff, opacity: 0.9 })));

@@ -46,6 +46,7 @@ export class Viewport {
     this.refreshRect();
     this.renderer.domElement.addEventListener("pointerdown", () => this.refreshRect(), { capture: true });
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.zoomToCursor = true; // zoom into the hand under the cursor, not the torso
     this.controls.target.set(...cameraPresets.perspective.target);
     this.controls.update();
     this.controls.addEventListener("change", () => this.requestRender());
