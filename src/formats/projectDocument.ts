@@ -18,6 +18,7 @@
 import { z } from "zod";
 import {
   type BodyModel,
+  type ElevationMode,
   type Side,
   DEFAULT_STATURE,
   createArticulator,
@@ -27,6 +28,7 @@ import {
 import {
   type Animation,
   type Contact,
+  type Interpolation,
   type Key,
   type TrackName,
   allKeys,
@@ -307,14 +309,33 @@ function jointsJson(model: BodyModel, track: TrackName, angles: Float64Array): R
   return out;
 }
 
-function pointJson(model: BodyModel, joint: number, offset: Float64Array) {
+function pointJson(model: BodyModel, joint: number, offset: Float64Array): PointJson {
   return { joint: model.joints[joint].name, offset: [offset[0], offset[1], offset[2]] };
 }
 
-function keyJson(model: BodyModel, key: Key) {
-  const pose: Record<string, unknown> = { joints: jointsJson(model, key.track, key.angles) };
+type PointJson = { joint: string; offset: number[] };
+
+/** A key as `projectToJson` writes it. */
+export interface KeyDocument {
+  id: string;
+  time: number;
+  part: TrackName;
+  pose: { joints: Record<string, { angles: number[] }>; root?: { position: number[]; rotation: number[] } };
+  ik?: {
+    articulator: string | PointJson;
+    mode: ElevationMode;
+    target: number[];
+    elevation: number;
+    wrist: number[];
+    contact: { landmark: string } | PointJson | null;
+  };
+  interpolation: Interpolation;
+}
+
+function keyJson(model: BodyModel, key: Key): KeyDocument {
+  const pose: KeyDocument["pose"] = { joints: jointsJson(model, key.track, key.angles) };
   if (key.root) pose.root = { position: Array.from(key.root.position), rotation: Array.from(key.root.rotation) };
-  const out: Record<string, unknown> = { id: key.id, time: key.time, part: key.track, pose };
+  const out: KeyDocument = { id: key.id, time: key.time, part: key.track, pose, interpolation: { ...key.interpolation } };
   if (key.arm) {
     const a = key.arm;
     const c = a.contact;
@@ -327,8 +348,9 @@ function keyJson(model: BodyModel, key: Key) {
       contact: c === null ? null : c.landmark !== undefined ? { landmark: c.landmark } : pointJson(model, c.joint, c.offset),
     };
   }
-  out.interpolation = { ...key.interpolation };
-  return out;
+  // Written in this order, whatever order the fields were set in: files read top-down.
+  const { id, time, part, ik, interpolation } = out;
+  return ik ? { id, time, part, pose, ik, interpolation } : { id, time, part, pose, interpolation };
 }
 
 /** A project document as written by `projectToJson`: plain JSON data. */

@@ -225,7 +225,7 @@ export class TimelinePanel {
 
   private copySelected(): void {
     const ids = new Set(this.state.value.selection);
-    const keys = this.app.store.doc.project.keys.filter((k) => ids.has(String(k.id)));
+    const keys = this.app.store.doc.project.keys.filter((k) => ids.has(k.id));
     this.state.update({ clipboard: structuredClone(keys) });
   }
 
@@ -234,6 +234,6 @@ export class TimelinePanel {
     if (clipboard.length === 0) return;
     const before = new Set(this.app.store.doc.project.keys.map((k) => k.id));
     guarded(() => this.app.store.apply(pasteKeysEdit, { keys: clipboard, time: snapToFrame(time, playableProject(this.app.store.doc.project).project.fps) }));
-    this.state.update({ selection: this.app.store.doc.project.keys.map((k) => String(k.id)).filter((id) => !before.has(id)) });
+    this.state.update({ selection: this.app.store.doc.project.keys.map((k) => k.id).filter((id) => !before.has(id)) });
   }
 }
