@@ -1,8 +1,9 @@
 import { VRMHumanoid, type VRMHumanBones } from "@pixiv/three-vrm";
 import { Bone, Group, Quaternion, Vector3 } from "three";
 import { describe, expect, it } from "vitest";
-import { type BoneName, boneNames, createBodyModel, createFkData, forwardKinematics, maxAngleDifference } from "../src/core/index.ts";
+import { type BoneName, type Pose, boneNames, createBodyModel, createFkData, distance3, forwardKinematics, maxAngleDifference } from "../src/core/index.ts";
 import { HumanoidPoseAdapter } from "../src/adapters/three/humanoidPoseAdapter.ts";
+import { poseFromVrmPose, vrmPoseFromPose } from "../src/adapters/three/vrmPose.ts";
 import { createVrmPoseAdapter } from "../src/adapters/three/vrmPoseAdapter.ts";
 import { bvhExportName } from "../src/formats/bvh/bvhNames.ts";
 import { createAPoseCharacter } from "../examples/adapter/aPoseCharacter.ts";
@@ -86,42 +87,68 @@ describe("three.js humanoid adapter", () => {
     expect(Math.abs(adapter.getPose().angles[model.joints[model.jointIndex.rightUpperArm].dofOffset + 1])).toBeGreaterThan(0.5);
   });
 
-  it("drives a VRM avatar through three-vrm's normalized bones", () => {
-    // A raw VRM rig in T-pose (VRM's rule) with the bone axes rolled every which way.
-    const root = new Group();
-    const raw: Record<string, Bone> = {};
-    const rest = model.joints.map(() => new Vector3());
-    for (const j of model.joints) {
-      const bone = new Bone();
-      bone.name = `raw_${j.name}`;
-      const o = new Vector3().fromArray(j.offset);
-      if (j.parent >= 0) rest[j.index].copy(rest[j.parent]).add(o);
-      else rest[j.index].copy(o);
-      const parent = j.parent >= 0 ? raw[model.joints[j.parent].name] : null;
-      const parentWorld = parent ? parent.getWorldQuaternion(new Quaternion()) : new Quaternion();
-      const world = new Quaternion().setFromAxisAngle(new Vector3(1, 2, 3).normalize(), 0.5 * j.index);
-      bone.quaternion.copy(parentWorld.clone().invert().multiply(world));
-      bone.position.copy(parent ? rest[j.index].clone().sub(rest[j.parent]).applyQuaternion(parentWorld.clone().invert()) : o);
-      (parent ?? root).add(bone);
-      bone.updateMatrixWorld(true);
-      raw[j.name] = bone;
-    }
-    const humanBones = Object.fromEntries(boneNames.map((b) => [b, { node: raw[b] }])) as unknown as VRMHumanBones;
-    const humanoid = new VRMHumanoid(humanBones);
-    root.add(humanoid.normalizedHumanBonesRoot);
-    root.updateMatrixWorld(true);
-    const adapter = createVrmPoseAdapter(model, { humanoid });
-    let worst = 0;
-    for (const pose of clip.frames.slice(0, 8)) {
-      adapter.setPose(pose);
-      humanoid.update();
-      root.updateMatrixWorld(true);
-      forwardKinematics(model, pose, fk);
-      for (const b of boneNames) {
-        worst = Math.max(worst, raw[b].getWorldPosition(new Vector3()).distanceTo(expected(model.jointIndex[b], 1, 0, rest[0])));
+  for (const facing of ["+z", "-z"] as const) {
+    const yaw = facing === "+z" ? 0 : Math.PI;
+
+    /** A raw VRM rig in T-pose (VRM's rule) facing `facing`, with the bone axes rolled every which way. */
+    function rawVrm() {
+      const root = new Group();
+      const raw: Record<string, Bone> = {};
+      const rest = model.joints.map(() => new Vector3());
+      const up = new Vector3(0, 1, 0);
+      for (const j of model.joints) {
+        const bone = new Bone();
+        bone.name = `raw_${j.name}`;
+        const o = new Vector3().fromArray(j.offset).applyAxisAngle(up, yaw);
+        if (j.parent >= 0) rest[j.index].copy(rest[j.parent]).add(o);
+        else rest[j.index].copy(o);
+        const parent = j.parent >= 0 ? raw[model.joints[j.parent].name] : null;
+        const parentWorld = parent ? parent.getWorldQuaternion(new Quaternion()) : new Quaternion();
+        const world = new Quaternion().setFromAxisAngle(new Vector3(1, 2, 3).normalize(), 0.5 * j.index);
+        bone.quaternion.copy(parentWorld.clone().invert().multiply(world));
+        bone.position.copy(parent ? rest[j.index].clone().sub(rest[j.parent]).applyQuaternion(parentWorld.clone().invert()) : o);
+        (parent ?? root).add(bone);
+        bone.updateMatrixWorld(true);
+        raw[j.name] = bone;
       }
-      expect(maxAngleDifference(adapter.getPose(), pose)).toBeLessThan(1e-9);
+      const humanBones = Object.fromEntries(boneNames.map((b) => [b, { node: raw[b] }])) as unknown as VRMHumanBones;
+      const humanoid = new VRMHumanoid(humanBones);
+      root.add(humanoid.normalizedHumanBonesRoot);
+      root.updateMatrixWorld(true);
+      /** Largest distance of a raw bone from where the model's FK puts it (turned to the rig's facing). */
+      const error = (pose: Pose) => {
+        humanoid.update();
+        root.updateMatrixWorld(true);
+        forwardKinematics(model, pose, fk);
+        return Math.max(...boneNames.map((b) => raw[b].getWorldPosition(new Vector3()).distanceTo(expected(model.jointIndex[b], 1, yaw, rest[0]))));
+      };
+      return { humanoid, error };
     }
-    expect(worst).toBeLessThan(1e-5);
-  });
+
+    it(`drives a VRM avatar facing ${facing} through three-vrm's normalized bones (1e-5 m)`, () => {
+      const { humanoid, error } = rawVrm();
+      const adapter = createVrmPoseAdapter(model, { humanoid });
+      let worst = 0;
+      for (const pose of clip.frames.slice(0, 8)) {
+        adapter.setPose(pose);
+        worst = Math.max(worst, error(pose));
+        expect(maxAngleDifference(adapter.getPose(), pose)).toBeLessThan(1e-9);
+      }
+      expect(worst).toBeLessThan(1e-5);
+    });
+
+    it(`writes poses as VRMPose objects for setNormalizedPose and reads them back (facing ${facing}, 1e-5 m, 1e-9 rad)`, () => {
+      const { humanoid, error } = rawVrm();
+      let worst = 0;
+      for (const pose of clip.frames.slice(0, 8)) {
+        humanoid.setNormalizedPose(vrmPoseFromPose(model, pose, { facing }));
+        worst = Math.max(worst, error(pose));
+        const back = poseFromVrmPose(model, humanoid.getNormalizedPose(), { facing });
+        expect(back.projection).toBeLessThan(1e-9);
+        expect(maxAngleDifference(back.pose, pose)).toBeLessThan(1e-9);
+        expect(distance3(back.pose.rootPosition, pose.rootPosition)).toBeLessThan(1e-12);
+      }
+      expect(worst).toBeLessThan(1e-5);
+    });
+  }
 });

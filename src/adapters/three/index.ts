@@ -1,2 +1,3 @@
 export * from "./humanoidPoseAdapter.ts";
 export * from "./vrmPoseAdapter.ts";
+export * from "./vrmPose.ts";
