@@ -14,6 +14,8 @@ import {
   createLimitModel,
   createPose,
   feasibleElevation,
+  mirrorPose,
+  recoverArm,
   rangeExcess,
   shoulderExcessOfPose,
   solveArm,
@@ -197,4 +199,52 @@ describe("narrow feasible arcs", () => {
       }
     });
   }
+});
+
+describe("feasible elevation and recovery", () => {
+  it("holds a recovered elevation exactly when the pose's arm is within its limits (seed 66)", () => {
+    let within = 0, outside = 0;
+    const set = createElevationIntervals();
+    fc.assert(
+      fc.property(scenarioArb, (s) => {
+        const chain = rig.chains[s.side];
+        const art = createArticulator(model, s.side, s.articulator);
+        const ik = createArmIk(s.side, art, s.mode);
+        const pose = clonePose(s.source);
+        recoverArm(model, chain, pose, rig.data, ik);
+        feasibleElevation(model, chain, pose, rig.data, ik, set, limits);
+        if (nearEnd(set, ik.elevation, 1e-6)) return;
+        const ok = armWithinLimits(pose, s.side);
+        if (ok) within++;
+        else outside++;
+        expect(contains(set, ik.elevation)).toBe(ok);
+      }),
+      { seed: 66, numRuns: 3000 },
+    );
+    expect(within).toBeGreaterThan(300);
+    expect(outside).toBeGreaterThan(300);
+  });
+
+  it("gives mirrored arms the same intervals (seed 67)", () => {
+    const a = createElevationIntervals(), b = createElevationIntervals();
+    fc.assert(
+      fc.property(scenarioArb, (s) => {
+        const other: Side = s.side === "left" ? "right" : "left";
+        const ik = createArmIk(s.side, createArticulator(model, s.side, `${s.side}IndexTip`), s.mode);
+        const pose = clonePose(s.source);
+        recoverArm(model, rig.chains[s.side], pose, rig.data, ik);
+        feasibleElevation(model, rig.chains[s.side], pose, rig.data, ik, a, limits);
+        const mirrored = mirrorPose(model, pose, clonePose(pose));
+        const ikM = createArmIk(other, createArticulator(model, other, `${other}IndexTip`), s.mode);
+        recoverArm(model, rig.chains[other], mirrored, rig.data, ikM);
+        feasibleElevation(model, rig.chains[other], mirrored, rig.data, ikM, b, limits);
+        expect(b.count).toBe(a.count);
+        for (let i = 0; i < a.count; i++) {
+          expect(Math.abs(b.from[i] - a.from[i])).toBeLessThan(1e-9);
+          expect(Math.abs(b.to[i] - a.to[i])).toBeLessThan(1e-9);
+        }
+      }),
+      { seed: 67, numRuns: 500 },
+    );
+  });
 });
