@@ -12,7 +12,8 @@ import { renderPlot } from "./svg.ts";
 import { markdownTable } from "./table.ts";
 
 function timingTable(results: Results): Table {
-  const ns = (v: number) => (v >= 1e4 ? `${(v / 1e3).toFixed(1)} µs` : `${v.toFixed(v < 100 ? 1 : 0)} ns`);
+  const ns = (v: number) =>
+    v >= 1e6 ? `${(v / 1e6).toFixed(1)} ms` : v >= 1e4 ? `${(v / 1e3).toFixed(1)} µs` : `${v.toFixed(v < 100 ? 1 : 0)} ns`;
   return {
     columns: ["group", "case", "median", "p95", "calls/s", "bytes/call"],
     rows: results.benches.map((r) => [
