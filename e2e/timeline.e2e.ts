@@ -121,6 +121,18 @@ describe("timeline", () => {
     expect(await markers()).toEqual(before);
   });
 
+  it("sets a segment's interpolation from the bar, undoably", async () => {
+    await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
+    await page.getByRole("combobox", { name: "segment mode" }).selectOption("path");
+    await settled(page);
+    const marker = page.getByRole("button", { name: "Right arm key at 0.50 s" });
+    expect(await marker.getAttribute("data-mode")).toBe("path");
+    await blur();
+    await page.keyboard.press("Control+z");
+    await settled(page);
+    expect(await marker.getAttribute("data-mode")).toBe("joint");
+  });
+
   it("copies and pastes keys at the current time", async () => {
     const before = await markers();
     await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
@@ -137,7 +149,7 @@ describe("timeline", () => {
     expect(await markers()).toEqual(before);
   });
 
-  it("saves a file, offers the autosave back after a reload, and opens the saved file", async () => {
+  it("saves a file, offers the autosave back after a reload, and opens the saved file (picker and drop)", async () => {
     const keys = await markers();
     const [download] = await Promise.all([page.waitForEvent("download"), menu("File", "Save project")]);
     saved = readFileSync((await download.path())!, "utf8");
@@ -158,6 +170,17 @@ describe("timeline", () => {
     const [chooser] = await Promise.all([page.waitForEvent("filechooser"), menu("File", "Open project…")]);
     await chooser.setFiles({ name: "three-keys.json", mimeType: "application/json", buffer: Buffer.from(saved) });
     await settled(page);
+    expect(await markers()).toEqual(keys);
+
+    // And by dropping the file on the page.
+    await menu("Examples", "IDEA");
+    expect(await markers()).not.toEqual(keys);
+    await page.evaluate((text) => {
+      const data = new DataTransfer();
+      data.items.add(new File([text], "dropped.json", { type: "application/json" }));
+      window.dispatchEvent(new DragEvent("drop", { dataTransfer: data, bubbles: true, cancelable: true }));
+    }, saved);
+    await page.waitForFunction((n) => document.querySelectorAll(".key-marker").length === n, keys.length);
     expect(await markers()).toEqual(keys);
   });
 
