@@ -15,12 +15,13 @@ function timingTable(results: Results): Table {
   const ns = (v: number) =>
     v >= 1e6 ? `${(v / 1e6).toFixed(1)} ms` : v >= 1e4 ? `${(v / 1e3).toFixed(1)} µs` : `${v.toFixed(v < 100 ? 1 : 0)} ns`;
   return {
-    columns: ["group", "case", "median", "p95", "calls/s", "bytes/call"],
+    columns: ["group", "case", "median", "p95", "min", "calls/s", "bytes/call"],
     rows: results.benches.map((r) => [
       r.group,
       r.note ? `${r.name} (${r.note})` : r.name,
       ns(r.medianNs),
       ns(r.p95Ns),
+      ns(r.minNs),
       Math.round(r.opsPerSecond).toLocaleString("en-US"),
       r.bytesPerCall === null ? "n/a" : `${r.bytesPerCall.toFixed(r.bytesPerCall < 10 ? 1 : 0)}${r.gcDuringAllocation ? " (gc seen)" : ""}`,
     ]),
@@ -58,7 +59,8 @@ export function writeDocs(results: Results, docsDir: string): string[] {
       "Median and 95th percentile of the time per call over batches of calls (each batch about 50 µs, after a warm-up); " +
         "bytes per call: `process.memoryUsage().heapUsed` before and after a long loop of calls that follows `gc()`, minus the same for " +
         "an empty loop, median of 5 rounds, under `node --expose-gc` with a 64 MB young generation so that no collection runs inside a " +
-        "round (one that does is flagged).",
+        "round (one that does is flagged). On a shared or loaded machine the median grows with the load; min (the least disturbed " +
+        "batch) stays closer to the cost of the code itself.",
       "",
       markdownTable(timingTable(results)),
       "",

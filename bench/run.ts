@@ -69,12 +69,13 @@ function serialise(results: Results): string {
 
 export function benchTable(results: readonly BenchResult[]) {
   return {
-    columns: ["group", "case", "median", "p95", "calls/s", "bytes/call"],
+    columns: ["group", "case", "median", "p95", "min", "calls/s", "bytes/call"],
     rows: results.map((r) => [
       r.group,
       r.name,
       formatNs(r.medianNs),
       formatNs(r.p95Ns),
+      formatNs(r.minNs),
       r.opsPerSecond >= 1e6 ? `${(r.opsPerSecond / 1e6).toFixed(2)} M` : `${(r.opsPerSecond / 1e3).toFixed(1)} k`,
       r.bytesPerCall === null ? "n/a" : `${r.bytesPerCall.toFixed(r.bytesPerCall < 10 ? 1 : 0)}${r.gcDuringAllocation ? " (gc)" : ""}`,
     ]),
