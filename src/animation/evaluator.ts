@@ -40,6 +40,7 @@ export interface AnimationEvaluator {
   readonly endB: Float64Array;
   readonly pointA: Vec3;
   readonly pointB: Vec3;
+  readonly target: Vec3;
   readonly before: Vec3;
   readonly after: Vec3;
 }
@@ -61,6 +62,7 @@ export function createEvaluator(model: BodyModel): AnimationEvaluator {
     endB: new Float64Array(armDofs),
     pointA: vec3(),
     pointB: vec3(),
+    target: vec3(),
     before: vec3(),
     after: vec3(),
   };
@@ -184,7 +186,7 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
   const pinned = armA.contact !== null && armB.contact !== null && sameContact(armA.contact, armB.contact);
   const solved = (a.interpolation.mode === "path" || pinned) && sameArticulator(armA.articulator, armB.articulator);
   if (solved) {
-    const target = ev.pointA;
+    const target = ev.target;
     keyTarget(ev, pose, a, ev.pointA);
     keyTarget(ev, pose, b, ev.pointB);
     if (a.interpolation.curve === "spline" && !pinned) {
