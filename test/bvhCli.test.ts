@@ -2,6 +2,8 @@ import { PassThrough, Readable } from "node:stream";
 import { describe, expect, it } from "vitest";
 import { main } from "../src/cli/main.ts";
 import { createBodyModel, maxAngleDifference } from "../src/core/index.ts";
+import { importBvh } from "../src/formats/bvh/bvhImport.ts";
+import { parseBvh } from "../src/formats/bvh/bvhParse.ts";
 import { clipFromProject, projectFromClip } from "../src/formats/bvh/projectClip.ts";
 import { parseProject, serializeProject } from "../src/formats/projectDocument.ts";
 import { randomClip } from "./support/interchange.ts";
@@ -30,6 +32,17 @@ describe("elbowroom export / import", () => {
     const frames = clipFromProject(parseProject(imported.stdout.toString("utf8"))).frames;
     expect(frames).toHaveLength(clip.frames.length);
     frames.forEach((pose, f) => expect(maxAngleDifference(pose, clip.frames[f])).toBeLessThan(1e-6));
+  });
+
+  it("export --format bvh --fps 60 resamples; a pose document exports as one frame", async () => {
+    const resampled = parseBvh((await cli(["export", "--format", "bvh", "--fps", "60"], projectText)).stdout.toString("utf8"));
+    expect(resampled.frameTime).toBeCloseTo(1 / 60, 12);
+    expect(resampled.frameCount).toBe(2 * (clip.frames.length - 1) + 1);
+    const one = await cli(["export", "--format", "bvh"], JSON.stringify({ joints: { rightLowerArm: { angles: [45] } } }));
+    expect(one.code).toBe(0);
+    const pose = importBvh(model, parseBvh(one.stdout.toString("utf8"))).clip.frames;
+    expect(pose).toHaveLength(1);
+    expect(pose[0].angles[model.joints[model.jointIndex.rightLowerArm].dofOffset]).toBeCloseTo(Math.PI / 4, 9);
   });
 
   it("export --format glb writes a binary glTF", async () => {

@@ -1,13 +1,17 @@
 /**
  * `export --format bvh|glb`: a project on stdin → a BVH file (text) or a .glb (binary) on stdout,
- * sampled at the project's frame rate (or `--fps`). As a JSON request (no `--format`):
+ * sampled at the project's frame rate (or `--fps`); a pose document on stdin → a one-frame file.
+ * As a JSON request (no `--format`):
  * `{ "project", "fps"? }` → `{ "bvh": "<file text>" }`; glTF is binary, so only `--format glb`.
  */
 import { z } from "zod";
 import { exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
 import { exportGlb } from "../../formats/gltf/glbExport.ts";
-import { type Project, parseProject, projectFromJson } from "../../formats/projectDocument.ts";
+import { type BodyModel, createBodyModel } from "../../core/index.ts";
+import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
+import { readPose } from "../../formats/poseDocument.ts";
+import { parseProject, projectFromJson } from "../../formats/projectDocument.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -15,8 +19,19 @@ import type { Command } from "./command.ts";
 
 const FORMATS = ["bvh", "glb"] as const;
 
-/** Runs `fn`, reporting a bad project document as a RequestError on its field (under `prefix`). */
-export function readProject(fn: () => Project, prefix: string): Project {
+/** A pose document (it has `joints` or `root` and no `version`), or null for anything else. */
+function poseInput(text: string): unknown {
+  try {
+    const value: unknown = JSON.parse(text);
+    if (value === null || typeof value !== "object" || Array.isArray(value) || "version" in value) return null;
+    return "joints" in value || "root" in value ? value : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Runs `fn`, reporting a bad document as a RequestError on its field (under `prefix`). */
+export function readProject<T>(fn: () => T, prefix: string): T {
   try {
     return fn();
   } catch (e) {
@@ -34,7 +49,7 @@ function fpsOption(text: string | undefined): number | undefined {
 }
 
 export const exportCommand: Command = {
-  summary: '--format bvh|glb [--fps n]: project on stdin → BVH text / .glb bytes on stdout ({ "project" } → { "bvh" } as JSON)',
+  summary: '--format bvh|glb [--fps n]: project (or pose) on stdin → BVH text / .glb bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps"],
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
@@ -45,8 +60,17 @@ export const exportCommand: Command = {
     const format = options.format;
     if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh or glb, got "${format ?? ""}"`);
     const fps = fpsOption(options.fps);
-    const p = readProject(() => parseProject(input), "");
-    const clip = clipFromProject(p, fps);
-    return format === "bvh" ? exportBvh(p.model, clip) : new Uint8Array(await exportGlb(p.model, clip));
+    const pose = poseInput(input);
+    let model: BodyModel, clip: MotionClip;
+    if (pose) {
+      const m = createBodyModel();
+      model = m;
+      clip = singleFrameClip(readProject(() => readPose(m, pose, "pose"), ""), fps);
+    } else {
+      const p = readProject(() => parseProject(input), "");
+      model = p.model;
+      clip = clipFromProject(p, fps);
+    }
+    return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip));
   },
 };
