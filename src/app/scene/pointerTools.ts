@@ -159,7 +159,11 @@ export class PointerTools {
   }
 
   private readonly onMove = (e: PointerEvent): void => {
-    if (!this.tx || e.pointerId !== this.pointerId) return;
+    if (!this.tx) {
+      if (e.buttons === 0) this.hover(e);
+      return;
+    }
+    if (e.pointerId !== this.pointerId) return;
     this.viewport.rayAt(e.clientX, e.clientY);
     if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
     const info = this.lastDrag;
@@ -184,6 +188,18 @@ export class PointerTools {
       this.tx.apply(setElevation, p);
     }
   };
+
+  /** The cursor tells what a press would do: grab a handle, or pick on the body. */
+  private hover(e: PointerEvent): void {
+    this.viewport.rayAt(e.clientX, e.clientY);
+    const ray = this.viewport.raycaster;
+    let cursor = "";
+    if (ray.intersectObjects(this.handles.pickables, false).length > 0) cursor = "grab";
+    else if (this.ui.value.pickMode !== "select") cursor = "crosshair";
+    else if (ray.intersectObjects(this.figure.pickables, false).length > 0) cursor = "pointer";
+    const style = this.viewport.renderer.domElement.style;
+    if (style.cursor !== cursor) style.cursor = cursor;
+  }
 
   private readonly onUp = (e: PointerEvent): void => {
     if (!this.tx || e.pointerId !== this.pointerId) return;
