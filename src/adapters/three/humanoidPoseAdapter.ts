@@ -14,7 +14,7 @@
  * `jointAngles` (projecting what a joint cannot make; `lastProjection` reports the largest).
  * `setPose` allocates nothing.
  */
-import { Matrix4, type Object3D, Quaternion, Vector3 } from "three";
+import { type Bone, Matrix4, type Object3D, Quaternion, Vector3 } from "three";
 import {
   type BodyModel,
   type BoneName,
@@ -79,7 +79,8 @@ export class HumanoidPoseAdapter {
       const node = bones[name];
       if (!node) continue;
       node.updateWorldMatrix(true, true);
-      const child = node.children[0];
+      // A leaf's end bone (a Mixamo "_End", a Blender tail), if it has one, gives its direction.
+      const child = node.children.find((c) => (c as Bone).isBone);
       world.set(model.jointIndex[name], {
         position: node.getWorldPosition(new Vector3()),
         rotation: node.getWorldQuaternion(new Quaternion()),
