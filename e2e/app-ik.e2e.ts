@@ -61,6 +61,28 @@ describe("posing app: IK", () => {
     expect((await hook((h) => h.history())).undoLabel).toBe("Move IK target");
   });
 
+  it("drags a target in the Side half of the split view onto the point under the cursor (1 mm)", async () => {
+    await page.getByRole("button", { name: "Front + Side", exact: true }).click();
+    await settled(page);
+    const t = (await hook((h) => h.ik())).right.shownTarget;
+    const p0 = await page.evaluate((t) => window.__elbowroom!.project(t, 1), t);
+    expect((await page.evaluate(({ x, y }) => window.__elbowroom!.hitAt(x, y), p0)).handle).toBe("right target");
+    await page.mouse.move(p0.x, p0.y);
+    await page.mouse.down();
+    const end = { x: p0.x + 30, y: p0.y - 25 };
+    await page.mouse.move(end.x, end.y, { steps: 5 });
+    await page.mouse.up();
+    await settled(page);
+    const drag = await hook((h) => h.lastDrag());
+    // The Side camera looks along −X: the drag plane is the figure's sagittal plane through the target.
+    expect(Math.abs(drag.planeNormal[0])).toBeGreaterThan(0.99);
+    const ray = await page.evaluate(({ x, y }) => window.__elbowroom!.ray(x, y), end);
+    const onPlane = rayPlane(ray.origin, ray.direction, drag.planePoint, drag.planeNormal);
+    const expected: V3 = [onPlane[0] + drag.grabOffset[0], onPlane[1] + drag.grabOffset[1], onPlane[2] + drag.grabOffset[2]];
+    expect(dist(await hook((h) => h.articulators().right), expected)).toBeLessThan(1e-3);
+    await app.screenshot("split-drag");
+  });
+
   it("shows an unreachable target on its handle and in the panel, with the arm pointing at it", async () => {
     await page.getByRole("spinbutton", { name: "right target x", exact: true }).fill("-1.5");
     await page.getByRole("spinbutton", { name: "right target x", exact: true }).press("Enter");
