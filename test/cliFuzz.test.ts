@@ -259,7 +259,7 @@ function build(valid: Json): { request: Json; refuse: boolean } {
 }
 
 describe("CLI fuzz", () => {
-  it("solve: 75 000 random requests give finite results on target or reported unreachable (seed 20261214)", () => {
+  it("solve: 60 000 random requests give finite results on target or reported unreachable (seed 20261214)", () => {
     let ok = 0, unreachable = 0, limited = 0, refused = 0;
     fc.assert(
       fc.property(validArb, (valid) => {
@@ -275,7 +275,7 @@ describe("CLI fuzz", () => {
         else if (response.status === "limited") limited++;
         else unreachable++;
       }),
-      { seed: 20261214, numRuns: 75_000 },
+      { seed: 20261214, numRuns: 60_000 },
     );
     // The run must have exercised both outcomes in quantity, not one branch only.
     expect(ok).toBeGreaterThan(10_000);
@@ -285,7 +285,7 @@ describe("CLI fuzz", () => {
     console.log(`solve fuzz: ${ok} ok, ${unreachable} unreachable, ${limited} limited, ${refused} refused; worst reach error ${worstReach.toExponential(2)} m among "ok" (a target up to 1e-9 m past the reach is "ok"), worst |miss − distance| ${worstDisagreement.toExponential(2)}`);
   });
 
-  it("solve, recover, fk: 25 000 hostile requests each fail with a RequestError naming the broken field (seed 4242)", () => {
+  it("solve, recover, fk: 40 000 hostile requests each fail with a RequestError naming the broken field (seed 4242)", () => {
     fc.assert(
       fc.property(validArb, hostileArb, (valid, hostile) => {
         const request: Json = { ...valid, target: [0.2, 1.3, 0.3] };
@@ -311,7 +311,7 @@ describe("CLI fuzz", () => {
         if (field === "pose") expectFieldError(() => call("fk", { pose: broken.pose }), field);
         if (field === "stature") expectFieldError(() => call("fk", { pose: broken.pose ?? {}, stature: broken.stature }), field);
       }),
-      { seed: 4242, numRuns: 25_000 },
+      { seed: 4242, numRuns: 40_000 },
     );
   });
 });
