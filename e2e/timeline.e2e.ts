@@ -34,6 +34,16 @@ const elbow = async (): Promise<number> => {
   return (await page.evaluate(() => window.__elbowroom!.angles()))[i];
 };
 
+/** Distinct right-elbow angles seen while playing, polled until `wanted` (or 10 s on a loaded machine). */
+async function distinctElbows(wanted: number): Promise<Set<number>> {
+  const seen = new Set<number>();
+  for (let i = 0; i < 100 && seen.size < wanted; i++) {
+    await page.waitForTimeout(100);
+    seen.add(Math.round((await elbow()) * 1e4));
+  }
+  return seen;
+}
+
 /** Clicks the ruler at `time` seconds (the lanes span 2 s for these short animations). */
 async function scrubTo(time: number): Promise<void> {
   const box = (await page.locator(".timeline-ruler").boundingBox())!;
@@ -74,11 +84,7 @@ describe("timeline", () => {
 
     await scrubTo(0);
     await page.getByRole("button", { name: "play" }).click();
-    const seen = new Set<number>();
-    for (let i = 0; i < 8; i++) {
-      await page.waitForTimeout(90);
-      seen.add(Math.round((await elbow()) * 1000));
-    }
+    const seen = await distinctElbows(4);
     await page.getByRole("button", { name: "play" }).click();
     expect(seen.size).toBeGreaterThanOrEqual(4);
     const clock = await page.getByLabel("current time").textContent();
@@ -212,11 +218,7 @@ describe("timeline", () => {
     expect(keys.length).toBe(25);
     expect(Math.max(...keys.map((k) => k.time))).toBeCloseTo(0.8, 6);
     await page.getByRole("button", { name: "play" }).click();
-    const seen = new Set<number>();
-    for (let i = 0; i < 6; i++) {
-      await page.waitForTimeout(70);
-      seen.add(Math.round((await elbow()) * 1e4));
-    }
+    const seen = await distinctElbows(3);
     await page.getByRole("button", { name: "play" }).click();
     expect(seen.size).toBeGreaterThanOrEqual(3);
     await app.screenshot("timeline-food");

@@ -15,7 +15,6 @@ import type { App } from "../app.ts";
 import { cloneDocument } from "../state/appDocument.ts";
 import { button, el } from "../ui/dom.ts";
 import type { Playback } from "./playback.ts";
-import { playableProject } from "./playableProject.ts";
 import type { TimelineState } from "./timelineState.ts";
 
 export const EXAMPLES: readonly { readonly name: string; readonly json: unknown }[] = [
@@ -60,8 +59,11 @@ export class ProjectFiles {
     for (const ex of EXAMPLES) examples.add(ex.name, () => this.load(projectToJson(projectFromJson(ex.json)), `Open example ${ex.name}`));
   }
 
+  /** Saves the project with the main view's camera (a view setting: recorded, not an edit). */
   save(): void {
-    const project = playableProject(this.app.store.doc.project).project;
+    const project = projectFromJson(this.app.store.doc.project);
+    const { camera, controls } = this.app.viewport;
+    project.camera = { position: [camera.position.x, camera.position.y, camera.position.z], target: [controls.target.x, controls.target.y, controls.target.z], fov: camera.fov };
     const url = URL.createObjectURL(new Blob([serializeProject(project)], { type: "application/json" }));
     const a = el("a", { href: url, download: this.fileName });
     document.body.append(a);
@@ -99,6 +101,17 @@ export class ProjectFiles {
     this.hide();
     this.state.update({ time: 0, selection: [], playing: false });
     this.playback.show();
+    this.showCamera(json.camera);
+  }
+
+  private showCamera(settings: ProjectJson["camera"]): void {
+    const { camera, controls } = this.app.viewport;
+    camera.position.set(settings.position[0], settings.position[1], settings.position[2]);
+    camera.fov = settings.fov;
+    camera.updateProjectionMatrix();
+    controls.target.set(settings.target[0], settings.target[1], settings.target[2]);
+    controls.update();
+    this.app.viewport.requestRender();
   }
 
   private show(text: string): void {
