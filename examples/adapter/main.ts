@@ -15,6 +15,7 @@ import {
   PerspectiveCamera,
   Scene,
   SphereGeometry,
+  Vector3,
   WebGLRenderer,
 } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
@@ -171,3 +172,24 @@ function refresh(writeTarget = true): void {
 refresh();
 
 renderer.setAnimationLoop(() => renderer.render(scene, camera));
+
+// For the e2e test: how far the character's bones are from where the model's FK puts them, and
+// the IK articulator from its target (metres, in the character's world).
+const probe = new Vector3(), expected = new Vector3();
+(window as unknown as { __adapterExample: unknown }).__adapterExample = {
+  boneError: () => {
+    forwardKinematics(model, pose, fk);
+    let worst = 0;
+    for (const joint of model.joints) {
+      character.bones[joint.name].getWorldPosition(probe);
+      worst = Math.max(worst, probe.distanceTo(adapter.modelToCharacter(fk.worldPosition[joint.index], expected)));
+    }
+    return worst;
+  },
+  targetError: () => {
+    forwardKinematics(model, pose, fk);
+    const tip = fk.landmarkPosition[model.landmarkIndex.get("rightMiddleTip")!];
+    return adapter.modelToCharacter(tip, probe).distanceTo(marker.position);
+  },
+  status: () => ik.status,
+};
