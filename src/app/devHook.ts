@@ -14,7 +14,6 @@ const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
 export function createDevHook(app: App) {
   const { model, store, viewport, pointer, ui } = app;
   const rig = store.rig;
-  const sides: Side[] = ["left", "right"];
   const perSide = <T>(f: (s: Side) => T): Record<Side, T> => ({ left: f("left"), right: f("right") });
   return {
     version: 1,
@@ -96,7 +95,6 @@ export function createDevHook(app: App) {
       viewport.drawFrame();
       return performance.now() - t0;
     },
-    sides: () => [...sides],
   };
 }
 
