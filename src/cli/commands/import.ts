@@ -5,13 +5,10 @@
  * `{ "bvh": "<file text>", "stature"?, "scale"? }` → `{ "project", "mapping", "missing", "ignored", "scale" }`.
  */
 import { z } from "zod";
-import { createBodyModel } from "../../core/index.ts";
-import { importBvh } from "../../formats/bvh/bvhImport.ts";
-import { parseBvh } from "../../formats/bvh/bvhParse.ts";
-import { projectFromClip } from "../../formats/bvh/projectClip.ts";
+import { importBvhProject } from "../../formats/bvh/projectClip.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
-import { RequestError, asRequestError } from "../requestError.ts";
+import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
@@ -22,21 +19,21 @@ function positive(text: string | undefined, field: string, what: string): number
   return v;
 }
 
-/** A BVH file, or a RequestError naming its line (under `field` in a JSON request). */
-function readBvh(text: string, field: string) {
-  try {
-    return parseBvh(text);
-  } catch (e) {
-    if (!(e instanceof DocumentError)) throw e;
-    throw field === "" ? new RequestError(e.path, e.message.slice(e.path.length + 2)) : new RequestError(field, e.message);
-  }
-}
-
+/**
+ * The project and report of `importBvhProject`, with a malformed file's line (under `field` in
+ * a JSON request) or a bad stature or scale as a RequestError.
+ */
 function convert(text: string, stature: number | undefined, scale: number | undefined, field: string) {
-  const doc = readBvh(text, field);
-  const model = asRequestError("stature", () => createBodyModel(stature === undefined ? {} : { stature }));
-  const result = asRequestError("scale", () => importBvh(model, doc, scale === undefined ? {} : { scale }));
-  return { project: projectFromClip(result.clip, model.stature), result };
+  try {
+    return importBvhProject(text, { stature, scale });
+  } catch (e) {
+    if (e instanceof DocumentError) throw field === "" ? new RequestError(e.path, e.message.slice(e.path.length + 2)) : new RequestError(field, e.message);
+    if (e instanceof RangeError && /^(stature|scale): /.test(e.message)) {
+      const colon = e.message.indexOf(": ");
+      throw new RequestError(e.message.slice(0, colon), e.message.slice(colon + 2));
+    }
+    throw e;
+  }
 }
 
 export const importCommand: Command = {
@@ -49,8 +46,8 @@ export const importCommand: Command = {
       request,
     );
     const text = requirePresent(req.bvh, "bvh", "the text of a BVH file");
-    const { project, result } = convert(text, req.stature, req.scale, "bvh");
-    return { project: projectToJson(project), mapping: result.mapping, missing: result.missing, ignored: result.ignored, scale: result.scale };
+    const { project, report } = convert(text, req.stature, req.scale, "bvh");
+    return { project: projectToJson(project), mapping: report.mapping, missing: report.missing, ignored: report.ignored, scale: report.scale };
   },
   async stream(input, options) {
     if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);

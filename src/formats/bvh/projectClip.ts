@@ -5,8 +5,11 @@
  * animator can change an imported arm's elevation or move its hand path and the rest stays put.
  */
 import { keyPose } from "../../animation/index.ts";
+import { createBodyModel } from "../../core/index.ts";
 import { type Project, createProject } from "../projectDocument.ts";
 import { sampleProject } from "../sampleProject.ts";
+import { type BvhImportOptions, type BvhImportResult, importBvh } from "./bvhImport.ts";
+import { parseBvh } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
 
 export function clipFromProject(project: Project, fps: number = project.fps): MotionClip {
@@ -19,4 +22,16 @@ export function projectFromClip(clip: MotionClip, stature?: number): Project {
   project.fps = clip.fps;
   clip.frames.forEach((pose, i) => keyPose(project.animation, { part: "body", time: i / clip.fps, pose }));
   return project;
+}
+
+/**
+ * BVH file text → a new project retargeted onto a figure of `stature`, and the retargeting
+ * report (mapping, missing and ignored joints, scale, projection). Throws a DocumentError naming
+ * the line of a malformed file before anything is built.
+ */
+export function importBvhProject(text: string, options: BvhImportOptions & { readonly stature?: number } = {}): { project: Project; report: Omit<BvhImportResult, "clip"> } {
+  const doc = parseBvh(text);
+  const model = createBodyModel(options.stature === undefined ? {} : { stature: options.stature });
+  const { clip, ...report } = importBvh(model, doc, options.scale === undefined ? {} : { scale: options.scale });
+  return { project: projectFromClip(clip, model.stature), report };
 }
