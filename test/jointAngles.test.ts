@@ -62,4 +62,14 @@ describe("jointAngles", () => {
     expect(residual).toBeGreaterThan(0.19);
     expect(residual).toBeLessThan(0.21);
   });
+
+  it("refuses a rotation that is not one, naming it", () => {
+    const elbow = model.joints[model.jointIndex.rightLowerArm];
+    const angles = new Float64Array(model.dofCount);
+    expect(() => jointAngles(angles, elbow, [0, 0, 0, 0])).toThrow(/^rotation: /);
+    expect(() => jointAngles(angles, elbow, [NaN, 0, 0, 1])).toThrow(/^rotation: /);
+    // A quaternion off unit length is the same rotation.
+    expect(jointAngles(angles, elbow, [0, 2 * Math.sin(0.3), 0, 2 * Math.cos(0.3)])).toBeLessThan(1e-12);
+    expect(angles[elbow.dofOffset]).toBeCloseTo(0.6, 12);
+  });
 });

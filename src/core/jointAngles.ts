@@ -23,6 +23,7 @@ import {
   axisAngleQuat,
   multiplyQuat,
   multiplyQuatConj,
+  normalizeQuat,
   quat,
   rotateVec3,
   toRotationVector,
@@ -30,6 +31,7 @@ import {
 import { type ReadonlyVec3, cross3, dot3, vec3 } from "./math/vec3.ts";
 
 const _q = quat();
+const _unit = quat();
 const _prefix = quat();
 const _err = quat();
 const _r = vec3();
@@ -45,11 +47,15 @@ const ORTHO_TOLERANCE = 1e-9;
 const MAX_ITERATIONS = 50;
 
 /**
- * Writes the angles of `joint` that make (or come nearest to) local rotation `q` into
- * `out[outOffset…]`; returns the angle in radians between `q` and the rotation they make (0 when
- * `q` is representable). A joint without DOFs writes nothing and returns the angle of `q`.
+ * Writes the angles of `joint` that make (or come nearest to) local rotation `rotation` (a
+ * quaternion, normalised here) into `out[outOffset…]`; returns the angle in radians between it
+ * and the rotation they make (0 when it is representable). A joint without DOFs writes nothing
+ * and returns the angle of `rotation`. Throws a TypeError for a non-finite or zero quaternion.
  */
-export function jointAngles(out: Float64Array | number[], joint: JointDef, q: ReadonlyQuat, outOffset = joint.dofOffset): number {
+export function jointAngles(out: Float64Array | number[], joint: JointDef, rotation: ReadonlyQuat, outOffset = joint.dofOffset): number {
+  const len = Math.hypot(rotation[0], rotation[1], rotation[2], rotation[3]);
+  if (!(len > 0) || !Number.isFinite(len)) throw new TypeError(`rotation: expected a finite, non-zero quaternion for ${joint.name}`);
+  const q = normalizeQuat(_unit, rotation);
   const dofs = joint.dofs;
   if (dofs.length === 0) return angleBetweenQuat(q, IDENTITY);
   if (joint.rotation === "swingTwist") {
