@@ -1,3 +1,4 @@
+import fc from "fast-check";
 import { Bone, Euler, Quaternion } from "three";
 import { BVHLoader } from "three/examples/jsm/loaders/BVHLoader.js";
 import { describe, expect, it } from "vitest";
@@ -18,7 +19,7 @@ import {
   rotateVec3Inverse,
   vec3,
 } from "../src/core/index.ts";
-import { exportBvh } from "../src/formats/bvh/bvhExport.ts";
+import { exportBvh, formatFixed } from "../src/formats/bvh/bvhExport.ts";
 import { bvhExportName } from "../src/formats/bvh/bvhNames.ts";
 import { importBvh } from "../src/formats/bvh/bvhImport.ts";
 import { parseBvh } from "../src/formats/bvh/bvhParse.ts";
@@ -87,6 +88,20 @@ describe("BVH export", () => {
     expect(() => exportBvh(model, { fps: 30, frames: [bad] })).toThrow("clip.frames[0].angles[3]: expected a finite number, got NaN");
     expect(() => exportBvh(model, { fps: 0, frames: [bad] })).toThrow(/^clip.fps: /);
     expect(() => exportBvh(model, { fps: 30, frames: [] })).toThrow(/^clip.frames: /);
+  });
+
+  it("formats numbers as toFixed does, to within the last digit (seed 23)", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e5, max: 1e5, noNaN: true }), fc.integer({ min: 1, max: 12 }), (v, digits) => {
+        const text = formatFixed(v, digits);
+        expect(text).toMatch(new RegExp(`^-?\\d+\\.\\d{${digits}}$`));
+        expect(Math.abs(Number(text) - Number(v.toFixed(digits)))).toBeLessThanOrEqual(1.0001 * 10 ** -digits + Math.abs(v) * 4e-16); // one unit of the last digit, and the doubles’ own spacing
+        if (Math.abs(v) * 10 ** digits < 9e15 && Math.abs((Math.abs(v) * 10 ** digits) % 1 - 0.5) > 1e-3) expect(Number(text) === Number(v.toFixed(digits))).toBe(true); // (0 and −0 alike)
+      }),
+      { seed: 23, numRuns: 2000 },
+    );
+    expect(formatFixed(-1e-9, 6)).toBe("0.000000");
+    expect(formatFixed(-12.0000005, 6)).toBe("-12.000001");
   });
 
   it("writes metres when asked", () => {

@@ -34,6 +34,25 @@ function endSiteLandmark(model: BodyModel, joint: number): string | undefined {
 }
 
 const _q = quat();
+const ZEROS = "000000000000";
+const ZERO_TEXT = Array.from({ length: 13 }, (_, d) => (0).toFixed(d));
+
+/**
+ * `v.toFixed(digits)` without its cost (the export's hot spot: a value per channel per frame):
+ * the rounded value as an integer of 10^-digits units, written with the point put in. Halves are
+ * rounded away from zero, and a value that rounds to zero is written without a sign. Beyond
+ * 2^53 units the integer would not be exact, so it falls back to toFixed.
+ */
+export function formatFixed(v: number, digits: number, unit = 10 ** digits): string {
+  const a = Math.abs(v) * unit;
+  if (!(a < 9007199254740992)) return v.toFixed(digits);
+  const n = Math.round(a);
+  if (n === 0) return ZERO_TEXT[digits];
+  const whole = Math.floor(n / unit);
+  const frac = String(n - whole * unit);
+  return `${v < 0 ? "-" : ""}${whole}.${ZEROS.slice(0, digits - frac.length)}${frac}`;
+}
+
 const DEG = 180 / Math.PI;
 
 /**
@@ -88,11 +107,11 @@ function hierarchy(model: BodyModel, scale: number, digits: number): string {
 /** The clip as a BVH file (text, "\n" line ends). */
 export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExportOptions = {}): string {
   assertClip(clip, model.dofCount);
-  const unit = options.unit ?? "cm";
-  if (!(unit in UNIT_SCALE)) throw new RangeError(`unit: expected "m" or "cm", got ${JSON.stringify(unit)}`);
+  if (!((options.unit ?? "cm") in UNIT_SCALE)) throw new RangeError(`unit: expected "m" or "cm", got ${JSON.stringify(options.unit)}`);
   const digits = options.precision ?? 6;
   if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new RangeError(`precision: expected a whole number from 1 to 12, got ${String(digits)}`);
-  const scale = UNIT_SCALE[unit];
+  const scale = UNIT_SCALE[options.unit ?? "cm"];
+  const unit = 10 ** digits;
   const joints = model.joints;
   // A frame's values follow the hierarchy's depth-first walk, not the model's joint order.
   const order: number[] = [];
@@ -109,17 +128,17 @@ export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExport
   const row: string[] = new Array(3 + 3 * order.length);
   for (const pose of clip.frames) {
     const p = pose.rootPosition;
-    row[0] = (p[0] * scale).toFixed(digits);
-    row[1] = (p[1] * scale).toFixed(digits);
-    row[2] = (p[2] * scale).toFixed(digits);
+    row[0] = formatFixed(p[0] * scale, digits, unit);
+    row[1] = formatFixed(p[1] * scale, digits, unit);
+    row[2] = formatFixed(p[2] * scale, digits, unit);
     for (let k = 0; k < order.length; k++) {
       const joint = joints[order[k]];
       jointRotation(_q, joint, pose.angles);
       if (joint.parent < 0) multiplyQuat(_q, pose.rootRotation, _q);
       zxyDegrees(euler, _q);
-      row[3 + 3 * k] = euler[0].toFixed(digits);
-      row[4 + 3 * k] = euler[1].toFixed(digits);
-      row[5 + 3 * k] = euler[2].toFixed(digits);
+      row[3 + 3 * k] = formatFixed(euler[0], digits, unit);
+      row[4 + 3 * k] = formatFixed(euler[1], digits, unit);
+      row[5 + 3 * k] = formatFixed(euler[2], digits, unit);
     }
     parts.push(row.join(" "));
   }
