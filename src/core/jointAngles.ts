@@ -13,7 +13,7 @@
  * rotation (a projection: least squares on the rotation vector of R(angles)⁻¹·q, a local
  * minimum for the thumb); the return value is the angle left over, so callers can report it.
  * Angles are not clamped to the joint's range: a round trip must give back what it was given.
- * Allocation-free.
+ * Creates no objects (module scratch).
  */
 import type { JointDef } from "./bodyModel.ts";
 import { jointRotation, swingTwistAngles, twistAngle } from "./jointRotation.ts";

@@ -12,7 +12,8 @@
  * Then a model world rotation W_b becomes the bone's world rotation R·W_b·C_b (at the
  * character's rest, R·A_b·C_b = Rest_b), and `getPose` inverts it, joint by joint, with
  * `jointAngles` (projecting what a joint cannot make; `lastProjection` reports the largest).
- * `setPose` allocates nothing.
+ * `setPose` creates no objects (module scratch; the bench sees ~140 bytes a call, the boxed
+ * numbers the core's FK also leaves).
  */
 import { type Bone, Matrix4, type Object3D, Quaternion, Vector3 } from "three";
 import {
@@ -148,7 +149,7 @@ export class HumanoidPoseAdapter {
     return out.set(p[0] - r[0], p[1] - r[1], p[2] - r[2]).applyQuaternion(this.frame).multiplyScalar(this.scale).add(this.hipsRest);
   }
 
-  /** Puts the character in `pose`. Allocation-free. */
+  /** Puts the character in `pose`; creates no objects. */
   setPose(pose: Pose): void {
     forwardKinematics(this.model, pose, this.fk);
     const frame = this.frame;
