@@ -149,7 +149,7 @@ describe("solve with limits: clamp", () => {
         const arm = new Set(armOf(r.side));
         expect(violations(model, pose, limits).filter((v) => arm.has(v.joint))).toEqual([]);
         if (status === "ok") expect(distance3(articulatorWorld(rig, pose, a.articulator), a.target)).toBeLessThan(1e-9);
-        else expect(Number.isFinite(a.distance) && a.distance > 0).toBe(true);
+        else expect(Math.abs(distance3(articulatorWorld(rig, pose, a.articulator), a.target) - a.distance)).toBeLessThan(1e-9);
       }),
       { seed: 62, numRuns: 100_000 },
     );

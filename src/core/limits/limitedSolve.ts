@@ -14,22 +14,24 @@
  *    the twist is exactly at a range end, the one with the least summed excess (cone + twist) —
  *    and its shoulder rotation is then projected onto the limits: the upper arm is swung the
  *    shortest way back onto the cone's boundary, then the twist is clamped into its range (a
- *    twist about the bone does not move the bone, so the cone stays met). The status is
- *    `limited` and `ik.distance` is how far the articulator then is from the target.
- *    (This is the pose within limits nearest to the least-violating solution in the shoulder's
- *    rotation, not a global search for the nearest reachable point; it is exact, cheap and
- *    continuous in the request, which a drag needs.)
+ *    twist about the bone does not move the bone, so the cone stays met). That pose is within
+ *    limits but can be far off, so the target is then moved from where its articulator is
+ *    towards the requested one, as far as a feasible elevation exists (bisection on the fraction
+ *    of the way, 2⁻³⁰), and the arm is solved there at the feasible elevation nearest the
+ *    request. The status is `limited` and `ik.distance` is how far the articulator ends from the
+ *    requested target. (A search along one segment, not a global search for the nearest point the
+ *    arm can reach within limits — exact where it stops, cheap, and repeatable.)
  * The result is always a pose within the arm's limits (to rounding, `LIMIT_TOLERANCE`).
  */
 import type { ArmChain } from "../armChain.ts";
 import type { ArmIk, ArmStatus } from "../armIk.ts";
-import { articulatorAtRest, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
+import { articulatorAtRest, canonicalToWorld, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
 import { solveArm } from "../armSolver.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import type { FkData } from "../forwardKinematics.ts";
 import { jointRotation, swingTwistAngles } from "../jointRotation.ts";
 import { type Quat, axisAngleQuat, multiplyConjQuat, multiplyQuat, multiplyQuatConj, quat, rotateVec3, rotationYQuat } from "../math/quat.ts";
-import { cross3, dot3, vec3 } from "../math/vec3.ts";
+import { type Vec3, cross3, dot3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
 import { createArcSet, nearestInArcSet } from "./circleArcs.ts";
 import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
@@ -136,6 +138,25 @@ export function projectShoulderOntoLimits(limit: ShoulderLimit, q: Quat): Quat {
   return q;
 }
 
+/** Bisection steps along the way to the target in the limited case: 2⁻³⁰ of the way. */
+const APPROACH_STEPS = 30;
+const _from = vec3();
+const _goal = vec3();
+
+function targetAlong(ik: ArmIk, fraction: number): void {
+  for (let k = 0; k < 3; k++) ik.target[k] = _from[k] + fraction * (_goal[k] - _from[k]);
+}
+
+/** The articulator of `pose`'s arm in the canonical frame: M·A0 with M = K⁻¹·q·G⁻¹. */
+function articulatorCanonical(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
+  forearmVector(model, chain, pose, data, ik, _b);
+  articulatorAtRest(chain, _b, pose.angles[model.joints[chain.elbow].dofOffset], _a0);
+  jointRotation(_q, chain.shoulderJoint, pose.angles, model.joints[chain.shoulder].dofOffset);
+  multiplyConjQuat(_m, chain.canonical, _q);
+  multiplyQuatConj(_m, _m, chain.childToCanonical);
+  return rotateVec3(out, _m, _a0);
+}
+
 /**
  * `solveArm` with joint limits (see the file comment); returns the status. With
  * `limits: "clamp"` it may change `ik.wrist` and `ik.elevation` to the values it used.
@@ -176,14 +197,34 @@ export function solveArmWithLimits(
   projectShoulderOntoLimits(limits.shoulder, _q);
   swingTwistAngles(pose.angles, chain.shoulderJoint, _q, shoulderOffset);
 
-  // Where the articulator now is, in the canonical frame: M·A0 with M = K⁻¹·q·G⁻¹.
-  forearmVector(model, chain, pose, data, ik, _b);
-  articulatorAtRest(chain, _b, ik.elbow, _a0);
-  multiplyConjQuat(_m, chain.canonical, _q);
-  multiplyQuatConj(_m, _m, chain.childToCanonical);
-  rotateVec3(_p, _m, _a0);
+  // The projected pose is within limits but may be far off. Move the target from where its
+  // articulator is towards the requested one, as far as a feasible elevation exists (bisection on
+  // the fraction of the way), and solve there.
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
-  worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
+  articulatorCanonical(model, chain, pose, data, ik, _p);
+  canonicalToWorld(chain, collarRotation, _shoulder, _p, _from);
+  _goal.set(ik.target);
+  ik.target.set(_from);
+  feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
+  if (_arcs.count > 0) {
+    let lo = 0, hi = 1;
+    for (let i = 0; i < APPROACH_STEPS; i++) {
+      const mid = 0.5 * (lo + hi);
+      targetAlong(ik, mid);
+      feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
+      if (_arcs.count > 0) lo = mid;
+      else hi = mid;
+    }
+    targetAlong(ik, lo);
+    feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
+    if (_arcs.count > 0) {
+      ik.elevation = -nearestInArcSet(_arcs, requested);
+      solveArm(model, chain, pose, data, ik);
+      articulatorCanonical(model, chain, pose, data, ik, _p);
+    }
+  }
+  ik.target.set(_goal);
+  worldToCanonical(chain, shoulderFrame(model, chain, pose, data, _shoulder), _shoulder, ik.target, _t);
   ik.distance = hypot3(_p[0] - _t[0], _p[1] - _t[1], _p[2] - _t[2]);
   ik.status = "unreachable";
   return "limited";
