@@ -12,6 +12,7 @@ import {
   distance3,
   dot3,
   feasibleElevation,
+  feasibleElevationHoldingHand,
   handLandmarkNames,
   quat,
   rotateVec3,
@@ -198,5 +199,21 @@ describe("rotations used by the tests", () => {
   it("pointArm points the rest arm where asked", () => {
     const d = rotateVec3(vec3(), pointArm([0, 0.6, 0.8]), vec3(-1, 0, 0));
     expect(distance3(d, vec3(0, 0.6, 0.8))).toBeLessThan(1e-15);
+  });
+});
+
+describe("bad input", () => {
+  it("names the field: non-finite target or wrist, an unknown limits mode, a hand that is not a rotation", () => {
+    const pose = createPose(model);
+    const ik = createArmIk("right", createArticulator(model, "right", "rightIndexTip"));
+    const set = createElevationIntervals();
+    ik.target.set([0, Number.NaN, 0]);
+    expect(() => feasibleElevation(model, rig.chains.right, pose, rig.data, ik, set, limits)).toThrow(/^target: /);
+    ik.target.set([-0.4, 1.2, 0.3]);
+    ik.wrist[1] = Infinity;
+    expect(() => feasibleElevation(model, rig.chains.right, pose, rig.data, ik, set, limits)).toThrow(/^wrist: /);
+    ik.wrist[1] = 0;
+    expect(() => solveArmWithLimits(model, rig.chains.right, pose, rig.data, ik, { limits: "on" as "clamp" })).toThrow(/^limits: /);
+    expect(() => feasibleElevationHoldingHand(model, rig.chains.right, pose, rig.data, ik, quat(0, 0, 0, 2), set, limits)).toThrow(/^hand: /);
   });
 });

@@ -101,7 +101,8 @@ function inRange(limits: LimitModel, angle: number, value: number): boolean {
  * Fills `family` for the solve of `ik` (target, articulator, wrist, mode; the elevation is not
  * read) and writes the feasible δ arcs to `arcs`. Mirrors the first half of `solveArm` step by
  * step, on a copy of `ik`, so it leaves `ik` and `pose` untouched. `data` is scratch for the
- * torso and collar, as in the solve. Allocation-free.
+ * torso and collar, as in the solve. Throws a TypeError naming the field for a non-finite target
+ * or wrist. Allocation-free.
  */
 export function feasibleDeltaArcs(
   model: BodyModel,
@@ -113,6 +114,10 @@ export function feasibleDeltaArcs(
   family: ShoulderFamily,
   arcs: ArcSet,
 ): ArcSet {
+  for (let k = 0; k < 3; k++) {
+    if (!Number.isFinite(ik.target[k])) throw new TypeError("target: expected three finite numbers");
+    if (!Number.isFinite(ik.wrist[k])) throw new TypeError("wrist: expected three finite numbers");
+  }
   copyArmIk(_ik, ik);
   const wristOffset = model.joints[chain.wrist].dofOffset;
   const elbowIndex = model.joints[chain.elbow].dofOffset;
