@@ -88,6 +88,18 @@ describe("app document store", () => {
     expect(s.doc.arms.right.binding.kind).toBe("free");
   });
 
+  it("a hand bound to the other hand follows it when that arm is dragged (1e-9 m)", () => {
+    const s = freshStore();
+    s.apply(bindTarget, { side: "right", binding: { kind: "landmark", name: "leftHandBack" } });
+    const back = model.landmarkIndex.get("leftHandBack")!;
+    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[back])).toBeLessThan(1e-9);
+    const t = s.rig.ik.left.target.slice();
+    s.apply(setTarget, { side: "left", target: [t[0] + 0.04, t[1] + 0.05, t[2] - 0.02] });
+    expect(s.rig.reach.left.status).toBe("ok");
+    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[back])).toBeLessThan(1e-9);
+    expect(s.doc.arms.right.binding.kind).toBe("landmark");
+  });
+
   it("refuses a target on its own arm and two hands following each other, naming the field", () => {
     const s = freshStore();
     expect(() => s.apply(bindTarget, { side: "right", binding: { kind: "landmark", name: "rightThumbTip" } })).toThrow(/^binding:/);
