@@ -4,6 +4,7 @@ import { type OpenApp, openApp, settled } from "./support/app.ts";
 import { figureCoverage } from "./support/figurePixels.ts";
 
 let app: OpenApp;
+const page = () => app.page;
 
 beforeAll(async () => {
   app = await openApp();
@@ -47,6 +48,14 @@ describe("posing app: load and views", () => {
     }
     await app.screenshot("view-split");
     expect(app.errors).toEqual([]);
+  });
+
+  it("lists the example pages in the Examples menu", async () => {
+    await page().getByText("Examples", { exact: true }).click();
+    const link = page().getByRole("menuitem", { name: "three.js adapter example" });
+    await expect.poll(() => link.isVisible()).toBe(true);
+    expect(await link.getAttribute("href")).toBe("examples/adapter/");
+    await page().getByText("Examples", { exact: true }).click();
   });
 
   it("renders on demand: no frames while idle", async () => {
