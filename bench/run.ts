@@ -76,7 +76,7 @@ export function benchTable(results: readonly BenchResult[]) {
       formatNs(r.medianNs),
       formatNs(r.p95Ns),
       formatNs(r.minNs),
-      r.opsPerSecond >= 1e6 ? `${(r.opsPerSecond / 1e6).toFixed(2)} M` : `${(r.opsPerSecond / 1e3).toFixed(1)} k`,
+      r.opsPerSecond >= 1e6 ? `${(r.opsPerSecond / 1e6).toFixed(2)} M` : r.opsPerSecond >= 1e3 ? `${(r.opsPerSecond / 1e3).toFixed(1)} k` : r.opsPerSecond.toFixed(2),
       r.bytesPerCall === null ? "n/a" : `${r.bytesPerCall.toFixed(r.bytesPerCall < 10 ? 1 : 0)}${r.gcDuringAllocation ? " (gc)" : ""}`,
     ]),
   };
