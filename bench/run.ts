@@ -84,6 +84,7 @@ export function benchTable(results: readonly BenchResult[]) {
 
 async function main(): Promise<void> {
   const args = parseArgs(process.argv.slice(2));
+  const machine = machineInfo(); // before the run: its load average is the other work on the machine
   const benchDir = path.join(root, "bench");
   const files = readdirSync(benchDir)
     .filter((f) => f.endsWith(".bench.ts"))
@@ -134,7 +135,7 @@ async function main(): Promise<void> {
   }
 
   const results: Results = {
-    machine: machineInfo(),
+    machine,
     date: new Date().toISOString(),
     quick: args.quick,
     filter: args.filter,
