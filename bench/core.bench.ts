@@ -60,3 +60,19 @@ for (const mode of ["swing", "spherical"] as const) {
     { group: "core", note: `full body: ${f.model.joints.length} joints, ${f.model.landmarks.length} landmarks` },
   );
 }
+
+{
+  // A slider drag: one DOF changes per call, so FK recomputes one joint's rotation (the others are
+  // memoised by their angles in FkData) but still every world placement.
+  const f = armFixture("right");
+  const pose = poseSampler(f.model, 14)(createPose(f.model));
+  const dof = f.model.joints[f.chain.elbow].dofOffset;
+  bench(
+    "forwardKinematics, one DOF changed",
+    (i) => {
+      pose.angles[dof] = 0.5 + 0.001 * (i & 1023);
+      forwardKinematics(f.model, pose, f.data);
+    },
+    { group: "core", note: "full body after one slider move (the elbow)" },
+  );
+}
