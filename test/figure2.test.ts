@@ -34,16 +34,18 @@ const chain = rig.chains.right;
 const deg = Math.PI / 180;
 
 /** δ by the paper's printed inversion R_δ' = R_θa'⁻¹ R_φa'⁻¹ R_D⁻¹ M' R_θs'⁻¹ R_φs'⁻¹, in column form. */
-function printedElevation(m: Quat, phiS: number, thetaS: number, phiA: number, thetaA: number): number {
+function printedElevation(m: Quat, phiS: number, thetaS: number, phiA: number, thetaA: number): { delta: number; offAxis: number } {
   const r = quat();
-  multiplyConjQuat(r, rotationXQuat(quat(), phiS), m);
-  multiplyConjQuat(r, rotationZQuat(quat(), thetaS), r);
+  // Row-vector A·B·C is column-vector Cᵀ·Bᵀ·Aᵀ: R_x(φs)⁻¹ · R_z(θs)⁻¹ · M · R_x(φa)⁻¹ · R_z(θa)⁻¹.
+  multiplyConjQuat(r, rotationZQuat(quat(), thetaS), m);
+  multiplyConjQuat(r, rotationXQuat(quat(), phiS), r);
   multiplyQuatConj(r, r, rotationXQuat(quat(), phiA));
   multiplyQuatConj(r, r, rotationZQuat(quat(), thetaA));
   const [x, y, z, w] = r;
   const r00 = 1 - 2 * (y * y + z * z);
   const r02 = 2 * (x * z + y * w);
-  return Math.atan2(r02, r00);
+  // A pure rotation about y has no x or z component.
+  return { delta: Math.atan2(r02, r00), offAxis: Math.hypot(x, z) };
 }
 
 function scenario(mode: ElevationMode) {
@@ -91,7 +93,9 @@ describe("Figure 2: IK, then straighten the elbow by FK, then IK again", () => {
     // M = K⁻¹ · q · G⁻¹ from the shoulder's rotation.
     const q = jointRotation(quat(), model.joints[chain.shoulder], pose.angles);
     const m = multiplyQuatConj(quat(), multiplyConjQuat(quat(), chain.canonical, q), chain.childToCanonical);
-    const printed = -printedElevation(m, ik.phiS, ik.thetaS, ik.phiA, ik.thetaA);
+    const inversion = printedElevation(m, ik.phiS, ik.thetaS, ik.phiA, ik.thetaA);
+    expect(inversion.offAxis).toBeGreaterThan(1e-3);
+    const printed = -inversion.delta;
     expect(Math.abs(printed - ik.elevation)).toBeGreaterThan(1 * deg);
 
     const jumped = clonePose(pose);
@@ -101,7 +105,7 @@ describe("Figure 2: IK, then straighten the elbow by FK, then IK again", () => {
     // The hand stays (every elevation keeps it), but the elbow jumps.
     expect(distance3(articulatorWorld(rig, jumped, articulator), hand)).toBeLessThan(1e-9);
     const jump = distance3(jointWorld(rig, jumped, chain.elbow), elbow);
-    console.log(`printed inversion: elevation off by ${((printed - ik.elevation) / deg).toFixed(2)}°, elbow jumps ${(jump * 1000).toFixed(1)} mm`);
+    console.log(`printed inversion: off-axis part ${inversion.offAxis.toFixed(3)}, elevation off by ${((printed - ik.elevation) / deg).toFixed(2)}°, elbow jumps ${(jump * 1000).toFixed(1)} mm`);
     expect(jump).toBeGreaterThan(0.01);
     // Sanity of the reconstruction: the correct inversion of the same M reproduces δ exactly.
     const rs = multiplyQuat(quat(), rotationZQuat(quat(), ik.thetaS), rotationXQuat(quat(), ik.phiS));
