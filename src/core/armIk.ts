@@ -11,8 +11,11 @@ import { type Vec3, vec3 } from "./math/vec3.ts";
 /**
  * How the elevation angle is referenced:
  * - `swing` (default): the aim is the minimal rotation from straight ahead of the shoulder to the
- *   target direction; singular only for a target straight behind the shoulder, where the hand
- *   cannot go.
+ *   target direction; singular only for a target straight behind the shoulder, at the very edge
+ *   of the workspace (arm extended back, elbow bent: hands inside the joint limits come within
+ *   about 3° of it). Some singular direction there must be (a hairy-ball fact), and with this
+ *   limit model no direction is more than about 9° from every reachable hand direction
+ *   (`npx tsx scripts/swing-reference.ts`), so straight behind is as good a place as any.
  * - `spherical`: the paper's φa, θa; singular for targets straight below or above the shoulder
  *   (the hanging arm is one of them). Kept as the published baseline.
  */
