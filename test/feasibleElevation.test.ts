@@ -5,7 +5,6 @@ import {
   type ElevationMode,
   type LimitModel,
   type Pose,
-  type ShoulderExcess,
   type Side,
   clonePose,
   createArmIk,
@@ -16,39 +15,20 @@ import {
   feasibleElevation,
   mirrorPose,
   recoverArm,
-  rangeExcess,
-  shoulderExcessOfPose,
   solveArm,
 } from "../src/core/index.ts";
 import { articulatorArb, modeArb, poseArb, sideArb } from "./support/arbitraries.ts";
+import { armWithinLimits, intervalsContain } from "./support/limits.ts";
 import { articulatorWorld, createRig } from "./support/rig.ts";
 
 const rig = createRig();
 const { model } = rig;
 const limits: LimitModel = createLimitModel(model);
 const deg = Math.PI / 180;
-const excess: ShoulderExcess = { cone: 0, twist: 0 };
 const poseAtRest = createPose(model);
 
-/** Direct evaluation: are the arm's shoulder, elbow and wrist of `pose` inside their limits? */
-function armWithinLimits(pose: Pose, side: Side): boolean {
-  const c = rig.chains[side];
-  shoulderExcessOfPose(limits.shoulder, model.joints[c.shoulder], pose.angles, excess);
-  if (excess.cone > 0 || excess.twist !== 0) return false;
-  for (const j of [c.elbow, c.wrist]) {
-    const joint = model.joints[j];
-    for (let k = 0; k < joint.dofs.length; k++) {
-      const a = joint.dofOffset + k;
-      if (rangeExcess(limits.ranges[limits.rangeOfAngle[a]], pose.angles[a]) !== 0) return false;
-    }
-  }
-  return true;
-}
 
-function contains(set: ElevationIntervals, e: number): boolean {
-  for (let i = 0; i < set.count; i++) if (e >= set.from[i] && e <= set.to[i]) return true;
-  return false;
-}
+const contains = intervalsContain;
 
 function nearEnd(set: ElevationIntervals, e: number, tolerance: number): boolean {
   for (let i = 0; i < set.count; i++) {
@@ -89,7 +69,7 @@ function compareWithGrid(s: Scenario): { mismatches: number; feasibleFraction: n
     if (nearEnd(set, e, 1e-6)) continue;
     ik.elevation = e;
     solveArm(model, rig.chains[s.side], pose, rig.data, ik);
-    const brute = armWithinLimits(pose, s.side);
+    const brute = armWithinLimits(rig, limits, pose, s.side);
     if (brute) feasible++;
     if (brute !== contains(set, e)) mismatches++;
   }
@@ -159,7 +139,7 @@ describe("narrow feasible arcs", () => {
     const pose = createPoseWithBentElbow();
     ik.elevation = e;
     solveArm(model, chain, pose, rig.data, ik);
-    return armWithinLimits(pose, side);
+    return armWithinLimits(rig, limits, pose, side);
   };
 
   for (const { axis, width } of [
@@ -214,7 +194,7 @@ describe("feasible elevation and recovery", () => {
         recoverArm(model, chain, pose, rig.data, ik);
         feasibleElevation(model, chain, pose, rig.data, ik, set, limits);
         if (nearEnd(set, ik.elevation, 1e-6)) return;
-        const ok = armWithinLimits(pose, s.side);
+        const ok = armWithinLimits(rig, limits, pose, s.side);
         if (ok) within++;
         else outside++;
         expect(contains(set, ik.elevation)).toBe(ok);

@@ -3,7 +3,6 @@ import { describe, expect, it } from "vitest";
 import {
   type ElevationIntervals,
   type Pose,
-  type ShoulderExcess,
   type Side,
   clonePose,
   createArmIk,
@@ -14,37 +13,19 @@ import {
   feasibleElevationHoldingHand,
   forwardKinematics,
   angleBetweenQuat,
-  rangeExcess,
-  shoulderExcessOfPose,
   solveArmHoldingHand,
 } from "../src/core/index.ts";
 import { articulatorArb, modeArb, poseArb, sideArb } from "./support/arbitraries.ts";
+import { armWithinLimits, intervalsContain } from "./support/limits.ts";
 import { articulatorWorld, createRig } from "./support/rig.ts";
 
 const rig = createRig();
 const { model } = rig;
 const limits = createLimitModel(model);
 const deg = Math.PI / 180;
-const excess: ShoulderExcess = { cone: 0, twist: 0 };
 
-function armWithinLimits(pose: Pose, side: Side): boolean {
-  const c = rig.chains[side];
-  shoulderExcessOfPose(limits.shoulder, model.joints[c.shoulder], pose.angles, excess);
-  if (excess.cone > 0 || excess.twist !== 0) return false;
-  for (const j of [c.elbow, c.wrist]) {
-    const joint = model.joints[j];
-    for (let k = 0; k < joint.dofs.length; k++) {
-      const a = joint.dofOffset + k;
-      if (rangeExcess(limits.ranges[limits.rangeOfAngle[a]], pose.angles[a]) !== 0) return false;
-    }
-  }
-  return true;
-}
 
-const contains = (set: ElevationIntervals, e: number) => {
-  for (let i = 0; i < set.count; i++) if (e >= set.from[i] && e <= set.to[i]) return true;
-  return false;
-};
+const contains = intervalsContain;
 const nearEnd = (set: ElevationIntervals, e: number) => {
   for (let i = 0; i < set.count; i++) if (Math.abs(e - set.from[i]) <= 1e-6 || Math.abs(e - set.to[i]) <= 1e-6) return true;
   return false;
@@ -112,7 +93,7 @@ describe("feasible elevation with the hand held in the world", () => {
           if (nearEnd(set, e)) continue;
           ik.elevation = e;
           solveArmHoldingHand(model, chain, pose, rig.data, ik, hand);
-          const brute = armWithinLimits(pose, s.side);
+          const brute = armWithinLimits(rig, limits, pose, s.side);
           if (brute) feasible++;
           if (brute !== contains(set, e)) mismatches++;
         }
