@@ -90,7 +90,10 @@ export class TimelinePanel {
     this.body.addEventListener("pointermove", (e) => this.pointerMove(e));
     this.body.addEventListener("pointerup", (e) => this.pointerUp(e));
     this.element.addEventListener("keydown", (e) => this.keyDown(e));
-    store.subscribe(() => this.render());
+    // Edits inside a drag (temporary) change the pose, never the keys: redraw when it ends.
+    store.subscribe((change) => {
+      if (!change.temporary) this.render();
+    });
     state.subscribe(() => this.render());
     this.render();
   }
