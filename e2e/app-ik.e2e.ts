@@ -2,7 +2,7 @@
 // elevation and targets that follow the body.
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
 
 let app: OpenApp;
@@ -16,12 +16,7 @@ beforeAll(async () => {
   page = app.page;
 });
 
-beforeEach(async () => {
-  await page.reload();
-  await page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
-  await page.getByRole("button", { name: "Front", exact: true }).click();
-  await settled(page);
-});
+beforeEach(() => reloadApp(page, "Front"));
 
 afterAll(async () => {
   await app?.close();

@@ -2,7 +2,7 @@
 // elevation clamped to the nearest feasible value), FK shoulder sliders that stop at the cone.
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 
 let app: OpenApp;
 let page: Page;
@@ -12,11 +12,7 @@ beforeAll(async () => {
   page = app.page;
 });
 
-beforeEach(async () => {
-  await page.reload();
-  await page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
-  await settled(page);
-});
+beforeEach(() => reloadApp(page));
 
 afterAll(async () => {
   await app?.close();

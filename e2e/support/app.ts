@@ -169,7 +169,7 @@ export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
   });
   const full = url + (options.path ?? "");
   await page.goto(full);
-  if (!options.path) await page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
+  if (!options.path) await appDrawn(page);
   mkdirSync(SCREENSHOTS, { recursive: true });
   return {
     browser,
@@ -186,6 +186,19 @@ export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
 }
 
 /** Waits until the app has drawn the frame for its latest change (render on demand). */
+/** Waits until the app's state hook is installed and a first frame has been drawn. */
+function appDrawn(page: Page): Promise<unknown> {
+  return page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
+}
+
+/** A fresh app for each test: reload, wait for the first frame, optionally pick a camera view. */
+export async function reloadApp(page: Page, view?: "Front" | "Side" | "Top" | "Perspective"): Promise<void> {
+  await page.reload();
+  await appDrawn(page);
+  if (view) await page.getByRole("button", { name: view, exact: true }).click();
+  await settled(page);
+}
+
 export async function settled(page: Page): Promise<void> {
   await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
 }
