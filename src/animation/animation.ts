@@ -6,6 +6,7 @@
 import type { BodyModel } from "../core/bodyModel.ts";
 import type { Key } from "./key.ts";
 import { type TrackName, trackDofs, trackNames } from "./track.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface Track {
   readonly name: TrackName;
@@ -66,9 +67,9 @@ export function findKey(animation: Animation, id: string): Key | undefined {
 export function insertKey(animation: Animation, key: Key): Key | undefined {
   const track = animation.tracks[key.track];
   if (key.angles.length !== track.dofs.length) {
-    throw new RangeError(`key ${key.id}: expected ${track.dofs.length} angles for ${key.track}, got ${key.angles.length}`);
+    throw new FieldError(`key ${key.id}`, `expected ${track.dofs.length} angles for ${key.track}, got ${key.angles.length}`);
   }
-  if (findKey(animation, key.id)) throw new RangeError(`key ${key.id}: id already used`);
+  if (findKey(animation, key.id)) throw new FieldError(`key ${key.id}`, "id already used");
   const keys = track.keys;
   const same = keys.findIndex((k) => k.time === key.time);
   if (same >= 0) return keys.splice(same, 1, key)[0];
@@ -93,9 +94,9 @@ export function removeKey(animation: Animation, id: string): Key | undefined {
  * as keying there would.
  */
 export function retimeKey(animation: Animation, id: string, time: number): Key | undefined {
-  if (!Number.isFinite(time) || time < 0) throw new RangeError(`time: expected seconds ≥ 0, got ${String(time)}`);
+  if (!Number.isFinite(time) || time < 0) throw new FieldError("time", `expected seconds ≥ 0, got ${String(time)}`);
   const key = removeKey(animation, id);
-  if (!key) throw new RangeError(`key: no key with id "${id}"`);
+  if (!key) throw new FieldError("key", `no key with id "${id}"`);
   key.time = time;
   return insertKey(animation, key);
 }

@@ -10,6 +10,7 @@ import { type FkData, updateJointPath } from "../core/forwardKinematics.ts";
 import { rotateVec3 } from "../core/math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, vec3 } from "../core/math/vec3.ts";
 import type { Pose } from "../core/pose.ts";
+import { FieldError, assertFiniteVec3, quoteName } from "../core/fieldError.ts";
 
 export interface Contact {
   /** The body joint the point is fixed to (a centre joint: spine to head). */
@@ -32,21 +33,19 @@ function pathTo(model: BodyModel, joint: number): Int32Array {
 
 /** Resolves a contact; throws a RangeError naming `field` for an unknown or non-body point. */
 export function createContact(model: BodyModel, spec: ContactSpec, field = "contact"): Contact {
-  if (spec === null || typeof spec !== "object") throw new TypeError(`${field}: expected { landmark } or { joint, offset }`);
+  if (spec === null || typeof spec !== "object") throw new FieldError(field, "expected { landmark } or { joint, offset }");
   if ("landmark" in spec) {
     const index = model.landmarkIndex.get(spec.landmark);
-    if (index === undefined) throw new RangeError(`${field}.landmark: unknown landmark "${spec.landmark}"`);
+    if (index === undefined) throw new FieldError(`${field}.landmark`, `unknown landmark ${quoteName(spec.landmark)}`);
     const l = model.landmarks[index];
-    if (model.joints[l.joint].side !== "center") throw new RangeError(`${field}.landmark: "${spec.landmark}" is not on the torso or head`);
+    if (model.joints[l.joint].side !== "center") throw new FieldError(`${field}.landmark`, `${quoteName(spec.landmark)} is not on the torso or head`);
     return { joint: l.joint, offset: vec3(l.offset[0], l.offset[1], l.offset[2]), landmark: spec.landmark, path: pathTo(model, l.joint) };
   }
-  if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new RangeError(`${field}.joint: unknown joint "${String(spec.joint)}"`);
+  if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new FieldError(`${field}.joint`, `unknown joint ${quoteName(String(spec.joint))}`);
   const joint = model.jointIndex[spec.joint];
-  if (model.joints[joint].side !== "center") throw new RangeError(`${field}.joint: "${spec.joint}" is not a torso, neck or head joint`);
+  if (model.joints[joint].side !== "center") throw new FieldError(`${field}.joint`, `${quoteName(spec.joint)} is not a torso, neck or head joint`);
   const o = spec.offset;
-  if (!o || o.length !== 3 || !Number.isFinite(o[0]) || !Number.isFinite(o[1]) || !Number.isFinite(o[2])) {
-    throw new TypeError(`${field}.offset: expected [x, y, z], three finite numbers in metres`);
-  }
+  assertFiniteVec3(o, `${field}.offset`, "[x, y, z], three finite numbers in metres");
   return { joint, offset: vec3(o[0], o[1], o[2]), path: pathTo(model, joint) };
 }
 

@@ -25,6 +25,7 @@ import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
 import { catmullRomPoint, linePoint } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 /** How an arm was placed at the last evaluated frame: by its angles, or by a solve and its result. */
 export type ArmFrameStatus = "fk" | ArmStatus;
@@ -226,7 +227,7 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
 
 /** Writes the pose of `animation` at `time` (seconds) into `pose`. Allocation-free. */
 export function evaluate(animation: Animation, time: number, pose: Pose, evaluator: AnimationEvaluator): Pose {
-  if (!Number.isFinite(time)) throw new TypeError(`time: expected a finite number of seconds, got ${String(time)}`);
+  if (!Number.isFinite(time)) throw new FieldError("time", `expected a finite number of seconds, got ${String(time)}`);
   const tracks = animation.tracks;
   evaluateFkTrack(tracks.torso, time, pose);
   evaluateFkTrack(tracks.leftHand, time, pose);

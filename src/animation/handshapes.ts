@@ -7,6 +7,7 @@
 import type { BodyModel } from "../core/bodyModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { dofIndex } from "../core/pose.ts";
+import { FieldError, quoteName } from "../core/fieldError.ts";
 
 export const handFingers = ["Index", "Middle", "Ring", "Little"] as const;
 export type HandFinger = (typeof handFingers)[number];
@@ -68,7 +69,7 @@ export const handshapes: readonly Handshape[] = [
 
 export function findHandshape(name: string): Handshape {
   const s = handshapes.find((h) => h.name === name);
-  if (!s) throw new RangeError(`handshape: unknown "${name}" (known: ${handshapes.map((h) => h.name).join(", ")})`);
+  if (!s) throw new FieldError("handshape", `unknown ${quoteName(name)} (known: ${handshapes.map((h) => h.name).join(", ")})`);
   return s;
 }
 

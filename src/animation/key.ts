@@ -12,6 +12,7 @@ import { type Vec3, vec3 } from "../core/math/vec3.ts";
 import type { Contact } from "./contact.ts";
 import { type Interpolation, copyInterpolation, defaultInterpolation } from "./interpolation.ts";
 import type { TrackName } from "./track.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface ArmKeyIk {
   articulator: Articulator;
@@ -52,7 +53,7 @@ export function createArmKeyIk(articulator: Articulator, mode: ElevationMode = "
 
 /** A key of `track` with zero angles (and rest root / zero IK where the track has them). */
 export function createKey(id: string, time: number, track: TrackName, dofCount: number, arm: ArmKeyIk | null = null): Key {
-  if (!Number.isFinite(time) || time < 0) throw new RangeError(`time: expected seconds ≥ 0, got ${String(time)}`);
+  if (!Number.isFinite(time) || time < 0) throw new FieldError("time", `expected seconds ≥ 0, got ${String(time)}`);
   return {
     id,
     time,

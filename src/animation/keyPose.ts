@@ -17,6 +17,7 @@ import { type Contact, contactPoint } from "./contact.ts";
 import { type Key, createArmKeyIk, createKey } from "./key.ts";
 import { type Interpolation, copyInterpolation } from "./interpolation.ts";
 import { type BodyPart, type TrackName, isArmTrack, sideOfTrack, tracksOfPart } from "./track.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface ArmKeySettings {
   /** Default: the middle fingertip of that hand. */
@@ -56,7 +57,7 @@ export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
         contactPoint(model, pose, fk, settings.contact, ik.target);
         solveArm(model, chain, pose, fk, ik);
         if (ik.status !== "ok") {
-          throw new RangeError(`arms.${side}.contact: the ${side} arm cannot reach the contact point (${ik.distance.toFixed(3)} m short)`);
+          throw new FieldError(`arms.${side}.contact`, `the ${side} arm cannot reach the contact point (${ik.distance.toFixed(3)} m short)`);
         }
       }
       arm = createArmKeyIk(articulator, ik.mode);
@@ -75,7 +76,7 @@ export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
     const interpolation = options.interpolation?.[track];
     if (interpolation) copyInterpolation(key.interpolation, { ...key.interpolation, ...interpolation });
     if (key.interpolation.mode === "path" && !isArmTrack(track)) {
-      throw new RangeError(`interpolation.${track}.mode: "path" is for arm tracks only`);
+      throw new FieldError(`interpolation.${track}.mode`, `"path" is for arm tracks only`);
     }
     keys.push(key);
   }

@@ -7,6 +7,7 @@ import type { Pose } from "../core/pose.ts";
 import { createPose } from "../core/pose.ts";
 import { type Animation, animationDuration } from "./animation.ts";
 import { createEvaluator, evaluate } from "./evaluator.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface Frame {
   /** Seconds: frame index / fps. */
@@ -16,7 +17,7 @@ export interface Frame {
 
 /** Frames from 0 to the last key at `fps`; tracks without keys stay at rest. */
 export function frameCount(animation: Animation, fps: number): number {
-  if (!Number.isFinite(fps) || fps <= 0) throw new RangeError(`fps: expected frames per second above 0, got ${String(fps)}`);
+  if (!Number.isFinite(fps) || fps <= 0) throw new FieldError("fps", `expected frames per second above 0, got ${String(fps)}`);
   // The small slack keeps a duration that is a whole number of frames from gaining one by rounding.
   return Math.ceil(animationDuration(animation) * fps - 1e-9) + 1;
 }

@@ -44,7 +44,7 @@ export function parseRequest<S extends z.ZodRawShape>(shape: S, what: string, re
   let schema = requestSchemas.get(key);
   if (!schema) requestSchemas.set(key, (schema = closedObject(shape, what)));
   const s = schema;
-  return asRequestError("", () => parseDocument(s, request, "")) as z.output<z.ZodObject<S, z.core.$strict>>;
+  return asRequestError("", () => parseDocument(s, request, "", "request")) as z.output<z.ZodObject<S, z.core.$strict>>;
 }
 
 export function requirePresent<T>(value: T | undefined, field: string, expected: string): T {

@@ -17,6 +17,7 @@ import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/qua
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { hypot2, hypot3 } from "./math/hypot.ts";
+import { assertArmSide } from "./armInput.ts";
 
 const _shoulder = vec3();
 const _b = vec3();
@@ -32,6 +33,7 @@ const Y_AXIS = vec3(0, 1, 0);
 
 /** Fills every IK parameter of `ik` from `pose` (articulator and mode are kept). Allocation-free. */
 export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk): ArmIk {
+  assertArmSide(chain, ik);
   const angles = pose.angles;
   const wristOffset = model.joints[chain.wrist].dofOffset;
   ik.wrist[0] = angles[wristOffset];

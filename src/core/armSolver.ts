@@ -18,6 +18,7 @@ import { multiplyQuat, quat, rotateVec3, rotationYQuat } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { hypot2, hypot3 } from "./math/hypot.ts";
+import { assertArmInput } from "./armInput.ts";
 
 /** A solve lands within this of the target or reports `unreachable` (metres). */
 export const REACH_TOLERANCE = 1e-9;
@@ -32,12 +33,6 @@ const _rt = quat();
 const _ry = quat();
 const _m = quat();
 const Y_AXIS = vec3(0, 1, 0);
-
-function assertFinite3(v: ReadonlyVec3, field: string): void {
-  if (!v || v.length !== 3 || !Number.isFinite(v[0]) || !Number.isFinite(v[1]) || !Number.isFinite(v[2])) {
-    throw new TypeError(`${field}: expected three finite numbers`);
-  }
-}
 
 /** Wraps an angle by whole turns into [lo, lo + 2π). */
 function wrapFrom(angle: number, lo: number): number {
@@ -95,9 +90,7 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
  * joints are left untouched (run `forwardKinematics` after for world positions).
  */
 export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk): ArmIk {
-  assertFinite3(ik.target, "target");
-  assertFinite3(ik.wrist, "wrist");
-  if (!Number.isFinite(ik.elevation)) throw new TypeError("elevation: expected a finite number");
+  assertArmInput(chain, ik, true);
 
   const wristOffset = model.joints[chain.wrist].dofOffset;
   pose.angles[wristOffset] = ik.wrist[0];

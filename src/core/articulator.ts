@@ -11,6 +11,7 @@ import { type FkData, localRotation } from "./forwardKinematics.ts";
 import { rotateVec3 } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
+import { FieldError, assertFiniteVec3, quoteName } from "./fieldError.ts";
 
 export interface Articulator {
   /** The joint the point is fixed to: the hand or one of its finger joints. */
@@ -30,19 +31,17 @@ export type ArticulatorSpec = string | { readonly joint: BoneName | string; read
 export function createArticulator(model: BodyModel, side: Side, spec: ArticulatorSpec, field = "articulator"): Articulator {
   if (typeof spec === "string") {
     const index = model.landmarkIndex.get(spec);
-    if (index === undefined) throw new RangeError(`${field}: unknown landmark "${spec}"`);
+    if (index === undefined) throw new FieldError(field, `unknown landmark ${quoteName(spec)}`);
     const l = model.landmarks[index];
-    if (!isInHand(model, side, l.joint)) throw new RangeError(`${field}: landmark "${spec}" is not on the ${side} hand`);
+    if (!isInHand(model, side, l.joint)) throw new FieldError(field, `landmark ${quoteName(spec)} is not on the ${side} hand`);
     return { joint: l.joint, offset: vec3(l.offset[0], l.offset[1], l.offset[2]), landmark: spec };
   }
-  if (spec === null || typeof spec !== "object") throw new TypeError(`${field}: expected a landmark name or { joint, offset }`);
-  if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new RangeError(`${field}.joint: unknown joint "${String(spec.joint)}"`);
+  if (spec === null || typeof spec !== "object") throw new FieldError(field, "expected a landmark name or { joint, offset }");
+  if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new FieldError(`${field}.joint`, `unknown joint ${quoteName(String(spec.joint))}`);
   const joint = model.jointIndex[spec.joint];
-  if (!isInHand(model, side, joint)) throw new RangeError(`${field}.joint: "${spec.joint}" is not the ${side} hand or one of its fingers`);
+  if (!isInHand(model, side, joint)) throw new FieldError(`${field}.joint`, `${quoteName(spec.joint)} is not the ${side} hand or one of its fingers`);
   const o = spec.offset;
-  if (!o || o.length !== 3 || !Number.isFinite(o[0]) || !Number.isFinite(o[1]) || !Number.isFinite(o[2])) {
-    throw new TypeError(`${field}.offset: expected [x, y, z], three finite numbers in metres`);
-  }
+  assertFiniteVec3(o, `${field}.offset`, "[x, y, z], three finite numbers in metres");
   return { joint, offset: vec3(o[0], o[1], o[2]) };
 }
 

@@ -10,6 +10,7 @@
  */
 import { BoneName, type Side } from "./boneNames.ts";
 import { type ReadonlyVec3, type Vec3, cross3, dot3, normalize3, scale3, sub3, vec3 } from "./math/vec3.ts";
+import { FieldError } from "./fieldError.ts";
 
 /** One rotational degree of freedom: a rotation by its angle about a fixed axis of the joint's frame. */
 export interface DofDef {
@@ -256,7 +257,7 @@ function mirrorAxis(a: ReadonlyVec3): Vec3 {
 export function createBodyModel(options: BodyModelOptions = {}): BodyModel {
   const stature = options.stature ?? DEFAULT_STATURE;
   if (!Number.isFinite(stature) || stature < 0.5 || stature > 2.5) {
-    throw new RangeError(`stature: expected metres between 0.5 and 2.5, got ${String(stature)}`);
+    throw new FieldError("stature", `expected metres between 0.5 and 2.5, got ${String(stature)}`);
   }
   const spec = rightAndCentre(stature);
 

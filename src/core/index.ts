@@ -1,3 +1,4 @@
+export * from "./fieldError.ts";
 export * from "./boneNames.ts";
 export * from "./bodyModel.ts";
 export * from "./pose.ts";

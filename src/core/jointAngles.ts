@@ -29,6 +29,7 @@ import {
   toRotationVector,
 } from "./math/quat.ts";
 import { type ReadonlyVec3, cross3, dot3, vec3 } from "./math/vec3.ts";
+import { FieldError } from "./fieldError.ts";
 
 const _q = quat();
 const _unit = quat();
@@ -54,7 +55,7 @@ const MAX_ITERATIONS = 50;
  */
 export function jointAngles(out: Float64Array | number[], joint: JointDef, rotation: ReadonlyQuat, outOffset = joint.dofOffset): number {
   const len = Math.hypot(rotation[0], rotation[1], rotation[2], rotation[3]);
-  if (!(len > 0) || !Number.isFinite(len)) throw new TypeError(`rotation: expected a finite, non-zero quaternion for ${joint.name}`);
+  if (!(len > 0) || !Number.isFinite(len)) throw new FieldError("rotation", `expected a finite, non-zero quaternion for ${joint.name}`);
   const q = normalizeQuat(_unit, rotation);
   const dofs = joint.dofs;
   if (dofs.length === 0) return angleBetweenQuat(q, IDENTITY);

@@ -6,6 +6,7 @@ import type { BodyModel } from "./bodyModel.ts";
 import type { BoneName } from "./boneNames.ts";
 import { type Quat, quat } from "./math/quat.ts";
 import { type Vec3, vec3 } from "./math/vec3.ts";
+import { FieldError, quoteName } from "./fieldError.ts";
 
 export interface Pose {
   /** World position of the hips. */
@@ -40,9 +41,9 @@ export function resetPose(model: BodyModel, out: Pose): Pose {
 /** Index in `Pose.angles` of a joint's DOF, by names; throws naming what is unknown. */
 export function dofIndex(model: BodyModel, joint: BoneName, dofName: string): number {
   const j = model.joints[model.jointIndex[joint]];
-  if (!j) throw new RangeError(`joint: unknown joint "${joint}"`);
+  if (!j) throw new FieldError("joint", `unknown joint ${quoteName(joint)}`);
   const k = j.dofs.findIndex((d) => d.name === dofName);
-  if (k < 0) throw new RangeError(`${joint}: no DOF "${dofName}" (has ${j.dofs.map((d) => d.name).join(", ") || "none"})`);
+  if (k < 0) throw new FieldError(joint, `no DOF ${quoteName(dofName)} (has ${j.dofs.map((d) => d.name).join(", ") || "none"})`);
   return j.dofOffset + k;
 }
 

@@ -209,19 +209,6 @@ export function migrateProject(value: unknown): unknown {
   return value;
 }
 
-/** Runs `fn`, turning a core error about a field (its message starts with the field) into a DocumentError. */
-function asDocumentError<T>(field: string, fn: () => T): T {
-  try {
-    return fn();
-  } catch (e) {
-    if ((e instanceof TypeError || e instanceof RangeError) && e.message.startsWith(field)) {
-      const colon = e.message.indexOf(": ");
-      throw new DocumentError(e.message.slice(0, colon), e.message.slice(colon + 2));
-    }
-    throw e;
-  }
-}
-
 function checkKeysTogether(keys: readonly KeyJson[]): void {
   const ids = new Map<string, number>();
   const times = new Map<string, number>();
@@ -237,7 +224,7 @@ function checkKeysTogether(keys: readonly KeyJson[]): void {
 }
 
 function contactFrom(model: BodyModel, spec: { landmark: string } | { joint: string; offset: number[] }, field: string): Contact {
-  return asDocumentError(field, () => createContact(model, spec, field));
+  return createContact(model, spec, field);
 }
 
 function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: number): Key {
@@ -247,7 +234,7 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
   if (json.ik) {
     const side: Side = sideOfTrack(json.part as "leftArm" | "rightArm");
     const ik = json.ik;
-    const articulator = asDocumentError(`${field}.ik.articulator`, () => createArticulator(model, side, ik.articulator, `${field}.ik.articulator`));
+    const articulator = createArticulator(model, side, ik.articulator, `${field}.ik.articulator`);
     arm = createArmKeyIk(articulator, ik.mode);
     arm.target.set(ik.target);
     arm.elevation = ik.elevation * DEG;
@@ -269,7 +256,7 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
 
 /** A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the field. */
 export function projectFromJson(value: unknown): Project {
-  const json = parseDocument(projectSchema, migrateProject(value), "");
+  const json = parseDocument(projectSchema, migrateProject(value), "", "project");
   checkKeysTogether(json.keys);
   const model = createBodyModel({ stature: json.model.stature });
   const animation = createAnimation(model);

@@ -34,6 +34,7 @@ import {
 import { jointAngles } from "../../core/jointAngles.ts";
 import { boneForBvhName } from "../../formats/bvh/bvhNames.ts";
 import { type OtherRest, lengthRatio, modelRestPositions, restCorrections } from "../../formats/bvh/restAlignment.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 /** Model bone → the three.js object that is that bone. */
 export type HumanoidBones = Partial<Record<BoneName, Object3D>>;
@@ -88,7 +89,7 @@ export class HumanoidPoseAdapter {
         tip: child ? child.getWorldPosition(new Vector3()) : null,
       });
     }
-    if (!world.has(0)) throw new RangeError("bones.hips: the character needs a hips bone");
+    if (!world.has(0)) throw new FieldError("bones.hips", "the character needs a hips bone");
 
     this.frame = characterFrame(model, world);
     const inverseFrame = this.frame.clone().invert();

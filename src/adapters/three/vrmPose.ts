@@ -13,6 +13,7 @@
 import type { VRMHumanBoneName, VRMPose } from "@pixiv/three-vrm";
 import { type BodyModel, type Pose, type Quat, createPose, jointRotation, multiplyConjQuat, multiplyQuat, quat } from "../../core/index.ts";
 import { jointAngles } from "../../core/jointAngles.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export interface VrmPoseOptions {
   /** Which way the avatar faces: "+z" (VRM 1.0, default) or "-z" (VRM 0.x). */
@@ -29,9 +30,9 @@ function turn(v: number[], facing: "+z" | "-z"): number[] {
 
 function options(o: VrmPoseOptions): { facing: "+z" | "-z"; scale: number } {
   const facing = o.facing ?? "+z";
-  if (facing !== "+z" && facing !== "-z") throw new RangeError(`facing: expected "+z" or "-z", got ${JSON.stringify(facing)}`);
+  if (facing !== "+z" && facing !== "-z") throw new FieldError("facing", `expected "+z" or "-z", got ${JSON.stringify(facing)}`);
   const scale = o.scale ?? 1;
-  if (!(scale > 0) || !Number.isFinite(scale)) throw new RangeError(`scale: expected a positive number, got ${String(scale)}`);
+  if (!(scale > 0) || !Number.isFinite(scale)) throw new FieldError("scale", `expected a positive number, got ${String(scale)}`);
   return { facing, scale };
 }
 
@@ -66,7 +67,7 @@ export function poseFromVrmPose(model: BodyModel, vrmPose: VRMPose, opts: VrmPos
   out.angles.fill(0);
   for (const joint of model.joints) {
     const r = vrmPose[joint.name as VRMHumanBoneName]?.rotation;
-    if (r && (r.length !== 4 || r.some((v) => !Number.isFinite(v)))) throw new TypeError(`${joint.name}.rotation: expected a quaternion [x, y, z, w] of finite numbers`);
+    if (r && (r.length !== 4 || r.some((v) => !Number.isFinite(v)))) throw new FieldError(`${joint.name}.rotation`, "expected a quaternion [x, y, z, w] of finite numbers");
     local.set(r ? turn(r, facing) : [0, 0, 0, 1]);
     if (joint.parent < 0) {
       out.rootRotation.set(local);

@@ -12,7 +12,7 @@ import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
 import { parseProject, projectFromJson } from "../../formats/projectDocument.ts";
-import { DocumentError } from "../../formats/documentError.ts";
+import { FieldError } from "../../core/fieldError.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
@@ -35,9 +35,8 @@ export function readProject<T>(fn: () => T, prefix: string): T {
   try {
     return fn();
   } catch (e) {
-    if (!(e instanceof DocumentError)) throw e;
-    const field = prefix === "" ? e.path : e.path === "project" ? prefix : `${prefix}.${e.path}`;
-    throw new RequestError(field, e.message.slice(e.path.length + 2));
+    if (!(e instanceof FieldError)) throw e;
+    throw prefix === "" || e.field === "project" ? (prefix === "" ? e : new FieldError(prefix, e.problem)) : e.under(prefix);
   }
 }
 

@@ -6,7 +6,7 @@
  */
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
-import { DocumentError } from "../../formats/documentError.ts";
+import { FieldError } from "../../core/fieldError.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -27,12 +27,10 @@ function convert(text: string, stature: number | undefined, scale: number | unde
   try {
     return importBvhProject(text, { stature, scale });
   } catch (e) {
-    if (e instanceof DocumentError) throw field === "" ? new RequestError(e.path, e.message.slice(e.path.length + 2)) : new RequestError(field, e.message);
-    if (e instanceof RangeError && /^(stature|scale): /.test(e.message)) {
-      const colon = e.message.indexOf(": ");
-      throw new RequestError(e.message.slice(0, colon), e.message.slice(colon + 2));
-    }
-    throw e;
+    if (!(e instanceof FieldError)) throw e;
+    // stature and scale are the request's own fields; anything else is about the file's text.
+    if (field === "" || e.field === "stature" || e.field === "scale") throw e;
+    throw new FieldError(field, e.message);
   }
 }
 

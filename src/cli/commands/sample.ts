@@ -4,11 +4,10 @@
  */
 import { z } from "zod";
 import { createFkData, forwardKinematics } from "../../core/index.ts";
-import { DocumentError } from "../../formats/documentError.ts";
+import { FieldError } from "../../core/fieldError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
-import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
@@ -28,7 +27,7 @@ export const sampleCommand: Command = {
     try {
       project = projectFromJson(json);
     } catch (e) {
-      if (e instanceof DocumentError) throw new RequestError(e.path === "project" ? "project" : `project.${e.path}`, e.message.slice(e.path.length + 2));
+      if (e instanceof FieldError) throw e.field === "project" ? e : e.under("project");
       throw e;
     }
     const fk = createFkData(project.model);

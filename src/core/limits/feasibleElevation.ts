@@ -32,6 +32,7 @@ import type { Pose } from "../pose.ts";
 import { type ArcSet, createArcSet, intersectArc, intersectCosineCondition, setFullCircle, wrapFrom } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { hypot3 } from "../math/hypot.ts";
+import { assertArmInput } from "../armInput.ts";
 
 const TURN = 2 * Math.PI;
 
@@ -114,10 +115,7 @@ export function feasibleDeltaArcs(
   family: ShoulderFamily,
   arcs: ArcSet,
 ): ArcSet {
-  for (let k = 0; k < 3; k++) {
-    if (!Number.isFinite(ik.target[k])) throw new TypeError("target: expected three finite numbers");
-    if (!Number.isFinite(ik.wrist[k])) throw new TypeError("wrist: expected three finite numbers");
-  }
+  assertArmInput(chain, ik, false);
   copyArmIk(_ik, ik);
   const wristOffset = model.joints[chain.wrist].dofOffset;
   const elbowIndex = model.joints[chain.elbow].dofOffset;

@@ -42,6 +42,7 @@ import { type ArcSet, createArcSet, intersectCosineCondition } from "./circleArc
 import { type ElevationIntervals, arcsToElevationIntervals, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { hypot4 } from "../math/hypot.ts";
+import { FieldError } from "../fieldError.ts";
 
 const _sub: ArmIk = createArmIk("right", { joint: 0, offset: vec3() });
 const _wristPoints = new Map<number, Articulator>();
@@ -70,7 +71,7 @@ function wristPoint(chain: ArmChain): Articulator {
 
 function assertUnitQuat(q: ReadonlyQuat): void {
   const n = q && q.length === 4 ? hypot4(q[0], q[1], q[2], q[3]) : Number.NaN;
-  if (!(Math.abs(n - 1) < 1e-6)) throw new TypeError("hand: expected a unit quaternion [x, y, z, w]");
+  if (!(Math.abs(n - 1) < 1e-6)) throw new FieldError("hand", "expected a unit quaternion [x, y, z, w]");
 }
 
 /** The wrist-centre solve of `ik` with the hand at world rotation `hand`, into `_sub`. */

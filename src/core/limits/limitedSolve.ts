@@ -38,6 +38,8 @@ import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { type ShoulderExcess, type ShoulderLimit, shoulderExcess } from "./shoulderLimit.ts";
 import { hypot2, hypot3 } from "../math/hypot.ts";
+import { FieldError } from "../fieldError.ts";
+import { assertArmInput } from "../armInput.ts";
 
 export type LimitMode = "off" | "clamp";
 
@@ -172,14 +174,13 @@ export function solveArmWithLimits(
 ): LimitedArmStatus {
   const mode = options.limits ?? "off";
   if (mode === "off") return solveArm(model, chain, pose, data, ik).status;
-  if (mode !== "clamp") throw new RangeError(`limits: expected "off" or "clamp", got ${JSON.stringify(mode)}`);
-  if (!Number.isFinite(ik.elevation)) throw new TypeError("elevation: expected a finite number");
+  if (mode !== "clamp") throw new FieldError("limits", `expected "off" or "clamp", got ${JSON.stringify(mode)}`);
+  assertArmInput(chain, ik, true);
   const limits = options.limitModel ?? limitModelOf(model);
 
   const wristOffset = model.joints[chain.wrist].dofOffset;
   for (let k = 0; k < 3; k++) {
     const r = limits.ranges[limits.rangeOfAngle[wristOffset + k]];
-    if (!Number.isFinite(ik.wrist[k])) throw new TypeError("wrist: expected three finite numbers");
     ik.wrist[k] = Math.min(r.max, Math.max(r.min, ik.wrist[k]));
   }
 

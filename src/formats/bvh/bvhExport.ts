@@ -13,6 +13,7 @@
 import { type BodyModel, type ReadonlyQuat, jointRotation, multiplyQuat, quat } from "../../core/index.ts";
 import { bvhExportName } from "./bvhNames.ts";
 import { type MotionClip, assertClip } from "./motionClip.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export type BvhUnit = "m" | "cm";
 
@@ -107,9 +108,9 @@ function hierarchy(model: BodyModel, scale: number, digits: number): string {
 /** The clip as a BVH file (text, "\n" line ends). */
 export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExportOptions = {}): string {
   assertClip(clip, model.dofCount);
-  if (!((options.unit ?? "cm") in UNIT_SCALE)) throw new RangeError(`unit: expected "m" or "cm", got ${JSON.stringify(options.unit)}`);
+  if (!((options.unit ?? "cm") in UNIT_SCALE)) throw new FieldError("unit", `expected "m" or "cm", got ${JSON.stringify(options.unit)}`);
   const digits = options.precision ?? 6;
-  if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new RangeError(`precision: expected a whole number from 1 to 12, got ${String(digits)}`);
+  if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new FieldError("precision", `expected a whole number from 1 to 12, got ${String(digits)}`);
   const scale = UNIT_SCALE[options.unit ?? "cm"];
   const unit = 10 ** digits;
   const joints = model.joints;

@@ -39,6 +39,7 @@ import { boneForBvhName } from "./bvhNames.ts";
 import type { BvhDocument } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
 import { type OtherRest, lengthRatio, restCorrections } from "./restAlignment.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export interface BvhImportOptions {
   /** Metres per unit of the file; by default estimated from the bone lengths. */
@@ -106,7 +107,7 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
     tip: (b) => (srcOf[b] < 0 ? null : src[srcOf[b]].endSite),
   };
   const scale = options.scale ?? lengthRatio(model, other);
-  if (!(scale > 0 && Number.isFinite(scale))) throw new RangeError(`scale: expected a positive number of metres per unit, got ${String(scale)}`);
+  if (!(scale > 0 && Number.isFinite(scale))) throw new FieldError("scale", `expected a positive number of metres per unit, got ${String(scale)}`);
   const correction = restCorrections(model, other);
 
   // 3. Frames.

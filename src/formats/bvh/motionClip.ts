@@ -4,6 +4,7 @@
  * `projectClip.ts`).
  */
 import type { Pose } from "../../core/index.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export interface MotionClip {
   /** Frames per second, > 0. */
@@ -19,13 +20,13 @@ export function singleFrameClip(pose: Pose, fps = 30): MotionClip {
 
 /** Throws a RangeError naming the field when `clip` cannot be written out. */
 export function assertClip(clip: MotionClip, dofCount: number): void {
-  if (!(clip.fps > 0) || !Number.isFinite(clip.fps)) throw new RangeError(`clip.fps: expected a positive number, got ${String(clip.fps)}`);
-  if (clip.frames.length === 0) throw new RangeError("clip.frames: expected at least one frame, got none");
+  if (!(clip.fps > 0) || !Number.isFinite(clip.fps)) throw new FieldError("clip.fps", `expected a positive number, got ${String(clip.fps)}`);
+  if (clip.frames.length === 0) throw new FieldError("clip.frames", "expected at least one frame, got none");
   clip.frames.forEach((f, i) => {
-    if (f.angles.length !== dofCount) throw new RangeError(`clip.frames[${i}].angles: expected ${dofCount} angles, got ${f.angles.length}`);
+    if (f.angles.length !== dofCount) throw new FieldError(`clip.frames[${i}].angles`, `expected ${dofCount} angles, got ${f.angles.length}`);
     for (const [field, values] of [["angles", f.angles], ["rootPosition", f.rootPosition], ["rootRotation", f.rootRotation]] as const) {
       const k = values.findIndex((v) => !Number.isFinite(v));
-      if (k >= 0) throw new RangeError(`clip.frames[${i}].${field}[${k}]: expected a finite number, got ${String(values[k])}`);
+      if (k >= 0) throw new FieldError(`clip.frames[${i}].${field}[${k}]`, `expected a finite number, got ${String(values[k])}`);
     }
   });
 }
