@@ -6,7 +6,7 @@
 import type { BodyModel } from "../core/bodyModel.ts";
 import type { Key } from "./key.ts";
 import { type TrackName, trackDofs, trackNames } from "./track.ts";
-import { FieldError } from "../core/fieldError.ts";
+import { FieldError, quoteName } from "../core/fieldError.ts";
 
 export interface Track {
   readonly name: TrackName;
@@ -96,7 +96,7 @@ export function removeKey(animation: Animation, id: string): Key | undefined {
 export function retimeKey(animation: Animation, id: string, time: number): Key | undefined {
   if (!Number.isFinite(time) || time < 0) throw new FieldError("time", `expected seconds ≥ 0, got ${String(time)}`);
   const key = removeKey(animation, id);
-  if (!key) throw new FieldError("key", `no key with id "${id}"`);
+  if (!key) throw new FieldError("key", `no key with id ${quoteName(id)}`);
   key.time = time;
   return insertKey(animation, key);
 }

@@ -12,6 +12,7 @@ import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
 import { RequestError } from "./requestError.ts";
 import { suggestName } from "../formats/documentError.ts";
+import { excerpt, quoteName } from "../core/fieldError.ts";
 
 export interface Io {
   readonly stdin: Readable & { isTTY?: boolean };
@@ -47,7 +48,7 @@ export function respond(command: Command, text: string): string {
   try {
     request = body.trim() === "" ? {} : JSON.parse(body);
   } catch (e) {
-    throw new RequestError("request", `invalid JSON (${(e as Error).message})`);
+    throw new RequestError("request", `invalid JSON (${excerpt((e as Error).message, 120)})`);
   }
   const response = command.run(request);
   assertFiniteJson(response);
@@ -119,12 +120,12 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
   }
   const bad = flags.find((f) => f !== "--lines");
   if (bad !== undefined || names.length > 1) {
-    await write(io.stderr, `usage: ${bad !== undefined ? `unknown option "${bad}"` : `one command expected, got ${names.join(" ")}`}; elbowroom --help lists them\n`);
+    await write(io.stderr, `usage: ${bad !== undefined ? `unknown option ${quoteName(bad)}` : `one command expected, got ${names.join(" ")}`}; elbowroom --help lists them\n`);
     return EXIT_BAD_INPUT;
   }
   const command = Object.prototype.hasOwnProperty.call(commands, names[0]) ? commands[names[0]] : undefined;
   if (!command) {
-    await write(io.stderr, `command: unknown command "${names[0]}"${suggestName(names[0], Object.keys(commands))}; commands: ${Object.keys(commands).join(", ")}\n`);
+    await write(io.stderr, `command: unknown command ${quoteName(names[0])}${suggestName(names[0], Object.keys(commands))}; commands: ${Object.keys(commands).join(", ")}\n`);
     return EXIT_BAD_INPUT;
   }
   const given = Object.keys(options);

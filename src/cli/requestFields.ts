@@ -15,6 +15,7 @@ import {
   isInHand,
   vec3,
 } from "../core/index.ts";
+import { quoteName } from "../core/fieldError.ts";
 import { parseDocument, suggestName } from "../formats/documentError.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "../formats/jsonValues.ts";
 import { poseDocumentSchema, poseFromDocument } from "../formats/poseDocument.ts";
@@ -68,7 +69,7 @@ export function resolveArticulator(context: ModelContext, side: Side, spec: unkn
   if (typeof spec === "string") {
     const names = handLandmarkNames(model, side);
     if (!names.includes(spec)) {
-      const known = model.landmarkIndex.has(spec) ? `"${spec}" is not a landmark of the ${side} hand` : `unknown landmark "${spec}"`;
+      const known = model.landmarkIndex.has(spec) ? `${quoteName(spec)} is not a landmark of the ${side} hand` : `unknown landmark ${quoteName(spec)}`;
       throw new RequestError("articulator", `${known}${suggestName(spec, names)}; the ${side} hand has ${names.join(", ")}`);
     }
     return createArticulator(model, side, spec);
@@ -97,12 +98,12 @@ export function resolveTarget(context: ModelContext, fk: FkData, side: Side, spe
   const { landmark } = asRequestError("", () => parseDocument(landmarkTarget, spec, "target"));
   const index = model.landmarkIndex.get(landmark);
   if (index === undefined) {
-    throw new RequestError("target.landmark", `unknown landmark "${landmark}"${suggestName(landmark, model.landmarkIndex.keys())}`);
+    throw new RequestError("target.landmark", `unknown landmark ${quoteName(landmark)}${suggestName(landmark, model.landmarkIndex.keys())}`);
   }
   const joint = model.landmarks[index].joint;
   const chain = context.chains[side];
   if (isInHand(model, side, joint) || joint === chain.shoulder || joint === chain.elbow) {
-    throw new RequestError("target.landmark", `"${landmark}" is on the ${side} arm being solved, so it would move with the solve; use a landmark elsewhere or a point`);
+    throw new RequestError("target.landmark", `${quoteName(landmark)} is on the ${side} arm being solved, so it would move with the solve; use a landmark elsewhere or a point`);
   }
   const p = fk.landmarkPosition[index];
   return vec3(p[0], p[1], p[2]);

@@ -44,11 +44,16 @@ function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
   return v;
 }
 
+const TYPE_WORDS: Readonly<Record<string, string>> = {
+  number: "a number", int: "a whole number", nan: "a number", string: "a string", boolean: "true or false",
+  array: "an array", object: "an object", null: "null", bigint: "a number",
+};
+
 /** Zod's own messages, in our words: used for any issue whose schema gave no message of its own. */
 function ownWords(issue: z.core.$ZodRawIssue): string {
   switch (issue.code) {
     case "invalid_type":
-      return `expected ${issue.expected === "nan" ? "a number" : `a${/^[aeiou]/.test(issue.expected) ? "n" : ""} ${issue.expected}`}`;
+      return `expected ${TYPE_WORDS[issue.expected] ?? `a value of type ${issue.expected}`}`;
     case "too_small":
       return issue.origin === "array" ? `expected at least ${String(issue.minimum)} items` : issue.origin === "string" ? `expected at least ${String(issue.minimum)} characters` : `expected ${issue.inclusive === false ? "more than" : "at least"} ${String(issue.minimum)}`;
     case "too_big":

@@ -4,6 +4,7 @@
  * Messages state only what is expected; `documentErrorFromZod` adds the path and what came.
  */
 import { z } from "zod";
+import { quoteName } from "../core/fieldError.ts";
 import { suggestName } from "./documentError.ts";
 
 /**
@@ -91,7 +92,7 @@ export function closedObject<S extends z.ZodRawShape>(shape: S, what: string, ke
       if (issue.code === "unrecognized_keys") {
         const key = issue.keys[0];
         const known = names.length <= 12 ? `; ${what} has ${names.join(", ")}` : "";
-        return `unknown ${keyKind} "${key}"${suggestName(key, names)}${known}`;
+        return `unknown ${keyKind} ${quoteName(key)}${suggestName(key, names)}${known}`;
       }
       return `expected ${what}`;
     },

@@ -45,6 +45,7 @@ import {
   trackJoints,
   trackNames,
 } from "../animation/index.ts";
+import { excerpt, quoteName } from "../core/fieldError.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
 import { type PoseDocument, type Vec3Json, poseDocumentSchema, poseFromDocument } from "./poseDocument.ts";
@@ -145,7 +146,7 @@ const keySchema = closedObject(
   const allowed = trackJointNames[key.part];
   for (const name of Object.keys(key.pose.joints ?? {})) {
     if (!allowed.has(name)) {
-      ctx.addIssue({ code: "custom", path: ["pose", "joints", name], message: `joint "${name}" is not part of ${key.part} (it has ${[...allowed].join(", ")})` });
+      ctx.addIssue({ code: "custom", path: ["pose", "joints", name], message: `joint ${quoteName(name)} is not part of ${key.part} (it has ${[...allowed].join(", ")})` });
     }
   }
   if (key.pose.root && key.part !== "torso") ctx.addIssue({ code: "custom", path: ["pose", "root"], message: `only torso keys hold the root, this key is ${key.part}` });
@@ -214,7 +215,7 @@ function checkKeysTogether(keys: readonly KeyJson[]): void {
   const times = new Map<string, number>();
   keys.forEach((key, i) => {
     const sameId = ids.get(key.id);
-    if (sameId !== undefined) throw new DocumentError(`keys[${i}].id`, `"${key.id}" is already the id of keys[${sameId}]`);
+    if (sameId !== undefined) throw new DocumentError(`keys[${i}].id`, `${quoteName(key.id)} is already the id of keys[${sameId}]`);
     ids.set(key.id, i);
     const slot = `${key.part}@${key.time}`;
     const sameTime = times.get(slot);
@@ -279,7 +280,7 @@ export function parseProject(text: string): Project {
   try {
     value = JSON.parse(text);
   } catch (e) {
-    throw new DocumentError("project", `not JSON (${(e as Error).message})`);
+    throw new DocumentError("project", `not JSON (${excerpt((e as Error).message, 120)})`);
   }
   return projectFromJson(value);
 }

@@ -12,7 +12,7 @@ import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
 import { parseProject, projectFromJson } from "../../formats/projectDocument.ts";
-import { FieldError } from "../../core/fieldError.ts";
+import { FieldError, quoteName } from "../../core/fieldError.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
@@ -43,7 +43,7 @@ export function readProject<T>(fn: () => T, prefix: string): T {
 function fpsOption(text: string | undefined): number | undefined {
   if (text === undefined) return undefined;
   const fps = Number(text);
-  if (!Number.isInteger(fps) || fps < 1 || fps > 240) throw new RequestError("--fps", `expected a whole number of frames per second from 1 to 240, got "${text}"`);
+  if (!Number.isInteger(fps) || fps < 1 || fps > 240) throw new RequestError("--fps", `expected a whole number of frames per second from 1 to 240, got ${quoteName(text)}`);
   return fps;
 }
 
@@ -57,7 +57,7 @@ export const exportCommand: Command = {
   },
   async stream(input, options) {
     const format = options.format;
-    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh or glb, got "${format ?? ""}"`);
+    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh or glb, got ${quoteName(format ?? "")}`);
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;

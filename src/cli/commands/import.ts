@@ -6,7 +6,7 @@
  */
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
-import { FieldError } from "../../core/fieldError.ts";
+import { FieldError, quoteName } from "../../core/fieldError.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -15,7 +15,7 @@ import type { Command } from "./command.ts";
 function positive(text: string | undefined, field: string, what: string): number | undefined {
   if (text === undefined) return undefined;
   const v = Number(text);
-  if (!(v > 0) || !Number.isFinite(v)) throw new RequestError(field, `expected ${what}, got "${text}"`);
+  if (!(v > 0) || !Number.isFinite(v)) throw new RequestError(field, `expected ${what}, got ${quoteName(text)}`);
   return v;
 }
 
@@ -48,7 +48,7 @@ export const importCommand: Command = {
     return { project: projectToJson(project), mapping: report.mapping, missing: report.missing, ignored: report.ignored, scale: report.scale };
   },
   async stream(input, options) {
-    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);
+    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got ${quoteName(options.format ?? "")}`);
     const stature = positive(options.stature, "--stature", "a standing height in metres");
     const scale = positive(options.scale, "--scale", "metres per unit of the file");
     return serializeProject(convert(input, stature, scale, "").project);

@@ -44,7 +44,8 @@ import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { hypot4 } from "../math/hypot.ts";
 import { FieldError } from "../fieldError.ts";
 
-const _sub: ArmIk = createArmIk("right", { joint: 0, offset: vec3() });
+/** Scratch IK of the wrist-centre solve, one per side (an IK state belongs to one arm). */
+const _subs = { left: createArmIk("left", { joint: 0, offset: vec3() }), right: createArmIk("right", { joint: 0, offset: vec3() }) };
 const _wristPoints = new Map<number, Articulator>();
 const _a = vec3();
 const _q = quat();
@@ -77,6 +78,7 @@ function assertUnitQuat(q: ReadonlyQuat): void {
 /** The wrist-centre solve of `ik` with the hand at world rotation `hand`, into `_sub`. */
 function wristCentreIk(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, hand: ReadonlyQuat): ArmIk {
   assertUnitQuat(hand);
+  const _sub = _subs[chain.side];
   copyArmIk(_sub, ik);
   articulatorInHand(model, pose, data, ik.articulator, chain.wrist, _a);
   rotateVec3(_a, hand, _a);
