@@ -4,10 +4,13 @@
  *
  * Exit codes: 0 done; 2 bad input or usage (one line on stderr naming the field, nothing on
  * stdout); 1 an internal error (a bug). With `--lines` a bad line is answered in-band with
- * `{ "error": "…", "line": n }` and the stream goes on; the exit code is then 0.
+ * `{ "error": "…", "line": n }` and the stream goes on; the exit code is then 0. 3: the output
+ * could not be written (a full disk), one line on stderr.
  */
-import { createInterface } from "node:readline";
 import type { Readable, Writable } from "node:stream";
+import { FieldError } from "../core/fieldError.ts";
+import { INPUT_BOUNDS, assertJsonDepth, bytesText } from "../formats/inputBounds.ts";
+import { readInput, readLines } from "./inputText.ts";
 import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
 import { RequestError } from "./requestError.ts";
@@ -23,6 +26,7 @@ export interface Io {
 export const EXIT_OK = 0;
 export const EXIT_INTERNAL = 1;
 export const EXIT_BAD_INPUT = 2;
+export const EXIT_OUTPUT = 3;
 
 export function usage(): string {
   const width = Math.max(...Object.keys(commands).map((n) => n.length));
@@ -45,6 +49,7 @@ export function respond(command: Command, text: string): string {
   let request: unknown;
   // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
+  assertJsonDepth(body, "request");
   try {
     request = body.trim() === "" ? {} : JSON.parse(body);
   } catch (e) {
@@ -55,40 +60,63 @@ export function respond(command: Command, text: string): string {
   return JSON.stringify(response);
 }
 
-async function readAll(stream: Readable): Promise<string> {
-  const chunks: Buffer[] = [];
-  for await (const chunk of stream) chunks.push(typeof chunk === "string" ? Buffer.from(chunk) : (chunk as Buffer));
-  return Buffer.concat(chunks).toString("utf8");
-}
+/** A failure to write the output (a full disk, a closed pipe): exit 3, not a bug. */
+class OutputError extends Error {}
 
 function write(stream: Writable, text: string | Uint8Array): Promise<void> {
   return new Promise((resolve, reject) => {
-    stream.write(text, (error) => (error ? reject(error) : resolve()));
+    stream.write(text, (error) => (error ? reject(new OutputError(`output: could not write (${error.message.split("\n")[0]})`)) : resolve()));
   });
+}
+
+/** Writes `out` (text, bytes, or text chunks one after the other), waiting for each chunk to be taken. */
+async function writeOutput(stream: Writable, out: string | Uint8Array | Iterable<string>): Promise<void> {
+  if (typeof out === "string" || out instanceof Uint8Array) return write(stream, out);
+  for (const chunk of out) await write(stream, chunk);
+}
+
+/** Stdin as text, BOM removed; over the size bound a FieldError, raised before it is read whole. */
+async function readRequestText(io: Io): Promise<string> {
+  if (io.stdin.isTTY) return "";
+  const text = await readInput(io.stdin, INPUT_BOUNDS.inputBytes);
+  if (text === null) throw new FieldError("input", `larger than ${bytesText(INPUT_BOUNDS.inputBytes)}, the limit (see "Bounds on input" in docs/cli.md)`);
+  return text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
 }
 
 /** One line: a RequestError's message, or anything else as an internal error (a bug). */
 function errorText(e: unknown): string {
-  if (e instanceof RequestError) return e.message;
+  if (e instanceof RequestError || e instanceof OutputError) return e.message;
   const message = (e instanceof Error ? e.message : String(e)).split("\n")[0];
   return message.startsWith("internal error") ? message : `internal error: ${message}`;
 }
 
+function exitCode(e: unknown): number {
+  return e instanceof RequestError ? EXIT_BAD_INPUT : e instanceof OutputError ? EXIT_OUTPUT : EXIT_INTERNAL;
+}
+
 async function runLines(command: Command, io: Io): Promise<number> {
-  const lines = createInterface({ input: io.stdin, crlfDelay: Infinity });
   let n = 0;
-  for await (const line of lines) {
+  // Lines end at LF or CRLF only: a bare CR inside a request is JSON whitespace, not a line end.
+  for await (const line of readLines(io.stdin, INPUT_BOUNDS.lineBytes)) {
     n++;
-    if (line.trim() === "") continue;
     let out: string;
-    try {
-      out = respond(command, line);
-    } catch (e) {
-      out = JSON.stringify({ error: errorText(e), line: n });
+    if (line === null) {
+      out = JSON.stringify({ error: `request: line longer than ${bytesText(INPUT_BOUNDS.lineBytes)}, the limit (see "Bounds on input" in docs/cli.md)`, line: n });
+    } else {
+      if (line.trim() === "") continue;
+      try {
+        out = respond(command, line);
+      } catch (e) {
+        out = JSON.stringify({ error: errorText(e), line: n });
+      }
     }
-    const ok = io.stdout.write(out + "\n");
     // Respect backpressure: a consumer slower than the solver must not make us buffer the stream.
-    if (!ok) await new Promise<void>((resolve) => io.stdout.once("drain", () => resolve()));
+    try {
+      await write(io.stdout, out + "\n");
+    } catch (e) {
+      await write(io.stderr, errorText(e) + "\n").catch(() => undefined);
+      return exitCode(e);
+    }
   }
   return EXIT_OK;
 }
@@ -136,22 +164,22 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return EXIT_BAD_INPUT;
     }
     try {
-      const out = await command.stream(io.stdin.isTTY ? "" : await readAll(io.stdin), options);
-      await write(io.stdout, out);
+      const out = await command.stream(await readRequestText(io), options);
+      await writeOutput(io.stdout, out);
       return EXIT_OK;
     } catch (e) {
-      await write(io.stderr, errorText(e) + "\n");
-      return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
+      await write(io.stderr, errorText(e) + "\n").catch(() => undefined);
+      return exitCode(e);
     }
   }
   if (flags.includes("--lines")) return runLines(command, io);
 
-  const text = io.stdin.isTTY ? "" : await readAll(io.stdin);
   try {
+    const text = await readRequestText(io);
     await write(io.stdout, respond(command, text) + "\n");
     return EXIT_OK;
   } catch (e) {
-    await write(io.stderr, errorText(e) + "\n");
-    return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
+    await write(io.stderr, errorText(e) + "\n").catch(() => undefined);
+    return exitCode(e);
   }
 }

@@ -47,6 +47,7 @@ import {
 } from "../animation/index.ts";
 import { excerpt, quoteName } from "../core/fieldError.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
+import { INPUT_BOUNDS } from "./inputBounds.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
 import { type PoseDocument, type Vec3Json, poseDocumentSchema, poseFromDocument } from "./poseDocument.ts";
 
@@ -135,7 +136,9 @@ const trackJointNames: Record<TrackName, ReadonlySet<string>> = (() => {
 const keySchema = closedObject(
   {
     id: z.string({ error: "expected a key id (a string)" }).min(1, { error: "expected a non-empty key id" }),
-    time: finiteNumber("a time in seconds").min(0, { error: "expected a time of 0 seconds or more" }),
+    time: finiteNumber("a time in seconds")
+      .min(0, { error: "expected a time of 0 seconds or more" })
+      .max(INPUT_BOUNDS.duration, { error: `expected a time of at most ${INPUT_BOUNDS.duration} seconds (the longest project, see "Bounds on input" in docs/cli.md)` }),
     part: z.enum(trackNames, { error: `expected a part: one of ${trackNames.join(", ")}` }),
     pose: poseDocumentSchema,
     ik: ikSchema.optional(),

@@ -10,7 +10,8 @@ export interface Command {
   readonly options?: readonly string[];
   /**
    * The raw form, used when any of `options` is given: stdin's text → stdout's text or bytes
-   * (a BVH file, a .glb) instead of JSON. Bad input throws a RequestError, as in `run`.
+   * (a BVH file, a .glb) instead of JSON, or text chunks to write one after the other (a long
+   * BVH file, never held whole). Bad input throws a RequestError before the first chunk, as in `run`.
    */
-  readonly stream?: (input: string, options: Readonly<Record<string, string>>) => Promise<string | Uint8Array>;
+  readonly stream?: (input: string, options: Readonly<Record<string, string>>) => Promise<string | Uint8Array | Iterable<string>>;
 }

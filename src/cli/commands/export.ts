@@ -5,8 +5,11 @@
  * `{ "project", "fps"? }` → `{ "bvh": "<file text>" }`; glTF is binary, so only `--format glb`.
  */
 import { z } from "zod";
-import { exportBvh } from "../../formats/bvh/bvhExport.ts";
-import { clipFromProject } from "../../formats/bvh/projectClip.ts";
+import { bvhChunks, clipFrames, exportBvh } from "../../formats/bvh/bvhExport.ts";
+import { clipFromProject, projectFrames } from "../../formats/bvh/projectClip.ts";
+import { frameCount } from "../../animation/index.ts";
+import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
+import type { Project } from "../../formats/projectDocument.ts";
 import { exportGlb } from "../../formats/gltf/glbExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
@@ -40,9 +43,21 @@ export function readProject<T>(fn: () => T, prefix: string): T {
   }
 }
 
+/**
+ * The frame count of exporting `project` at `fps`, checked against `limit` before any frame is
+ * sampled. The field named is the one to change: `fps` (or `--fps`) when given, else the project.
+ */
+function checkedFrames(project: Project, fps: number | undefined, limit: number, fpsField: string): number {
+  const rate = fps ?? project.fps;
+  const count = frameCount(project.animation, rate);
+  assertFrameCount(count, limit, fps === undefined ? "project" : fpsField, `the export (${(count - 1) / rate} s at ${rate} fps)`);
+  return count;
+}
+
 function fpsOption(text: string | undefined): number | undefined {
   if (text === undefined) return undefined;
-  const fps = Number(text);
+  // Decimal digits only: Number() would also read "0x10" as 16 and "" as 0.
+  const fps = /^[0-9]{1,3}$/.test(text) ? Number(text) : Number.NaN;
   if (!Number.isInteger(fps) || fps < 1 || fps > 240) throw new RequestError("--fps", `expected a whole number of frames per second from 1 to 240, got ${quoteName(text)}`);
   return fps;
 }
@@ -53,6 +68,7 @@ export const exportCommand: Command = {
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
     const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document")), "project");
+    checkedFrames(p, req.fps, INPUT_BOUNDS.wholeExportFrames, "fps");
     return { bvh: exportBvh(p.model, clipFromProject(p, req.fps)) };
   },
   async stream(input, options) {
@@ -67,9 +83,15 @@ export const exportCommand: Command = {
       clip = singleFrameClip(readProject(() => readPose(m, pose, "pose"), ""), fps);
     } else {
       const p = readProject(() => parseProject(input), "");
+      if (format === "bvh") {
+        // Streamed: one pose at a time, a chunk of text at a time, so an hour at 240 fps fits.
+        checkedFrames(p, fps, INPUT_BOUNDS.bvhExportFrames, "--fps");
+        return bvhChunks(p.model, projectFrames(p, fps));
+      }
+      checkedFrames(p, fps, INPUT_BOUNDS.wholeExportFrames, "--fps");
       model = p.model;
       clip = clipFromProject(p, fps);
     }
-    return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip));
+    return format === "bvh" ? bvhChunks(model, clipFrames(clip)) : new Uint8Array(await exportGlb(model, clip));
   },
 };

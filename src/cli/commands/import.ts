@@ -14,7 +14,8 @@ import type { Command } from "./command.ts";
 
 function positive(text: string | undefined, field: string, what: string): number | undefined {
   if (text === undefined) return undefined;
-  const v = Number(text);
+  // A decimal number only: Number() would also read "0x10" as 16 and "" as 0.
+  const v = /^\+?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/.test(text) ? Number(text) : Number.NaN;
   if (!(v > 0) || !Number.isFinite(v)) throw new RequestError(field, `expected ${what}, got ${quoteName(text)}`);
   return v;
 }

@@ -7,6 +7,8 @@ import { createFkData, forwardKinematics } from "../../core/index.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
+import { frameCount } from "../../animation/index.ts";
+import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
@@ -30,6 +32,9 @@ export const sampleCommand: Command = {
       if (e instanceof FieldError) throw e.field === "project" ? e : e.under("project");
       throw e;
     }
+    const rate = req.fps ?? project.fps;
+    const count = frameCount(project.animation, rate);
+    assertFrameCount(count, INPUT_BOUNDS.sampleFrames, req.fps === undefined ? "project" : "fps", `the sampling (${(count - 1) / rate} s at ${rate} fps)`);
     const fk = createFkData(project.model);
     const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);

@@ -10,7 +10,7 @@
  * differ on whether position channels add to the root's offset or replace it, and with a zero
  * offset both read the same thing.
  */
-import { type BodyModel, type ReadonlyQuat, jointRotation, multiplyQuat, quat } from "../../core/index.ts";
+import { type BodyModel, type Pose, type ReadonlyQuat, jointRotation, multiplyQuat, quat } from "../../core/index.ts";
 import { bvhExportName } from "./bvhNames.ts";
 import { type MotionClip, assertClip } from "./motionClip.ts";
 import { FieldError } from "../../core/fieldError.ts";
@@ -108,6 +108,43 @@ function hierarchy(model: BodyModel, scale: number, digits: number): string {
 /** The clip as a BVH file (text, "\n" line ends). */
 export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExportOptions = {}): string {
   assertClip(clip, model.dofCount);
+  return Array.from(bvhChunks(model, clipFrames(clip), options)).join("");
+}
+
+/**
+ * Frames to write, one at a time: `frame(i)` may return the same pose object each call (valid
+ * until the next), so a long export holds one pose, not all of them.
+ */
+export interface FrameSource {
+  readonly fps: number;
+  readonly count: number;
+  frame(index: number): Pose;
+}
+
+/** A clip's frames as a FrameSource. */
+export function clipFrames(clip: MotionClip): FrameSource {
+  return { fps: clip.fps, count: clip.frames.length, frame: (i) => clip.frames[i] };
+}
+
+/** Characters of text a chunk of `bvhChunks` gathers before it is handed on. */
+const CHUNK_CHARS = 1 << 16;
+
+function assertFiniteFrame(pose: Pose, i: number): void {
+  for (const [field, values] of [["angles", pose.angles], ["rootPosition", pose.rootPosition], ["rootRotation", pose.rootRotation]] as const) {
+    for (let k = 0; k < values.length; k++) {
+      if (!Number.isFinite(values[k])) throw new FieldError(`clip.frames[${i}].${field}[${k}]`, `expected a finite number, got ${String(values[k])}`);
+    }
+  }
+}
+
+/**
+ * The BVH file as chunks of text (about 64 KB each, whole lines), the frames read from `source`
+ * one at a time: memory stays bounded whatever the length (an hour at 240 fps streams in a few
+ * megabytes). Joined, the chunks are `exportBvh`'s text.
+ */
+export function* bvhChunks(model: BodyModel, source: FrameSource, options: BvhExportOptions = {}): Generator<string, void, undefined> {
+  if (!(source.fps > 0) || !Number.isFinite(source.fps)) throw new FieldError("clip.fps", `expected a positive number, got ${String(source.fps)}`);
+  if (!(source.count >= 1) || !Number.isInteger(source.count)) throw new FieldError("clip.frames", "expected at least one frame, got none");
   if (!((options.unit ?? "cm") in UNIT_SCALE)) throw new FieldError("unit", `expected "m" or "cm", got ${JSON.stringify(options.unit)}`);
   const digits = options.precision ?? 6;
   if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new FieldError("precision", `expected a whole number from 1 to 12, got ${String(digits)}`);
@@ -124,10 +161,13 @@ export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExport
   };
   visit(0);
 
-  const parts: string[] = [hierarchy(model, scale, digits), "MOTION", `Frames: ${clip.frames.length}`, `Frame Time: ${1 / clip.fps}`];
+  let chunk = [hierarchy(model, scale, digits), "MOTION", `Frames: ${source.count}`, `Frame Time: ${1 / source.fps}`].join("\n") + "\n";
   const euler = new Float64Array(3);
   const row: string[] = new Array(3 + 3 * order.length);
-  for (const pose of clip.frames) {
+  for (let f = 0; f < source.count; f++) {
+    const pose = source.frame(f);
+    if (pose.angles.length !== model.dofCount) throw new FieldError(`clip.frames[${f}].angles`, `expected ${model.dofCount} angles, got ${pose.angles.length}`);
+    assertFiniteFrame(pose, f);
     const p = pose.rootPosition;
     row[0] = formatFixed(p[0] * scale, digits, unit);
     row[1] = formatFixed(p[1] * scale, digits, unit);
@@ -141,7 +181,11 @@ export function exportBvh(model: BodyModel, clip: MotionClip, options: BvhExport
       row[4 + 3 * k] = formatFixed(euler[1], digits, unit);
       row[5 + 3 * k] = formatFixed(euler[2], digits, unit);
     }
-    parts.push(row.join(" "));
+    chunk += row.join(" ") + "\n";
+    if (chunk.length >= CHUNK_CHARS) {
+      yield chunk;
+      chunk = "";
+    }
   }
-  return parts.join("\n") + "\n";
+  if (chunk !== "") yield chunk;
 }

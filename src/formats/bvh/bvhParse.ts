@@ -6,6 +6,7 @@
  * It returns the whole document or throws: nothing is half-read.
  */
 import { DocumentError } from "../documentError.ts";
+import { INPUT_BOUNDS, bytesText } from "../inputBounds.ts";
 
 export type BvhChannel = "Xposition" | "Yposition" | "Zposition" | "Xrotation" | "Yrotation" | "Zrotation";
 const CHANNELS: readonly string[] = ["Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"];
@@ -77,7 +78,12 @@ function quote(text: string): string {
 
 /** Parses a BVH file; throws a DocumentError whose path is `line N` for the first problem. */
 export function parseBvh(text: string): BvhDocument {
+  // Bounds first, before any work that grows with them (docs/cli.md, "Bounds on input").
+  if (text.length > INPUT_BOUNDS.inputBytes) throw new DocumentError("bvh", `larger than ${bytesText(INPUT_BOUNDS.inputBytes)}, the limit`);
   const lines = text.split(/\r\n|\n|\r/);
+  for (let i = 0; i < lines.length; i++) {
+    if (lines[i].length > INPUT_BOUNDS.bvhLineLength) throw new DocumentError(`line ${i + 1}`, `longer than ${bytesText(INPUT_BOUNDS.bvhLineLength)} characters, the limit`);
+  }
   const motionLine = lines.findIndex((l) => l.trim() === "MOTION");
   const headerEnd = motionLine < 0 ? lines.length : motionLine;
   const tokens: Token[] = [];
@@ -94,12 +100,15 @@ export function parseBvh(text: string): BvhDocument {
     return [t.number("the offset's x"), t.number("the offset's y"), t.number("the offset's z")];
   };
 
-  const readJoint = (keyword: Token, parent: number): void => {
+  const readJoint = (keyword: Token, parent: number, depth: number): void => {
+    if (depth > INPUT_BOUNDS.bvhDepth) throw new DocumentError(`line ${keyword.line}`, `the hierarchy is nested deeper than ${INPUT_BOUNDS.bvhDepth} joints, the limit`);
+    if (joints.length >= INPUT_BOUNDS.bvhJoints) throw new DocumentError(`line ${keyword.line}`, `more than ${INPUT_BOUNDS.bvhJoints} joints, the limit`);
     const nameToken = t.next("a joint name");
     if (nameToken.text === "{") throw new DocumentError(`line ${nameToken.line}`, `expected a joint name after "${keyword.text}", got "{"`);
     // Names may hold spaces (3ds Max writes "Bip01 L UpperArm"): the rest of the keyword's line.
     let name = nameToken.text;
     for (let next = t.peek(); next && next.line === keyword.line && next.text !== "{"; next = t.peek()) name += ` ${t.next("").text}`;
+    if (name.length > INPUT_BOUNDS.nameLength) throw new DocumentError(`line ${keyword.line}`, `joint name ${quote(name)} is longer than ${INPUT_BOUNDS.nameLength} characters, the limit`);
     t.expect("{");
     const offset = readOffset();
     const channelsToken = t.expect("CHANNELS");
@@ -123,7 +132,7 @@ export function parseBvh(text: string): BvhDocument {
     for (;;) {
       const next = t.next(`"JOINT", "End Site" or "}" in ${quote(joint.name)}`);
       if (next.text === "}") return;
-      if (next.text === "JOINT") readJoint(next, index);
+      if (next.text === "JOINT") readJoint(next, index, depth + 1);
       else if (next.text === "End") {
         const site = t.next('"Site"');
         if (site.text.toLowerCase() !== "site") throw new DocumentError(`line ${site.line}`, `expected "Site" after "End", got ${quote(site.text)}`);
@@ -137,7 +146,7 @@ export function parseBvh(text: string): BvhDocument {
     }
   };
 
-  readJoint(t.expect("ROOT"), -1);
+  readJoint(t.expect("ROOT"), -1, 1);
   const extra = t.peek();
   if (extra) throw new DocumentError(`line ${extra.line}`, `expected "MOTION" after the root's closing "}", got ${quote(extra.text)}`);
   if (motionLine < 0) throw new DocumentError(`line ${lines.length}`, `expected "MOTION", got the end of the file`);
@@ -162,6 +171,15 @@ export function parseBvh(text: string): BvhDocument {
     throw new DocumentError(`line ${timeLine}`, `expected "Frame Time: <seconds>" with a positive number, got ${quote(timeText)}`);
   }
 
+  if (frameCount > INPUT_BOUNDS.bvhImportFrames) {
+    throw new DocumentError(`line ${framesLine}`, `${frameCount} frames, over the limit of ${INPUT_BOUNDS.bvhImportFrames}`);
+  }
+  // `Frames:` is only a claim: count the frame lines there are before reserving room for them.
+  let present = 0;
+  for (let k = i; k < lines.length && present < frameCount; k++) if (lines[k].trim() !== "") present++;
+  if (present < frameCount) {
+    throw new DocumentError(`line ${lines.length}`, `expected frame ${present + 1} of ${frameCount}, got the end of the file`);
+  }
   const values = new Float64Array(frameCount * channelCount);
   for (let f = 0; f < frameCount; f++) {
     const [row, line] = nextLine(`frame ${f + 1} of ${frameCount}`);

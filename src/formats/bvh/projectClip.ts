@@ -4,13 +4,27 @@
  * their IK parameters by recovery from the frame's pose (`keyPose` runs core `recoverArm`), so an
  * animator can change an imported arm's elevation or move its hand path and the rest stays put.
  */
-import { keyPose } from "../../animation/index.ts";
-import { createBodyModel } from "../../core/index.ts";
+import { createEvaluator, evaluate, frameCount, keyPose } from "../../animation/index.ts";
+import { createBodyModel, createPose, resetPose } from "../../core/index.ts";
+import type { FrameSource } from "./bvhExport.ts";
 import { type Project, createProject } from "../projectDocument.ts";
 import { sampleProject } from "../sampleProject.ts";
 import { type BvhImportOptions, type BvhImportResult, importBvh } from "./bvhImport.ts";
 import { parseBvh } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
+
+/**
+ * The project's frames at `fps`, evaluated one at a time into one pose (for streaming export):
+ * frame i is the animation at i / fps, as `sampleProject` gives it.
+ */
+export function projectFrames(project: Project, fps: number = project.fps): FrameSource {
+  const count = frameCount(project.animation, fps);
+  const evaluator = createEvaluator(project.model);
+  const pose = createPose(project.model);
+  // Each frame starts from rest, as each of sampleProject's fresh poses does (the arm solve keeps
+  // the elbow root nearest the pose's own, so a reused pose could pick another root).
+  return { fps, count, frame: (i) => evaluate(project.animation, i / fps, resetPose(project.model, pose), evaluator) };
+}
 
 export function clipFromProject(project: Project, fps: number = project.fps): MotionClip {
   return { fps, frames: sampleProject(project, fps).map((f) => f.pose) };
