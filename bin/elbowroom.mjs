@@ -3,9 +3,10 @@
 import { register } from "tsx/esm/api";
 
 // A reader that stops early (`… --lines | head`) closes the pipe: that ends the job, not an error.
+// Any other write error (a full disk) reaches the write's callback, where main reports it in one
+// line and exits 3; here it must not become an uncaught exception with a stack trace.
 process.stdout.on("error", (error) => {
   if (error.code === "EPIPE") process.exit(0);
-  throw error;
 });
 
 register();
