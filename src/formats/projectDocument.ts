@@ -135,7 +135,10 @@ const trackJointNames: Record<TrackName, ReadonlySet<string>> = (() => {
 
 const keySchema = closedObject(
   {
-    id: z.string({ error: "expected a key id (a string)" }).min(1, { error: "expected a non-empty key id" }),
+    id: z
+      .string({ error: "expected a key id (a string)" })
+      .min(1, { error: "expected a non-empty key id" })
+      .max(INPUT_BOUNDS.nameLength, { error: `expected a key id of at most ${INPUT_BOUNDS.nameLength} characters` }),
     time: finiteNumber("a time in seconds")
       .min(0, { error: "expected a time of 0 seconds or more" })
       .max(INPUT_BOUNDS.duration, { error: `expected a time of at most ${INPUT_BOUNDS.duration} seconds (the longest project, see "Bounds on input" in docs/cli.md)` }),
@@ -161,7 +164,7 @@ const keySchema = closedObject(
 
 const clipSchema = closedObject(
   {
-    source: z.string({ error: "expected the file name of the footage" }),
+    source: z.string({ error: "expected the file name of the footage" }).max(INPUT_BOUNDS.nameLength, { error: `expected a file name of at most ${INPUT_BOUNDS.nameLength} characters` }),
     kind: z.enum(["video", "image"], { error: 'expected "video" or "image"' }).default("video"),
     opacity: finiteNumber("an opacity from 0 to 1").min(0, { error: "expected an opacity from 0 to 1" }).max(1, { error: "expected an opacity from 0 to 1" }).default(0.5),
     offset: finiteNumber("seconds into the clip at time 0").default(0),
@@ -177,7 +180,13 @@ const projectSchema = closedObject(
       { stature: finiteNumber("the stature in metres").min(0.5, { error: "expected a stature from 0.5 to 2.5 m" }).max(2.5, { error: "expected a stature from 0.5 to 2.5 m" }).default(DEFAULT_STATURE) },
       `model settings { "stature"? }`,
     ).default({ stature: DEFAULT_STATURE }),
-    fps: z.number({ error: "expected frames per second" }).int({ error: "expected a whole number of frames per second" }).min(1, { error: "expected 1 to 240 frames per second" }).max(240, { error: "expected 1 to 240 frames per second" }).default(DEFAULT_FPS),
+    // Whole rates, and the broadcast ones BVH import keeps as files state them (29.97, 59.94, 23.976).
+    fps: z
+      .number({ error: "expected frames per second" })
+      .min(1, { error: "expected 1 to 240 frames per second" })
+      .max(240, { error: "expected 1 to 240 frames per second" })
+      .refine((v) => Math.abs(v * 1000 - Math.round(v * 1000)) < 1e-6, { error: "expected frames per second with at most 3 decimals (29.97)" })
+      .default(DEFAULT_FPS),
     camera: closedObject(
       { position: point3("[x, y, z]: the camera's position in metres"), target: point3("[x, y, z]: the point the camera looks at"), fov: finiteNumber("a field of view in degrees").min(5, { error: "expected a field of view from 5 to 120 degrees" }).max(120, { error: "expected a field of view from 5 to 120 degrees" }) },
       `a camera { "position", "target", "fov" }`,

@@ -29,8 +29,10 @@ function convert(text: string, stature: number | undefined, scale: number | unde
     return importBvhProject(text, { stature, scale });
   } catch (e) {
     if (!(e instanceof FieldError)) throw e;
-    // stature and scale are the request's own fields; anything else is about the file's text.
-    if (field === "" || e.field === "stature" || e.field === "scale") throw e;
+    // stature and scale are the request's own fields (options on the command line); anything
+    // else is about the file's text.
+    if (e.field === "stature" || e.field === "scale") throw field === "" ? new FieldError(`--${e.field}`, e.problem) : e;
+    if (field === "") throw e;
     throw new FieldError(field, e.message);
   }
 }

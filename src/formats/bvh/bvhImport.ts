@@ -169,9 +169,13 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
   return { clip: { fps: frameRate(doc.frameTime), frames }, mapping, missing, ignored, scale, maxProjection };
 }
 
-/** Frames per second from a frame time, snapped to a whole number when it is one to rounding. */
+/**
+ * Frames per second from a frame time, snapped to a whole number when it is one to rounding,
+ * else kept to 3 decimals as files state the broadcast rates: Frame Time 0.0333667 is 29.97 fps
+ * (not 29.970000029970002), 0.0166833 is 59.94, 0.0417083 is 23.976.
+ */
 export function frameRate(frameTime: number): number {
   const fps = 1 / frameTime;
   const whole = Math.round(fps);
-  return Math.abs(fps - whole) < 1e-4 * fps ? whole : fps;
+  return Math.abs(fps - whole) < 1e-4 * fps ? whole : Math.round(fps * 1000) / 1000;
 }

@@ -35,6 +35,9 @@ export interface BvhDocument {
   readonly frameTime: number;
   /** frameCount × channelCount values, frame-major; rotations in degrees as in the file. */
   readonly values: Float64Array;
+  /** The line (from 1) of each frame, and of "Frame Time", for messages about them. */
+  readonly frameLines?: Int32Array;
+  readonly frameTimeLine?: number;
 }
 
 interface Token {
@@ -181,8 +184,10 @@ export function parseBvh(text: string): BvhDocument {
     throw new DocumentError(`line ${lines.length}`, `expected frame ${present + 1} of ${frameCount}, got the end of the file`);
   }
   const values = new Float64Array(frameCount * channelCount);
+  const frameLines = new Int32Array(frameCount);
   for (let f = 0; f < frameCount; f++) {
     const [row, line] = nextLine(`frame ${f + 1} of ${frameCount}`);
+    frameLines[f] = line;
     const words = row.split(/\s+/);
     if (words.length !== channelCount) {
       throw new DocumentError(`line ${line}`, `frame ${f + 1} has ${words.length} values, expected ${channelCount} (one per channel)`);
@@ -196,5 +201,5 @@ export function parseBvh(text: string): BvhDocument {
   for (; i < lines.length; i++) {
     if (lines[i].trim() !== "") throw new DocumentError(`line ${i + 1}`, `expected the end of the file after ${frameCount} frames, got more values`);
   }
-  return { joints, channelCount, frameCount, frameTime, values };
+  return { joints, channelCount, frameCount, frameTime, values, frameLines, frameTimeLine: timeLine };
 }

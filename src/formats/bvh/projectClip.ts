@@ -7,10 +7,12 @@
 import { createEvaluator, evaluate, frameCount, keyPose } from "../../animation/index.ts";
 import { createBodyModel, createPose, resetPose } from "../../core/index.ts";
 import type { FrameSource } from "./bvhExport.ts";
-import { type Project, createProject } from "../projectDocument.ts";
+import { FieldError } from "../../core/fieldError.ts";
+import { MAX_COORDINATE } from "../jsonValues.ts";
+import { type Project, createProject, projectFromJson, projectToJson } from "../projectDocument.ts";
 import { sampleProject } from "../sampleProject.ts";
 import { type BvhImportOptions, type BvhImportResult, importBvh } from "./bvhImport.ts";
-import { parseBvh } from "./bvhParse.ts";
+import { type BvhDocument, parseBvh } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
 
 /**
@@ -47,5 +49,49 @@ export function importBvhProject(text: string, options: BvhImportOptions & { rea
   const doc = parseBvh(text);
   const model = createBodyModel(options.stature === undefined ? {} : { stature: options.stature });
   const { clip, ...report } = importBvh(model, doc, options.scale === undefined ? {} : { scale: options.scale });
-  return { project: projectFromClip(clip, model.stature), report };
+  assertImportable(doc, clip, report.scale, options.scale !== undefined);
+  const project = projectFromClip(clip, model.stature);
+  // The last check is the reader's own: what import writes, every reader of projects accepts.
+  try {
+    projectFromJson(projectToJson(project));
+  } catch (e) {
+    if (e instanceof FieldError) throw new FieldError("bvh", `the motion does not make a valid project (${e.message})`);
+    throw e;
+  }
+  return { project, report };
+}
+
+/**
+ * How far from the origin an imported root may be, metres: the project's coordinate bound less
+ * room for the body around it (the IK targets of its hands must be within the bound too).
+ */
+export const MAX_IMPORTED_ROOT = MAX_COORDINATE - 10;
+
+/**
+ * Checks what the project document would refuse, naming the file's line or the scale: a frame
+ * rate outside 1–240 fps, a root position beyond ±MAX_IMPORTED_ROOT or not finite (a huge
+ * `scale`, km-sized bones, far-off root channels), any non-finite angle.
+ */
+function assertImportable(doc: BvhDocument, clip: MotionClip, scale: number, scaleGiven: boolean): void {
+  if (!(clip.fps >= 1 && clip.fps <= 240)) {
+    throw new FieldError(`line ${doc.frameTimeLine ?? 0}`, `Frame Time ${doc.frameTime} s is ${clip.fps} frames per second, expected 1 to 240`);
+  }
+  clip.frames.forEach((pose, f) => {
+    const p = pose.rootPosition;
+    const where = `line ${doc.frameLines?.[f] ?? 0}`;
+    for (let k = 0; k < 3; k++) {
+      if (!(Math.abs(p[k]) <= MAX_IMPORTED_ROOT)) {
+        const at = `the root at ${Number.isFinite(p[k]) ? `${p[k].toPrecision(3)} m` : "a non-finite position"} in frame ${f + 1}`;
+        throw scaleGiven
+          ? new FieldError("scale", `${scale} m per unit puts ${at}, beyond ±${MAX_IMPORTED_ROOT} m`)
+          : new FieldError(where, `${at} (at ${scale.toPrecision(3)} m per unit), beyond ±${MAX_IMPORTED_ROOT} m`);
+      }
+    }
+    for (let k = 0; k < pose.angles.length; k++) {
+      if (!Number.isFinite(pose.angles[k])) throw new FieldError(where, `the motion gives a non-finite angle in frame ${f + 1}`);
+    }
+    for (let k = 0; k < 4; k++) {
+      if (!Number.isFinite(pose.rootRotation[k])) throw new FieldError(where, `the motion gives a non-finite root rotation in frame ${f + 1}`);
+    }
+  });
 }
