@@ -64,7 +64,9 @@ function setup(s: { side: Side; mode: ElevationMode; source: Pose; articulator: 
 describe("arm solve", () => {
   let worstReach = 0;
 
-  it("puts the articulator on any reachable target within 1e-9 m, both arms, both modes (seed 101)", () => {
+  // The README's figure: 1e-13 m is the measured worst (about 5e-15 m) with room for the
+  // platform's libm, and far inside REACH_TOLERANCE (1e-9 m), which decides "ok".
+  it("puts the articulator on any reachable target within 1e-13 m, both arms, both modes (seed 101)", () => {
     fc.assert(
       fc.property(scenarioArb, (s) => {
         const { art, ik, target } = setup(s);
@@ -79,7 +81,7 @@ describe("arm solve", () => {
         const error = distance3(articulatorWorld(rig, pose, art), target);
         worstReach = Math.max(worstReach, error);
         expect(ik.status).toBe("ok");
-        expect(error).toBeLessThan(1e-9);
+        expect(error).toBeLessThan(1e-13);
       }),
       { seed: 101, numRuns: 3000 },
     );
@@ -159,7 +161,8 @@ describe("arm solve", () => {
 });
 
 describe("recovery", () => {
-  it("recover then solve returns the same joint rotations within 1e-9 rad, for any pose, articulator, arm and mode (seed 201)", () => {
+  // The README's figure: measured worst about 6e-14 rad.
+  it("recover then solve returns the same joint rotations within 1e-12 rad, for any pose, articulator, arm and mode (seed 201)", () => {
     let worst = 0;
     fc.assert(
       fc.property(poseArb(model), sideArb, modeArb, sideArb.chain((side) => articulatorArb(model, side).map((a) => ({ side, a }))), (pose, _s, mode, { side, a }) => {
@@ -170,7 +173,7 @@ describe("recovery", () => {
         solveArm(model, chain, pose, rig.data, ik);
         const diff = rotationDifference(before, pose, armJoints(side));
         worst = Math.max(worst, diff);
-        expect(diff).toBeLessThan(1e-9);
+        expect(diff).toBeLessThan(1e-12);
         expect(ik.status).toBe("ok");
       }),
       { seed: 201, numRuns: 3000 },
@@ -178,16 +181,8 @@ describe("recovery", () => {
     console.log(`worst recover→solve rotation difference over 3000 poses: ${worst.toExponential(2)} rad`);
   });
 
-  it("the recovered elevation rotation R_t⁻¹·M·R_s⁻¹ is a pure rotation about the canonical y axis (seed 202)", () => {
-    fc.assert(
-      fc.property(poseArb(model), sideArb.chain((side) => articulatorArb(model, side).map((a) => ({ side, a }))), modeArb, (pose, { side, a }, mode) => {
-        const ik = createArmIk(side, createArticulator(model, side, a), mode);
-        recoverArm(model, rig.chains[side], pose, rig.data, ik);
-        expect(ik.elevationResidual).toBeLessThan(1e-12);
-      }),
-      { seed: 202, numRuns: 3000 },
-    );
-  });
+  // (The recovery's own residual, true by construction, is no longer asserted: the independent
+  // check is armInvariants.test.ts, "recover, then solve from a rest arm", by a three.js oracle.)
 
   it("the recovered target is the articulator's FK position (seed 203)", () => {
     fc.assert(
