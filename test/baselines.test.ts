@@ -18,6 +18,7 @@ import {
 } from "../src/core/index.ts";
 import { createDlsSolver } from "../bench/baselines/dampedLeastSquares.ts";
 import { canonicalShoulder, printedDelta, recoverArmPrinted } from "../bench/baselines/printedInversion.ts";
+import { createOracle, distance } from "./support/threeOracle.ts";
 import { createThreeArmChain, setThreePose, setThreeTarget, setThreeWrist, threeError } from "../bench/baselines/threeArmChain.ts";
 import { armFixture, poseSampler } from "../bench/fixtures.ts";
 import { Vector3 } from "three";
@@ -148,16 +149,21 @@ describe("the paper's printed inversion", () => {
     const ik = f.ik;
     recoverArm(model, f.chain, pose, f.data, ik);
     const trueElevation = ik.elevation;
-    expect(ik.elevationResidual).toBeLessThan(1e-12);
     const m = canonicalShoulder(model, f.chain, pose, new Float64Array(4));
     const printed = -printedDelta(m, ik.phiS, ik.thetaS, ik.phiA, ik.thetaA);
     expect(Math.abs(printed - trueElevation)).toBeGreaterThan(1e-3);
 
     const moved = clonePose(pose);
     recoverArmPrinted(model, f.chain, moved, f.data, ik);
-    expect(ik.elevation).toBeCloseTo(printed, 12);
     solveArm(model, f.chain, moved, f.data, ik);
     expect(maxAngleDifference(moved, pose)).toBeGreaterThan(1e-3);
+    // Measured by an FK oracle outside the core (three.js Object3D): the elbow moved, the hand did not.
+    const oracle = createOracle(model);
+    oracle.set(pose);
+    const elbow = oracle.point(f.chain.elbow), hand = oracle.articulator(ik.articulator);
+    oracle.set(moved);
+    expect(distance(oracle.point(f.chain.elbow), elbow)).toBeGreaterThan(1e-3);
+    expect(distance(oracle.articulator(ik.articulator), hand)).toBeLessThan(1e-12);
   });
 
   it("while elbowroom's recovered δ reproduces the pose within 1e-9 rad", () => {

@@ -16,7 +16,6 @@ import {
   distance3,
   maxAngleDifference,
   multiplyConjQuat,
-  multiplyQuat,
   multiplyQuatConj,
   jointRotation,
   quat,
@@ -26,6 +25,7 @@ import {
   setAngle,
   solveArm,
 } from "../src/core/index.ts";
+import { createOracle, distance } from "./support/threeOracle.ts";
 import { articulatorWorld, createRig, jointWorld } from "./support/rig.ts";
 
 const rig = createRig();
@@ -107,10 +107,16 @@ describe("Figure 2: IK, then straighten the elbow by FK, then IK again", () => {
     const jump = distance3(jointWorld(rig, jumped, chain.elbow), elbow);
     console.log(`printed inversion: off-axis part ${inversion.offAxis.toFixed(3)}, elevation off by ${((printed - ik.elevation) / deg).toFixed(2)}°, elbow jumps ${(jump * 1000).toFixed(1)} mm`);
     expect(jump).toBeGreaterThan(0.01);
-    // Sanity of the reconstruction: the correct inversion of the same M reproduces δ exactly.
-    const rs = multiplyQuat(quat(), rotationZQuat(quat(), ik.thetaS), rotationXQuat(quat(), ik.phiS));
-    const rt = multiplyQuat(quat(), rotationZQuat(quat(), ik.thetaA), rotationXQuat(quat(), ik.phiA));
-    const ry = multiplyQuatConj(quat(), multiplyConjQuat(quat(), rt, m), rs);
-    expect(Math.abs(-2 * Math.atan2(ry[1], ry[3]) - ik.elevation)).toBeLessThan(1e-12);
+    // Against an FK oracle outside the core (three.js Object3D): solving with the recovered
+    // elevation leaves the elbow where it is, with the printed one it moves by the jump above.
+    const oracle = createOracle(model);
+    oracle.set(pose);
+    const elbowBefore = oracle.point(chain.elbow);
+    const kept = clonePose(pose);
+    solveArm(model, chain, kept, rig.data, copyArmIk(createArmIk("right", articulator, "spherical"), ik));
+    oracle.set(kept);
+    expect(distance(oracle.point(chain.elbow), elbowBefore)).toBeLessThan(1e-12);
+    oracle.set(jumped);
+    expect(Math.abs(distance(oracle.point(chain.elbow), elbowBefore) - jump)).toBeLessThan(1e-12);
   });
 });
