@@ -147,3 +147,17 @@ describe("small input defects", () => {
     }
   });
 });
+
+describe("the bounds table in docs/cli.md", () => {
+  it("lists every bound with its value", async () => {
+    const { readFileSync } = await import("node:fs");
+    const doc = readFileSync(path.join(root, "docs", "cli.md"), "utf8");
+    const rows = new Map([...doc.matchAll(/^\| `(\w+)` \| ([^|]+) \|/gm)].map((m) => [m[1], m[2].trim()]));
+    const { bytesText } = await import("../src/formats/inputBounds.ts");
+    for (const [name, value] of Object.entries(INPUT_BOUNDS)) {
+      const bytes = /Bytes$|LineLength$/.test(name);
+      const expected = bytes ? bytesText(value) : name === "duration" ? `${value} s` : String(value);
+      expect(rows.get(name), name).toBe(expected);
+    }
+  });
+});
