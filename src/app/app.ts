@@ -10,6 +10,7 @@ import { DocumentStore } from "./state/documentStore.ts";
 import { mirrorPose, resetDocument } from "./state/poseEdits.ts";
 import { Rig } from "./state/rig.ts";
 import { UiState } from "./state/uiState.ts";
+import { closeUpPlacement, isCloseUp } from "./scene/closeUps.ts";
 import { Figure } from "./scene/figure.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
@@ -55,6 +56,7 @@ export function createApp(host: HTMLElement): App {
     selected: new THREE.MeshStandardMaterial({ color: 0xf0c27a, roughness: 0.5, emissive: 0x4a2a00 }),
   });
   viewport.scene.add(figure.root);
+  viewport.placementFor = (preset) => (isCloseUp(preset) ? closeUpPlacement(preset, model, rig.fk) : null);
   const handles = new IkHandles();
   viewport.scene.add(handles.group);
   const pointer = new PointerTools(viewport, figure, handles, store, ui);

@@ -6,6 +6,7 @@
 import * as THREE from "three";
 import type { Side } from "../core/boneNames.ts";
 import type { App } from "./app.ts";
+import { createFigureDevHook } from "./figureDevHook.ts";
 import { poseToJson } from "./state/poseJson.ts";
 
 type V3 = [number, number, number];
@@ -95,6 +96,8 @@ export function createDevHook(app: App) {
       viewport.drawFrame();
       return performance.now() - t0;
     },
+    /** The default figure: face morphs, gaze, camera, landmark-to-surface distances (figureDevHook.ts). */
+    figure: createFigureDevHook(app),
   };
 }
 

@@ -6,7 +6,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { CameraPreset, ViewLayout } from "../state/uiState.ts";
-import { cameraPresets } from "./cameraPresets.ts";
+import { type CameraPlacement, cameraPresets } from "./cameraPresets.ts";
 import { createStage } from "./stage.ts";
 
 const FOV = 32;
@@ -65,9 +65,12 @@ export class Viewport {
     requestAnimationFrame(this.frame);
   }
 
+  /** Where a preset puts the camera now, if not its fixed placement (close-ups follow the figure). */
+  placementFor: (preset: CameraPreset) => CameraPlacement | null = () => null;
+
   setPreset(preset: CameraPreset): void {
     this.place(this.camera, preset);
-    const t = cameraPresets[preset].target;
+    const t = (this.placementFor(preset) ?? cameraPresets[preset]).target;
     this.controls.target.set(t[0], t[1], t[2]);
     this.controls.update();
     this.requestRender();
@@ -124,7 +127,7 @@ export class Viewport {
   }
 
   private place(cam: THREE.PerspectiveCamera, preset: CameraPreset): void {
-    const p = cameraPresets[preset];
+    const p = this.placementFor(preset) ?? cameraPresets[preset];
     cam.position.set(p.position[0], p.position[1], p.position[2]);
     cam.up.set(0, 1, 0);
     if (preset === "top") cam.up.set(0, 0, -1);

@@ -4,7 +4,8 @@
  */
 import type { Side } from "../../core/boneNames.ts";
 
-export type CameraPreset = "front" | "side" | "top" | "perspective";
+/** The fixed views, then the close-ups that follow the figure (`scene/closeUps.ts`). */
+export type CameraPreset = "front" | "side" | "top" | "perspective" | "face" | "rightHand" | "leftHand";
 export type ViewLayout = "single" | "split";
 /** What a click on the figure does besides selecting: nothing, set the articulator, or snap a target. */
 export type PickMode = "select" | "articulator" | "snap";

@@ -10,6 +10,9 @@ const VIEWS: [CameraPreset, string][] = [
   ["side", "Side"],
   ["top", "Top"],
   ["perspective", "Perspective"],
+  ["face", "Face"],
+  ["rightHand", "Right hand"],
+  ["leftHand", "Left hand"],
 ];
 
 export class Toolbar {
