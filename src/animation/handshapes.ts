@@ -62,8 +62,11 @@ export const handshapes: readonly Handshape[] = [
   shape("L", "index and thumb extended at a right angle", [STRAIGHT, FIST, FIST, FIST], thumb(-35, 45, 0, 0, 0)),
   shape("Y", "thumb and little finger extended", [FIST, FIST, FIST, finger(0, 0, 0, 25)], THUMB_OUT),
   shape("C", "fingers and thumb curved as if holding a cup", [finger(35, 40, 30), finger(35, 40, 30), finger(35, 40, 30), finger(35, 40, 30)], thumb(10, 40, 30, 15, 15)),
-  shape("O", "fingertips curved to meet the thumb tip", [finger(55, 60, 45), finger(55, 60, 45), finger(55, 60, 45), finger(55, 60, 45)], thumb(30, 30, 40, 25, 25)),
-  shape("flat O", "fingers straight at PIP/DIP, bent at MCP, tips meeting the thumb", [finger(70, 5, 5), finger(70, 5, 5), finger(70, 5, 5), finger(70, 5, 5)], thumb(25, 25, 35, 10, 5)),
+  // O, flat O and F: thumb angles fitted so that the thumb's distal phalanx touches the index and
+  // middle (F: the index) distal phalanges of the default figure (surface gap ≤ 1 mm; test/handshapes.test.ts).
+  shape("O", "fingertips curved to meet the thumb tip", [finger(55, 60, 45), finger(55, 60, 45), finger(58, 60, 45), finger(62, 60, 45)], thumb(27, 0, 39, 47, 43)),
+  shape("flat O", "fingers straight at PIP/DIP, bent at MCP, tips meeting the thumb", [finger(86, 5, 5), finger(76, 5, 5), finger(78, 5, 5), finger(72, 5, 5)], thumb(37, 18, 11, 11, 9)),
+  shape("F", "index tip on the thumb tip in a circle, the other fingers extended and spread", [finger(54, 35, 59), finger(0, 0, 0), finger(0, 0, 0, 8), finger(0, 0, 0, 16)], thumb(21, 17, 21, 7, 18)),
 ];
 
 export function findHandshape(name: string): Handshape {

@@ -2,6 +2,8 @@
  * The IK handles drawn over the figure, per arm: the target (green when reached, red when not),
  * the articulator marker and the elbow handle that swings the elbow about the shoulder–target
  * axis (with that axis drawn as a thin line). Drawn on top of the body so they are never hidden.
+ * The target and the articulator are drawn as rings facing the camera, so the contact point stays
+ * visible in their middle; the target ring fades while the articulator is on it.
  */
 import * as THREE from "three";
 import type { Side } from "../../core/boneNames.ts";
@@ -19,6 +21,40 @@ const _axis = new THREE.Vector3();
 const REACHED = 0x3ddc84;
 const UNREACHED = 0xff4d4d;
 
+/** Within this distance (m) the articulator is on the target: the ring fades. */
+export const ON_TARGET = 0.003;
+const RING_OPACITY = 0.95;
+const RING_FADED = 0.3;
+
+let ringTexture: THREE.DataTexture | null = null;
+/** A white ring with a dark rim on a transparent square (built by code, no DOM needed). */
+function ring(): THREE.DataTexture {
+  if (ringTexture) return ringTexture;
+  const n = 64, data = new Uint8Array(n * n * 4);
+  for (let y = 0; y < n; y++) {
+    for (let x = 0; x < n; x++) {
+      const r = Math.hypot(x + 0.5 - n / 2, y + 0.5 - n / 2) / (n / 2);
+      const band = r > 0.62 && r < 0.96;
+      const rim = band && (r < 0.7 || r > 0.88);
+      const i = 4 * (y * n + x);
+      const v = rim ? 40 : 255;
+      data[i] = data[i + 1] = data[i + 2] = v;
+      data[i + 3] = band ? 255 : 0;
+    }
+  }
+  ringTexture = new THREE.DataTexture(data, n, n);
+  ringTexture.needsUpdate = true;
+  return ringTexture;
+}
+
+function ringSprite(color: number, size: number): THREE.Sprite {
+  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: ring(), color, depthTest: false, transparent: true, opacity: RING_OPACITY }));
+  s.scale.set(size, size, 1);
+  s.renderOrder = 12;
+  s.raycast = () => {}; // the target's invisible sphere takes the presses
+  return s;
+}
+
 function onTop(material: THREE.Material): THREE.Material {
   material.depthTest = false;
   material.transparent = true;
@@ -32,7 +68,10 @@ class ArmHandles {
   readonly elbowGrip: THREE.Mesh;
   readonly articulator: THREE.Mesh;
   readonly axis: THREE.Line;
-  private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, opacity: 0.6 });
+  /** Invisible: the press area of the target; `targetRing` is what is drawn. */
+  private readonly targetMaterial = new THREE.MeshBasicMaterial({ color: REACHED, visible: false });
+  readonly targetRing = ringSprite(REACHED, 0.036);
+  readonly articulatorRing = ringSprite(0xffd33d, 0.014);
   private readonly axisPositions: THREE.BufferAttribute;
   private reached = true;
 
@@ -49,8 +88,10 @@ class ArmHandles {
     this.elbowGrip = new THREE.Mesh(new THREE.SphereGeometry(0.05, 12, 8), new THREE.MeshBasicMaterial({ visible: false }));
     this.elbowGrip.userData = this.elbow.userData;
     this.elbow.add(this.elbowGrip);
-    this.articulator = new THREE.Mesh(new THREE.SphereGeometry(0.007, 12, 8), onTop(new THREE.MeshBasicMaterial({ color: 0xffd33d })));
+    this.target.add(this.targetRing);
+    this.articulator = new THREE.Mesh(new THREE.SphereGeometry(0.0015, 8, 6), onTop(new THREE.MeshBasicMaterial({ color: 0xffd33d })));
     this.articulator.renderOrder = 11;
+    this.articulator.add(this.articulatorRing);
     const geom = new THREE.BufferGeometry();
     this.axisPositions = new THREE.BufferAttribute(new Float32Array(6), 3);
     geom.setAttribute("position", this.axisPositions);
@@ -66,9 +107,12 @@ class ArmHandles {
     if (reached !== this.reached) {
       this.reached = reached;
       this.targetMaterial.color.setHex(reached ? REACHED : UNREACHED);
+      this.targetRing.material.color.setHex(reached ? REACHED : UNREACHED);
     }
     const a = rig.articulatorPosition[this.side];
     this.articulator.position.set(a[0], a[1], a[2]);
+    const on = Math.hypot(a[0] - t[0], a[1] - t[1], a[2] - t[2]) <= ON_TARGET;
+    this.targetRing.material.opacity = on ? RING_FADED : RING_OPACITY;
     const chain = rig.chains[this.side];
     const e = rig.fk.worldPosition[chain.elbow];
     const s = rig.fk.worldPosition[chain.shoulder];

@@ -129,8 +129,8 @@ export class HeadShape {
       [L("rightCheek"), 0.24],
       [L("chin"), 0.22],
       [mouth.clone().add(new THREE.Vector3(0, 0, -0.008 * s)), 0.2],
-      [this.eyes.left.clone().add(new THREE.Vector3(0, 0, 0.45 * this.eyeRadius)), 0.13],
-      [this.eyes.right.clone().add(new THREE.Vector3(0, 0, 0.45 * this.eyeRadius)), 0.13],
+      [this.eyes.left.clone().add(new THREE.Vector3(0, 0, 0.5 * this.eyeRadius)), 0.11],
+      [this.eyes.right.clone().add(new THREE.Vector3(0, 0, 0.5 * this.eyeRadius)), 0.11],
     ];
     const dirs = targets.map(([p]) => p.clone().sub(this.C).normalize());
     const A = dirs.map((dj) => targets.map(([, sig], k) => Math.exp((-2 * (1 - dj.dot(dirs[k]))) / (sig * sig))));
@@ -188,13 +188,15 @@ function skullRest(
   thetaM: number,
 ): { rings: SkullVertex[][]; bottom: SkullVertex; top: SkullVertex } {
   const s = shape.s, C = shape.C;
-  const M = shape.rest.landmark("mouth");
+  const M = shape.rest.landmark("mouth"), nose = shape.rest.landmark("nose");
   const vertex = (d: THREE.Vector3): SkullVertex => {
     const p = shape.point(d);
     const front = smoothstep(0.3, 0.7, d.z);
     p.z += noseBump(p.x, p.y) * front;
     const e = mouthRecess(p.x, p.y);
     let color: Rgb = mixRgb(SKIN, HAIR, shape.hair(d));
+    const nostril = Math.exp(-(((Math.abs(p.x) - 0.0062 * s) / (0.0028 * s)) ** 2) - ((p.y - nose.y + 0.0085 * s) / (0.0022 * s)) ** 2) * front;
+    color = mixRgb(color, rgb(0x5a3028), 0.8 * nostril);
     if (e < 1 && d.z > 0.4) {
       p.z -= 0.012 * s * Math.sqrt(1 - e);
       color = mixRgb(SKIN, MOUTH, smoothstep(0.95, 0.6, e));
@@ -256,9 +258,10 @@ export function buildHead(shape: HeadShape, headBone: number, controls: FaceCont
       w = (0.0055 + 0.0055 * Math.max(0, f)) * s;
     } else if (y < yTip && y > yUnder) {
       h = A * Math.pow(1 - (yTip - y) / (yTip - yUnder), 0.6);
+      w = 0.0085 * s;
     }
     let out = h * Math.exp(-((x / w) ** 2));
-    for (const side of [-1, 1]) out += 0.3 * A * Math.exp(-(((x - side * 0.012 * s) / (0.0055 * s)) ** 2) - ((y - (yTip - 0.006 * s)) / (0.0055 * s)) ** 2);
+    for (const side of [-1, 1]) out += 0.22 * A * Math.exp(-(((x - side * 0.0105 * s) / (0.005 * s)) ** 2) - ((y - (yTip - 0.006 * s)) / (0.0055 * s)) ** 2);
     return out;
   };
 
@@ -358,7 +361,7 @@ export function buildHead(shape: HeadShape, headBone: number, controls: FaceCont
           // Away from its edge the lid runs into the skull surface, so it reads as a lid, not a ball.
           const onSkull = shape.point(sphere.clone().sub(C).normalize());
           onSkull.addScaledVector(onSkull.clone().sub(C).normalize(), -0.0008 * s);
-          const p = sphere.lerp(onSkull, smoothstep(0.2, 1, f));
+          const p = sphere.lerp(onSkull, upper ? smoothstep(0.7, 1.25, e) : smoothstep(-0.75, -1.2, e));
           const color = upper && f < 0.12 ? LASH : mixRgb(SKIN, rgb(0xc08a70), upper ? 0.25 : 0.1);
           row.push({ p, color, bones });
         }

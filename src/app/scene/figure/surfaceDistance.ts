@@ -8,7 +8,7 @@ const _t = new THREE.Triangle();
 const _c = new THREE.Vector3();
 
 /** World positions of every vertex of a skinned mesh's geometry, as drawn now. */
-export function skinnedPositions(mesh: THREE.SkinnedMesh): Float32Array {
+export function skinnedPositions(mesh: THREE.Mesh): Float32Array {
   const pos = mesh.geometry.getAttribute("position");
   const out = new Float32Array(pos.count * 3);
   const v = new THREE.Vector3();
@@ -26,11 +26,13 @@ export function skinnedPositions(mesh: THREE.SkinnedMesh): Float32Array {
 export function distanceToSurface(meshes: readonly THREE.Mesh[], p: THREE.Vector3, cache = new Map<unknown, Float32Array>()): number {
   let best = Infinity;
   for (const mesh of meshes) {
-    if (!(mesh instanceof THREE.SkinnedMesh) || !mesh.geometry.index) continue;
-    let w = cache.get(mesh.geometry.getAttribute("position"));
+    if (!mesh.geometry.index) continue;
+    // Skinned meshes of one pool share their vertices (one key); a rigid mesh has its own transform.
+    const key = mesh instanceof THREE.SkinnedMesh ? mesh.geometry.getAttribute("position") : mesh;
+    let w = cache.get(key);
     if (!w) {
       w = skinnedPositions(mesh);
-      cache.set(mesh.geometry.getAttribute("position"), w);
+      cache.set(key, w);
     }
     const idx = mesh.geometry.index.array;
     for (let t = 0; t < idx.length; t += 3) {
