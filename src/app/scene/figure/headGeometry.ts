@@ -336,7 +336,7 @@ export function buildHead(shape: HeadShape, headBone: number, controls: FaceCont
     const v = k("lookV"), h = k("lookH");
     const eU0 = 0.36 + 0.28 * wide - 0.12 * squint + 0.18 * Math.max(v, 0) + 0.3 * Math.min(v, 0);
     const eL0 = -0.46 - 0.08 * wide + 0.3 * squint + 0.06 * Math.max(v, 0) + 0.05 * Math.min(v, 0);
-    const eC = -0.06, azC = 1.0, shift = 0.15 * h;
+    const eC = -0.06, azC = 1.0, shift = 0.3 * h;
     const lower = (az: number) => {
       const f = Math.min(1, ((az - shift) / azC) ** 2);
       return eL0 + (eC - eL0) * f;
