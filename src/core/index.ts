@@ -13,3 +13,6 @@ export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
 export * from "./jointAngles.ts";
 export * from "./limits/index.ts";
+export * from "./bodySpec.ts";
+export { buildBodyModel, mirrorJointSpec } from "./bodyModelBuilder.ts";
+export { defaultBodySpec } from "./defaultProportions.ts";
