@@ -16,3 +16,4 @@ export * from "./limits/index.ts";
 export * from "./bodySpec.ts";
 export { buildBodyModel, mirrorJointSpec } from "./bodyModelBuilder.ts";
 export { defaultBodySpec } from "./defaultProportions.ts";
+export * from "./avatarModel.ts";

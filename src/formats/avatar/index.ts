@@ -1,0 +1,2 @@
+export * from "./avatarBoneNames.ts";
+export * from "./avatarFile.ts";
