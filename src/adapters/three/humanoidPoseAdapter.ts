@@ -38,6 +38,18 @@ import { type OtherRest, lengthRatio, modelRestPositions, restCorrections } from
 /** Model bone → the three.js object that is that bone. */
 export type HumanoidBones = Partial<Record<BoneName, Object3D>>;
 
+/**
+ * The alignment of a character whose model was measured from it: `frame` R (model world →
+ * the character's world), `scale` s (character units per metre), and per joint the correction A_b
+ * (the world rotation of the joint's frame at the character's rest, in the model's world:
+ * `AvatarModel.restFrames`).
+ */
+export interface AdapterRest {
+  readonly frame: ArrayLike<number>;
+  readonly scale: number;
+  readonly corrections: readonly Quat[];
+}
+
 interface BoneRest {
   readonly joint: number;
   readonly node: Object3D;
@@ -72,8 +84,12 @@ export class HumanoidPoseAdapter {
   private readonly hipsRest: Vector3;
   private readonly modelHipsRest: Float64Array;
 
-  /** Adapts `bones`, which must be in the character's rest pose now. */
-  constructor(model: BodyModel, bones: HumanoidBones) {
+  /**
+   * Adapts `bones`, which must be in the character's rest pose now. `rest`, when the model was
+   * built from this very character (`createAvatarModel`), gives the alignment instead of
+   * estimating it: then every bone follows the model exactly, in every pose.
+   */
+  constructor(model: BodyModel, bones: HumanoidBones, rest?: AdapterRest) {
     this.model = model;
     const world = new Map<number, { position: Vector3; rotation: Quaternion; tip: Vector3 | null }>();
     for (const name of boneNames) {
@@ -90,7 +106,7 @@ export class HumanoidPoseAdapter {
     }
     if (!world.has(0)) throw new RangeError("bones.hips: the character needs a hips bone");
 
-    this.frame = characterFrame(model, world);
+    this.frame = rest ? new Quaternion(rest.frame[0], rest.frame[1], rest.frame[2], rest.frame[3]) : characterFrame(model, world);
     const inverseFrame = this.frame.clone().invert();
     const inModel = (p: Vector3) => Float64Array.from(p.clone().applyQuaternion(inverseFrame).toArray());
     const other: OtherRest = {
@@ -104,8 +120,8 @@ export class HumanoidPoseAdapter {
         return w && w.tip && isLeaf ? inModel(w.tip.clone().sub(w.position)) : null;
       },
     };
-    this.scale = 1 / lengthRatio(model, other);
-    const corrections = restCorrections(model, other);
+    this.scale = rest ? rest.scale : 1 / lengthRatio(model, other);
+    const corrections = rest ? rest.corrections : restCorrections(model, other);
 
     this.bones = [];
     this.byJoint = model.joints.map(() => null);

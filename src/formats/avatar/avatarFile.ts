@@ -65,8 +65,18 @@ class NoTextures {
 
 const GLB_MAGIC = 0x46546c67;
 
+export interface ReadAvatarOptions {
+  /** Decode textures (default: where there is a DOM; Node has no image decoder). */
+  readonly decodeTextures?: boolean;
+  /**
+   * three-vrm's `autoUpdateHumanBones` (default false): whether `vrm.update` copies the
+   * normalized rig onto the raw bones. Elbowroom's adapter drives the raw bones, so off.
+   */
+  readonly autoUpdateHumanBones?: boolean;
+}
+
 /** Reads and measures an avatar; throws an `AvatarError` with a one-line message. */
-export async function readAvatar(data: ArrayBuffer | Uint8Array, fileName: string, options: { readonly decodeTextures?: boolean } = {}): Promise<AvatarFile> {
+export async function readAvatar(data: ArrayBuffer | Uint8Array, fileName: string, options: ReadAvatarOptions = {}): Promise<AvatarFile> {
   const bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
   if (bytes.byteLength > MAX_AVATAR_BYTES) {
     fail(fileName, `too large: ${(bytes.byteLength / 2 ** 20).toFixed(1)} MiB, the limit is ${MAX_AVATAR_BYTES / 2 ** 20} MiB`);
@@ -79,7 +89,7 @@ export async function readAvatar(data: ArrayBuffer | Uint8Array, fileName: strin
   if (isGlb && view.getUint32(8, true) > bytes.byteLength) fail(fileName, `corrupt: the header says ${view.getUint32(8, true)} bytes, the file has ${bytes.byteLength} (truncated?)`);
 
   const loader = new GLTFLoader();
-  loader.register((parser: GLTFParser) => new VRMLoaderPlugin(parser, { autoUpdateHumanBones: true }));
+  loader.register((parser: GLTFParser) => new VRMLoaderPlugin(parser, { autoUpdateHumanBones: options.autoUpdateHumanBones ?? false }));
   const decode = options.decodeTextures ?? typeof document !== "undefined";
   if (!decode) loader.register(() => new NoTextures() as unknown as GLTFLoaderPlugin);
   let gltf: GLTF;
