@@ -10,6 +10,7 @@ import { createInterface } from "node:readline";
 import type { Readable, Writable } from "node:stream";
 import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
+import { loadAvatarContext } from "./avatarContext.ts";
 import { RequestError } from "./requestError.ts";
 import { suggestName } from "../formats/documentError.ts";
 
@@ -27,10 +28,11 @@ export function usage(): string {
   const width = Math.max(...Object.keys(commands).map((n) => n.length));
   const lines = Object.entries(commands).map(([name, c]) => `  ${name.padEnd(width)}  ${c.summary}`);
   return [
-    "usage: elbowroom <command> [--lines]",
+    "usage: elbowroom <command> [--lines] [--avatar <path>]",
     "",
     "Reads one JSON request on stdin and writes one JSON response on stdout (degrees, metres).",
-    "  --lines  JSON Lines: one request per line in, one response per line out, in order",
+    "  --lines          JSON Lines: one request per line in, one response per line out, in order",
+    "  --avatar <path>  work on the model of a .vrm/.glb/.gltf avatar (as \"avatar\" in each request)",
     "",
     "commands:",
     ...lines,
@@ -41,6 +43,28 @@ export function usage(): string {
 
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
+  const response = command.run(parseRequestText(text));
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+/**
+ * `respond` on an avatar: first loads the avatar the request names (`"avatar"`), or `avatar`
+ * (`--avatar`) for a request that names none.
+ */
+export async function respondOnAvatar(command: Command, text: string, avatar: string | undefined): Promise<string> {
+  let request = parseRequestText(text);
+  if (avatar !== undefined && request !== null && typeof request === "object" && !Array.isArray(request) && !("avatar" in request)) {
+    request = { ...request, avatar };
+  }
+  const named = request !== null && typeof request === "object" ? (request as { avatar?: unknown }).avatar : undefined;
+  if (typeof named === "string") await loadAvatarContext(named);
+  const response = command.run(request);
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+function parseRequestText(text: string): unknown {
   let request: unknown;
   // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
@@ -49,9 +73,7 @@ export function respond(command: Command, text: string): string {
   } catch (e) {
     throw new RequestError("request", `invalid JSON (${(e as Error).message})`);
   }
-  const response = command.run(request);
-  assertFiniteJson(response);
-  return JSON.stringify(response);
+  return request;
 }
 
 async function readAll(stream: Readable): Promise<string> {
@@ -73,7 +95,7 @@ function errorText(e: unknown): string {
   return message.startsWith("internal error") ? message : `internal error: ${message}`;
 }
 
-async function runLines(command: Command, io: Io): Promise<number> {
+async function runLines(command: Command, io: Io, avatar: string | undefined): Promise<number> {
   const lines = createInterface({ input: io.stdin, crlfDelay: Infinity });
   let n = 0;
   for await (const line of lines) {
@@ -81,7 +103,7 @@ async function runLines(command: Command, io: Io): Promise<number> {
     if (line.trim() === "") continue;
     let out: string;
     try {
-      out = respond(command, line);
+      out = await respondOnAvatar(command, line, avatar);
     } catch (e) {
       out = JSON.stringify({ error: errorText(e), line: n });
     }
@@ -105,8 +127,21 @@ function valueOptions(argv: readonly string[]): { rest: string[]; options: Recor
   return { rest, options };
 }
 
+/** Takes `--avatar <path>` (every command's) out of argv. */
+function avatarOption(argv: readonly string[]): { rest: string[]; avatar: string | undefined } {
+  const rest: string[] = [];
+  let avatar: string | undefined;
+  for (let i = 0; i < argv.length; i++) {
+    const m = /^--avatar(?:=(.*))?$/.exec(argv[i]);
+    if (m) avatar = m[1] ?? argv[++i] ?? "";
+    else rest.push(argv[i]);
+  }
+  return { rest, avatar };
+}
+
 export async function main(argvAll: readonly string[], io: Io): Promise<number> {
-  const { rest: argv, options } = valueOptions(argvAll);
+  const { rest: withoutAvatar, avatar } = avatarOption(argvAll);
+  const { rest: argv, options } = valueOptions(withoutAvatar);
   const flags = argv.filter((a) => a.startsWith("-"));
   const names = argv.filter((a) => !a.startsWith("-"));
   if (flags.includes("--help") || flags.includes("-h")) {
@@ -135,7 +170,8 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return EXIT_BAD_INPUT;
     }
     try {
-      const out = await command.stream(io.stdin.isTTY ? "" : await readAll(io.stdin), options);
+      if (avatar !== undefined) await loadAvatarContext(avatar, "--avatar");
+      const out = await command.stream(io.stdin.isTTY ? "" : await readAll(io.stdin), avatar === undefined ? options : { ...options, avatar });
       await write(io.stdout, out);
       return EXIT_OK;
     } catch (e) {
@@ -143,11 +179,11 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
     }
   }
-  if (flags.includes("--lines")) return runLines(command, io);
+  if (flags.includes("--lines")) return runLines(command, io, avatar);
 
   const text = io.stdin.isTTY ? "" : await readAll(io.stdin);
   try {
-    await write(io.stdout, respond(command, text) + "\n");
+    await write(io.stdout, (await respondOnAvatar(command, text, avatar)) + "\n");
     return EXIT_OK;
   } catch (e) {
     await write(io.stderr, errorText(e) + "\n");

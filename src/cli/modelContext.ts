@@ -12,7 +12,8 @@ import {
   createBodyModel,
   createFkData,
 } from "../core/index.ts";
-import { asRequestError } from "./requestError.ts";
+import { avatarContext } from "./avatarContext.ts";
+import { RequestError, asRequestError } from "./requestError.ts";
 
 export interface ModelContext {
   readonly model: BodyModel;
@@ -25,7 +26,19 @@ export interface ModelContext {
 const CACHE_SIZE = 8;
 const cache = new Map<number, ModelContext>();
 
-export function modelContext(stature: number = DEFAULT_STATURE): ModelContext {
+/**
+ * The model of a request: the avatar's if it names one (loaded by `main` beforehand), else the
+ * default figure of `stature`. An avatar has its own height, so a stature beside it is an error.
+ */
+export function modelContext(stature?: number, avatar?: string): ModelContext {
+  if (avatar !== undefined) {
+    if (stature !== undefined) throw new RequestError("stature", "not with an avatar: the avatar's model has the avatar's own height");
+    return avatarContext(avatar);
+  }
+  return defaultModelContext(stature);
+}
+
+function defaultModelContext(stature: number = DEFAULT_STATURE): ModelContext {
   let context = cache.get(stature);
   if (!context) {
     const model = asRequestError("stature", () => createBodyModel({ stature }));

@@ -22,6 +22,8 @@ import type { ModelContext } from "./modelContext.ts";
 import { RequestError, asRequestError } from "./requestError.ts";
 
 export const statureField = finiteNumber("the stature in metres").optional();
+/** The path of a .vrm/.glb/.gltf avatar whose model the request works on (loaded by `main`). */
+export const avatarField = z.string({ error: "expected the path of a .vrm, .glb or .gltf file" }).optional();
 export const poseField = poseDocumentSchema;
 export const armField = z.enum(["left", "right"], { error: 'expected "left" or "right"' });
 export const elevationModeField = z.enum(["swing", "spherical"], { error: 'expected "swing" or "spherical"' }).optional();

@@ -267,11 +267,15 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
   return key;
 }
 
-/** A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the field. */
-export function projectFromJson(value: unknown): Project {
+/**
+ * A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the
+ * field. `options.model`: the model to build it on instead of the default figure of its stature
+ * (an avatar's; the keys' joint and DOF names are the same on every model).
+ */
+export function projectFromJson(value: unknown, options: { readonly model?: BodyModel } = {}): Project {
   const json = parseDocument(projectSchema, migrateProject(value), "");
   checkKeysTogether(json.keys);
-  const model = createBodyModel({ stature: json.model.stature });
+  const model = options.model ?? createBodyModel({ stature: json.model.stature });
   const animation = createAnimation(model);
   const keys = json.keys.map((k, i) => keyFrom(model, animation, k, i));
   for (const key of keys) insertKey(animation, key);
@@ -287,14 +291,14 @@ export function projectFromJson(value: unknown): Project {
 }
 
 /** Project file text → a new project. Throws a DocumentError naming what is wrong and where. */
-export function parseProject(text: string): Project {
+export function parseProject(text: string, options: { readonly model?: BodyModel } = {}): Project {
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (e) {
     throw new DocumentError("project", `not JSON (${(e as Error).message})`);
   }
-  return projectFromJson(value);
+  return projectFromJson(value, options);
 }
 
 function jointsJson(model: BodyModel, track: TrackName, angles: Float64Array): Record<string, { angles: number[] }> {

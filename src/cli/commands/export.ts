@@ -14,7 +14,8 @@ import { readPose } from "../../formats/poseDocument.ts";
 import { parseProject, projectFromJson } from "../../formats/projectDocument.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import { RequestError } from "../requestError.ts";
-import { parseRequest, requirePresent } from "../requestFields.ts";
+import { modelContext } from "../modelContext.ts";
+import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 const FORMATS = ["bvh", "glb"] as const;
@@ -52,8 +53,9 @@ export const exportCommand: Command = {
   summary: '--format bvh|glb [--fps n]: project (or pose) on stdin → BVH text / .glb bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps"],
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
-    const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document")), "project");
+    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional(), avatar: avatarField }, 'an export request { "project", "fps"?, "avatar"? }', request);
+    const on = req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model };
+    const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document"), on), "project");
     return { bvh: exportBvh(p.model, clipFromProject(p, req.fps)) };
   },
   async stream(input, options) {
@@ -62,12 +64,13 @@ export const exportCommand: Command = {
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;
+    const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     if (pose) {
-      const m = createBodyModel();
+      const m = avatarModel ?? createBodyModel();
       model = m;
       clip = singleFrameClip(readProject(() => readPose(m, pose, "pose"), ""), fps);
     } else {
-      const p = readProject(() => parseProject(input), "");
+      const p = readProject(() => parseProject(input, avatarModel ? { model: avatarModel } : {}), "");
       model = p.model;
       clip = clipFromProject(p, fps);
     }

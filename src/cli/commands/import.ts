@@ -51,6 +51,7 @@ export const importCommand: Command = {
   },
   async stream(input, options) {
     if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);
+    if (options.avatar !== undefined) throw new RequestError("--avatar", "import makes a project on the default figure; sample or export it with --avatar");
     const stature = positive(options.stature, "--stature", "a standing height in metres");
     const scale = positive(options.scale, "--scale", "metres per unit of the file");
     return serializeProject(convert(input, stature, scale, "").project);

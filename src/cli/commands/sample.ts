@@ -9,7 +9,8 @@ import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
 import { RequestError } from "../requestError.ts";
-import { parseRequest, requirePresent } from "../requestFields.ts";
+import { modelContext } from "../modelContext.ts";
+import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 const fpsField = z
@@ -22,11 +23,11 @@ const fpsField = z
 export const sampleCommand: Command = {
   summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks" }] }: a project sampled frame by frame',
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField }, `a sample request { "project", "fps"? }`, request);
+    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField }, `a sample request { "project", "fps"?, "avatar"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
     let project;
     try {
-      project = projectFromJson(json);
+      project = projectFromJson(json, req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model });
     } catch (e) {
       if (e instanceof DocumentError) throw new RequestError(e.path === "project" ? "project" : `project.${e.path}`, e.message.slice(e.path.length + 2));
       throw e;

@@ -22,6 +22,7 @@ import {
   requestPose,
   resolveTarget,
   statureField,
+  avatarField,
   targetField,
   wristField,
 } from "../requestFields.ts";
@@ -29,6 +30,7 @@ import type { Command } from "./command.ts";
 
 export const solveRequestShape = {
   stature: statureField,
+  avatar: avatarField,
   pose: poseField.optional(),
   arm: armField,
   articulator: articulatorField,
@@ -69,10 +71,10 @@ export const solveCommand: Command = {
   run(request) {
     const req = parseRequest(
       solveRequestShape,
-      `a solve request { "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "limits"?, "stature"? }`,
+      `a solve request { "pose"?, "arm", "articulator", "target", "elevation"?, "elevationMode"?, "wrist"?, "limits"?, "stature"?, "avatar"? }`,
       request,
     );
-    const context = modelContext(req.stature);
+    const context = modelContext(req.stature, req.avatar);
     const { model, fk } = context;
     const pose = requestPose(context, req.pose);
     const ik = recoveredArmIk(context, pose, req.arm, req.articulator, req.elevationMode);
