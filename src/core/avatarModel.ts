@@ -305,6 +305,57 @@ export function createAvatarModel(skeleton: AvatarSkeleton): AvatarModel {
   };
 }
 
+/**
+ * What a project records of an avatar's model: enough to rebuild it exactly without the file
+ * (the DOFs and ranges are the default figure's; missing joints rigid).
+ */
+export interface AvatarMeasurements {
+  readonly stature: number;
+  /** Every model joint's offset in its parent's frame (the root: its rest position), metres. */
+  readonly offsets: Readonly<Record<string, ArrayLike<number>>>;
+  /** Every landmark's offset in its joint's frame, metres. */
+  readonly landmarks: Readonly<Record<string, ArrayLike<number>>>;
+  readonly missing: readonly string[];
+  readonly lengths: { readonly upperArm: number; readonly forearm: number; readonly hand: number };
+}
+
+/** The measurements of an avatar's model, for a project to record. */
+export function avatarMeasurements(model: BodyModel, missing: readonly BoneName[]): AvatarMeasurements {
+  return {
+    stature: model.stature,
+    offsets: Object.fromEntries(model.joints.map((j) => [j.name, Array.from(j.offset)])),
+    landmarks: Object.fromEntries(model.landmarks.map((l) => [l.name, Array.from(l.offset)])),
+    missing: [...missing],
+    lengths: { ...model.lengths },
+  };
+}
+
+/** Rebuilds an avatar's model from recorded measurements; throws naming a missing or bad entry. */
+export function modelFromAvatarMeasurements(m: AvatarMeasurements): BodyModel {
+  if (!Number.isFinite(m.stature) || m.stature < 0.5 || m.stature > 2.5) throw new RangeError(`stature: expected metres between 0.5 and 2.5, got ${String(m.stature)}`);
+  const ref = createBodyModel({ stature: m.stature });
+  const missing = new Set(m.missing);
+  for (const name of missing) if (!boneNames.includes(name as BoneName)) throw new RangeError(`missing: "${name}" is not a bone of the model`);
+  const joints: JointSpec[] = ref.joints.map((joint) => {
+    const o = m.offsets[joint.name];
+    if (!o) throw new RangeError(`offsets.${joint.name}: missing`);
+    const offset = finitePoint(Array.from(o), `offsets.${joint.name}`);
+    return {
+      name: joint.name,
+      parent: joint.parent < 0 ? null : ref.joints[joint.parent].name,
+      offset,
+      dofs: joint.dofs.map((d) => (missing.has(joint.name) ? { ...d, min: 0, max: 0 } : d)),
+      rotation: joint.rotation,
+    };
+  });
+  const landmarks: LandmarkSpec[] = ref.landmarks.map((l) => {
+    const o = m.landmarks[l.name];
+    if (!o) throw new RangeError(`landmarks.${l.name}: missing`);
+    return { name: l.name, joint: ref.joints[l.joint].name, local: finitePoint(Array.from(o), `landmarks.${l.name}`) };
+  });
+  return buildBodyModel({ stature: m.stature, joints, landmarks, lengths: m.lengths, mirror: false });
+}
+
 function addLocal(P: Vec3[], Q: Quat[], ref: BodyModel, landmark: string): Vec3 {
   const l = ref.landmarks[ref.landmarkIndex.get(landmark)!];
   return add3(vec3(), P[l.joint], rotateVec3(vec3(), Q[l.joint], l.offset));

@@ -45,6 +45,7 @@ import {
   trackJoints,
   trackNames,
 } from "../animation/index.ts";
+import { type AvatarRecord, avatarRecordSchema, modelFromAvatarRecord } from "./avatarRecord.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
 import { type PoseDocument, type Vec3Json, poseDocumentSchema, poseFromDocument } from "./poseDocument.ts";
@@ -77,6 +78,8 @@ export interface ReferenceSettings {
 
 export interface Project {
   readonly model: BodyModel;
+  /** The avatar the project is made on (OPTIONAL project field `avatar`, avatarRecord.ts). */
+  avatar?: AvatarRecord;
   readonly animation: Animation;
   fps: number;
   camera: CameraSettings;
@@ -180,8 +183,9 @@ const projectSchema = closedObject(
     ).default(defaultCamera),
     reference: closedObject({ front: clipSchema.nullable().default(null), side: clipSchema.nullable().default(null) }, `reference footage { "front"?, "side"? }`).default({ front: null, side: null }),
     keys: z.array(keySchema, { error: "expected an array of keys" }).default([]),
+    avatar: avatarRecordSchema.optional(),
   },
-  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"? }`,
+  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"?, "avatar"? }`,
 );
 
 type ParsedProject = z.output<typeof projectSchema>;
@@ -275,7 +279,7 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
 export function projectFromJson(value: unknown, options: { readonly model?: BodyModel } = {}): Project {
   const json = parseDocument(projectSchema, migrateProject(value), "");
   checkKeysTogether(json.keys);
-  const model = options.model ?? createBodyModel({ stature: json.model.stature });
+  const model = options.model ?? (json.avatar ? modelFromAvatarRecord(json.avatar) : createBodyModel({ stature: json.model.stature }));
   const animation = createAnimation(model);
   const keys = json.keys.map((k, i) => keyFrom(model, animation, k, i));
   for (const key of keys) insertKey(animation, key);
@@ -287,7 +291,9 @@ export function projectFromJson(value: unknown, options: { readonly model?: Body
   animation.nextKeyNumber = highest + 1;
   const { position, target, fov } = json.camera;
   const camera: CameraSettings = { position: [position[0], position[1], position[2]], target: [target[0], target[1], target[2]], fov };
-  return { model, animation, fps: json.fps, camera, reference: json.reference };
+  const project: Project = { model, animation, fps: json.fps, camera, reference: json.reference };
+  if (json.avatar) project.avatar = json.avatar;
+  return project;
 }
 
 /** Project file text → a new project. Throws a DocumentError naming what is wrong and where. */
@@ -370,6 +376,7 @@ export function projectToJson(project: Project) {
     camera: project.camera,
     reference: project.reference,
     keys: allKeys(project.animation).map((k) => keyJson(project.model, k)),
+    ...(project.avatar ? { avatar: project.avatar } : {}),
   };
 }
 

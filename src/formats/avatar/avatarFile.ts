@@ -22,6 +22,7 @@ import { type Bone, type BufferGeometry, type Mesh, type Object3D, Quaternion, t
 import { type GLTF, GLTFLoader, type GLTFLoaderPlugin, type GLTFParser } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { type VRM, VRMLoaderPlugin } from "@pixiv/three-vrm";
 import { type AvatarModel, type AvatarSkeleton, type BoneName, MAX_AVATAR_VERTICES, REQUIRED_AVATAR_BONES, boneNames, createAvatarModel } from "../../core/index.ts";
+import { sha256Hex } from "../avatarRecord.ts";
 import { findHumanoidBones } from "./avatarBoneNames.ts";
 
 export type AvatarFormat = "vrm1" | "vrm0" | "gltf";
@@ -41,6 +42,8 @@ export interface AvatarFile {
   /** The avatar's body model and the pose of its rest. */
   readonly avatar: AvatarModel;
   readonly byteLength: number;
+  /** SHA-256 of the file's bytes, hex (what a project records). */
+  readonly sha256: string;
 }
 
 /** Largest file accepted: 100 MiB (a detailed VRoid avatar is 10 to 30 MB). */
@@ -133,7 +136,8 @@ export async function readAvatar(data: ArrayBuffer | Uint8Array, fileName: strin
   } catch (e) {
     fail(fileName, e instanceof Error ? oneLine(e.message) : String(e));
   }
-  return { name: fileName, format, gltf, vrm, bones, facing: [facing.x, facing.y, facing.z, facing.w], skeleton, avatar, byteLength: bytes.byteLength };
+  const sha256 = await sha256Hex(bytes);
+  return { name: fileName, format, gltf, vrm, bones, facing: [facing.x, facing.y, facing.z, facing.w], skeleton, avatar, byteLength: bytes.byteLength, sha256 };
 }
 
 function oneLine(s: string): string {
