@@ -13,6 +13,7 @@ import { INPUT_BOUNDS, assertJsonDepth, bytesText } from "../formats/inputBounds
 import { readInput, readLines } from "./inputText.ts";
 import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
+import { loadAvatarContext } from "./avatarContext.ts";
 import { RequestError } from "./requestError.ts";
 import { suggestName } from "../formats/documentError.ts";
 import { excerpt, quoteName } from "../core/fieldError.ts";
@@ -32,10 +33,11 @@ export function usage(): string {
   const width = Math.max(...Object.keys(commands).map((n) => n.length));
   const lines = Object.entries(commands).map(([name, c]) => `  ${name.padEnd(width)}  ${c.summary}`);
   return [
-    "usage: elbowroom <command> [--lines]",
+    "usage: elbowroom <command> [--lines] [--avatar <path>]",
     "",
     "Reads one JSON request on stdin and writes one JSON response on stdout (degrees, metres).",
-    "  --lines  JSON Lines: one request per line in, one response per line out, in order",
+    "  --lines          JSON Lines: one request per line in, one response per line out, in order",
+    "  --avatar <path>  work on the model of a .vrm/.glb/.gltf avatar (as \"avatar\" in each request)",
     "",
     "commands:",
     ...lines,
@@ -46,6 +48,28 @@ export function usage(): string {
 
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
+  const response = command.run(parseRequestText(text));
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+/**
+ * `respond` on an avatar: first loads the avatar the request names (`"avatar"`), or `avatar`
+ * (`--avatar`) for a request that names none.
+ */
+export async function respondOnAvatar(command: Command, text: string, avatar: string | undefined): Promise<string> {
+  let request = parseRequestText(text);
+  if (avatar !== undefined && request !== null && typeof request === "object" && !Array.isArray(request) && !("avatar" in request)) {
+    request = { ...request, avatar };
+  }
+  const named = request !== null && typeof request === "object" ? (request as { avatar?: unknown }).avatar : undefined;
+  if (typeof named === "string") await loadAvatarContext(named);
+  const response = command.run(request);
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+function parseRequestText(text: string): unknown {
   let request: unknown;
   // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
@@ -55,9 +79,7 @@ export function respond(command: Command, text: string): string {
   } catch (e) {
     throw new RequestError("request", `invalid JSON (${excerpt((e as Error).message, 120)})`);
   }
-  const response = command.run(request);
-  assertFiniteJson(response);
-  return JSON.stringify(response);
+  return request;
 }
 
 /** A failure to write the output (a full disk, a closed pipe): exit 3, not a bug. */
@@ -94,7 +116,7 @@ function exitCode(e: unknown): number {
   return e instanceof RequestError ? EXIT_BAD_INPUT : e instanceof OutputError ? EXIT_OUTPUT : EXIT_INTERNAL;
 }
 
-async function runLines(command: Command, io: Io): Promise<number> {
+async function runLines(command: Command, io: Io, avatar: string | undefined): Promise<number> {
   let n = 0;
   // Lines end at LF or CRLF only: a bare CR inside a request is JSON whitespace, not a line end.
   for await (const line of readLines(io.stdin, INPUT_BOUNDS.lineBytes)) {
@@ -105,7 +127,7 @@ async function runLines(command: Command, io: Io): Promise<number> {
     } else {
       if (line.trim() === "") continue;
       try {
-        out = respond(command, line);
+        out = await respondOnAvatar(command, line, avatar);
       } catch (e) {
         out = JSON.stringify({ error: errorText(e), line: n });
       }
@@ -134,8 +156,21 @@ function valueOptions(argv: readonly string[]): { rest: string[]; options: Recor
   return { rest, options };
 }
 
+/** Takes `--avatar <path>` (every command's) out of argv. */
+function avatarOption(argv: readonly string[]): { rest: string[]; avatar: string | undefined } {
+  const rest: string[] = [];
+  let avatar: string | undefined;
+  for (let i = 0; i < argv.length; i++) {
+    const m = /^--avatar(?:=(.*))?$/.exec(argv[i]);
+    if (m) avatar = m[1] ?? argv[++i] ?? "";
+    else rest.push(argv[i]);
+  }
+  return { rest, avatar };
+}
+
 export async function main(argvAll: readonly string[], io: Io): Promise<number> {
-  const { rest: argv, options } = valueOptions(argvAll);
+  const { rest: withoutAvatar, avatar } = avatarOption(argvAll);
+  const { rest: argv, options } = valueOptions(withoutAvatar);
   const flags = argv.filter((a) => a.startsWith("-"));
   const names = argv.filter((a) => !a.startsWith("-"));
   if (flags.includes("--help") || flags.includes("-h")) {
@@ -164,7 +199,8 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return EXIT_BAD_INPUT;
     }
     try {
-      const out = await command.stream(await readRequestText(io), options);
+      if (avatar !== undefined) await loadAvatarContext(avatar, "--avatar");
+      const out = await command.stream(await readRequestText(io), avatar === undefined ? options : { ...options, avatar });
       await writeOutput(io.stdout, out);
       return EXIT_OK;
     } catch (e) {
@@ -172,11 +208,11 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return exitCode(e);
     }
   }
-  if (flags.includes("--lines")) return runLines(command, io);
+  if (flags.includes("--lines")) return runLines(command, io, avatar);
 
   try {
     const text = await readRequestText(io);
-    await write(io.stdout, respond(command, text) + "\n");
+    await write(io.stdout, (await respondOnAvatar(command, text, avatar)) + "\n");
     return EXIT_OK;
   } catch (e) {
     await write(io.stderr, errorText(e) + "\n").catch(() => undefined);

@@ -14,3 +14,7 @@ export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
 export * from "./jointAngles.ts";
 export * from "./limits/index.ts";
+export * from "./bodySpec.ts";
+export { buildBodyModel, mirrorJointSpec } from "./bodyModelBuilder.ts";
+export { defaultBodySpec } from "./defaultProportions.ts";
+export * from "./avatarModel.ts";

@@ -46,6 +46,7 @@ import {
   trackNames,
 } from "../animation/index.ts";
 import { excerpt, quoteName } from "../core/fieldError.ts";
+import { type AvatarRecord, avatarRecordSchema, modelFromAvatarRecord } from "./avatarRecord.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
 import { INPUT_BOUNDS } from "./inputBounds.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
@@ -79,6 +80,8 @@ export interface ReferenceSettings {
 
 export interface Project {
   readonly model: BodyModel;
+  /** The avatar the project is made on (OPTIONAL project field `avatar`, avatarRecord.ts). */
+  avatar?: AvatarRecord;
   readonly animation: Animation;
   fps: number;
   camera: CameraSettings;
@@ -193,8 +196,9 @@ const projectSchema = closedObject(
     ).default(defaultCamera),
     reference: closedObject({ front: clipSchema.nullable().default(null), side: clipSchema.nullable().default(null) }, `reference footage { "front"?, "side"? }`).default({ front: null, side: null }),
     keys: z.array(keySchema, { error: "expected an array of keys" }).default([]),
+    avatar: avatarRecordSchema.optional(),
   },
-  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"? }`,
+  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"?, "avatar"? }`,
 );
 
 type ParsedProject = z.output<typeof projectSchema>;
@@ -267,11 +271,15 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
   return key;
 }
 
-/** A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the field. */
-export function projectFromJson(value: unknown): Project {
+/**
+ * A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the
+ * field. `options.model`: the model to build it on instead of the default figure of its stature
+ * (an avatar's; the keys' joint and DOF names are the same on every model).
+ */
+export function projectFromJson(value: unknown, options: { readonly model?: BodyModel } = {}): Project {
   const json = parseDocument(projectSchema, migrateProject(value), "", "project");
   checkKeysTogether(json.keys);
-  const model = createBodyModel({ stature: json.model.stature });
+  const model = options.model ?? (json.avatar ? modelFromAvatarRecord(json.avatar) : createBodyModel({ stature: json.model.stature }));
   const animation = createAnimation(model);
   const keys = json.keys.map((k, i) => keyFrom(model, animation, k, i));
   for (const key of keys) insertKey(animation, key);
@@ -283,18 +291,20 @@ export function projectFromJson(value: unknown): Project {
   animation.nextKeyNumber = highest + 1;
   const { position, target, fov } = json.camera;
   const camera: CameraSettings = { position: [position[0], position[1], position[2]], target: [target[0], target[1], target[2]], fov };
-  return { model, animation, fps: json.fps, camera, reference: json.reference };
+  const project: Project = { model, animation, fps: json.fps, camera, reference: json.reference };
+  if (json.avatar) project.avatar = json.avatar;
+  return project;
 }
 
 /** Project file text → a new project. Throws a DocumentError naming what is wrong and where. */
-export function parseProject(text: string): Project {
+export function parseProject(text: string, options: { readonly model?: BodyModel } = {}): Project {
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (e) {
     throw new DocumentError("project", `not JSON (${excerpt((e as Error).message, 120)})`);
   }
-  return projectFromJson(value);
+  return projectFromJson(value, options);
 }
 
 function jointsJson(model: BodyModel, track: TrackName, angles: Float64Array): Record<string, { angles: number[] }> {
@@ -366,6 +376,7 @@ export function projectToJson(project: Project) {
     camera: project.camera,
     reference: project.reference,
     keys: allKeys(project.animation).map((k) => keyJson(project.model, k)),
+    ...(project.avatar ? { avatar: project.avatar } : {}),
   };
 }
 

@@ -10,7 +10,8 @@ import { sampleProject } from "../../formats/sampleProject.ts";
 import { frameCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
-import { parseRequest, requirePresent } from "../requestFields.ts";
+import { modelContext } from "../modelContext.ts";
+import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 const fpsField = z
@@ -23,11 +24,11 @@ const fpsField = z
 export const sampleCommand: Command = {
   summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks" }] }: a project sampled frame by frame',
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField }, `a sample request { "project", "fps"? }`, request);
+    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField }, `a sample request { "project", "fps"?, "avatar"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
     let project;
     try {
-      project = projectFromJson(json);
+      project = projectFromJson(json, req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model });
     } catch (e) {
       if (e instanceof FieldError) throw e.field === "project" ? e : e.under("project");
       throw e;
