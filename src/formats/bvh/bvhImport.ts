@@ -1,17 +1,20 @@
 /**
  * BVH import: any humanoid BVH retargeted onto the model, as a clip of poses.
  *
- * 1. Joints are mapped by name (`boneForBvhName`: this exporter's names, the VRM names, Mixamo,
- *    CMU, Unreal, 3ds Max Biped); the source root stands for the hips if nothing is named so.
- *    Source joints that map to nothing are kept in the chain: their rotations pass on to the
- *    next mapped joint. Model joints that nothing maps to stay at rest.
+ * 1. Joints are mapped by name and structure (`mapSkeleton`, skeletonMapping.ts: the hand above
+ *    the fingers, the arm chain counted up from it, the spine between hips and the arm branch);
+ *    each mapped bone reports the rule that placed it. Source joints that map to nothing are
+ *    kept in the chain: their rotations pass on to the next mapped joint. Model joints that
+ *    nothing maps to stay at rest.
  * 2. Rest-pose alignment. Both rest poses have every frame aligned with the world, but the
  *    bones may point elsewhere (an A-pose, a different finger spread). For each mapped bone b,
  *    parent-first, the correction A_b turns the model's rest bone direction onto the source's:
  *    A_b = swing(A_p·d_model → d_source)·A_p, with A_p the parent's correction, so a hand
  *    already turned by its arm's correction needs none of its own. Then the model's world
  *    rotation is W_b = W_source·A_b: the model's bone points where the source's points, and
- *    rotations carry over as rotations relative to rest.
+ *    rotations carry over as rotations relative to rest. The elbows' corrections are then
+ *    turned about the arm so the model's hinge lies on the file's, found from the motion
+ *    (`alignHinges`, hingeAlignment.ts).
  * 3. Each local rotation W_parent⁻¹·W_b becomes angles by `jointAngles`; where the model has fewer
  *    DOFs than the source (the elbow is a hinge) that is a projection, and the children are
  *    solved against the parent as realised, so what one joint cannot make the next one can (an
@@ -23,22 +26,21 @@ import {
   type BodyModel,
   type BoneName,
   type Pose,
-  add3,
-  axisAngleQuat,
   boneNames,
   createPose,
   jointRotation,
   multiplyConjQuat,
   multiplyQuat,
   quat,
-  rotateVec3,
   vec3,
 } from "../../core/index.ts";
 import { jointAngles } from "../../core/jointAngles.ts";
-import { boneForBvhName } from "./bvhNames.ts";
+import { bvhFrameWorld } from "./bvhFrame.ts";
 import type { BvhDocument } from "./bvhParse.ts";
+import { type HingeFit, alignHinges } from "./hingeAlignment.ts";
 import type { MotionClip } from "./motionClip.ts";
 import { type OtherRest, lengthRatio, restCorrections } from "./restAlignment.ts";
+import { type BoneMapping, mapSkeleton } from "./skeletonMapping.ts";
 
 export interface BvhImportOptions {
   /** Metres per unit of the file; by default estimated from the bone lengths. */
@@ -57,43 +59,30 @@ export interface BvhImportResult {
   readonly scale: number;
   /** Largest angle (radians) a joint could not make and was projected away, over all frames. */
   readonly maxProjection: number;
+  /** Per mapped bone: the source joint, the joint whose rotation drives it, the rule and why. */
+  readonly rules: Readonly<Partial<Record<BoneName, BoneMapping>>>;
+  /** Why each ignored joint drives nothing. */
+  readonly ignoredWhy: Readonly<Record<string, string>>;
+  /** The elbow hinge fits (see hingeAlignment.ts). */
+  readonly hinges: readonly HingeFit[];
+  /**
+   * Where the file could not be matched: the joints whose worst projection over the frames is
+   * above `PROJECTION_REPORT_DEGREES`, worst first, in degrees, with the frame.
+   */
+  readonly projections: readonly { readonly bone: BoneName; readonly joint: string; readonly degrees: number; readonly frame: number }[];
 }
 
-function isAncestor(parents: ArrayLike<number>, ancestor: number, j: number): boolean {
-  for (let k = parents[j]; k >= 0; k = parents[k]) if (k === ancestor) return true;
-  return false;
-}
-
-const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
-const AXES = { X: vec3(1, 0, 0), Y: vec3(0, 1, 0), Z: vec3(0, 0, 1) } as const;
+/** Projections below this (degrees) are not listed in `projections`. */
+export const PROJECTION_REPORT_DEGREES = 0.1;
 
 export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImportOptions = {}): BvhImportResult {
   const src = doc.joints;
   const nModel = model.joints.length;
-  const modelParents = model.joints.map((j) => j.parent);
-  const srcParents = src.map((j) => j.parent);
 
-  // 1. Mapping: first joint of a name wins, and it must sit below the joint its model parent maps to.
-  const srcOf = new Int32Array(nModel).fill(-1);
-  const ignored: string[] = [];
-  src.forEach((joint, s) => {
-    const bone = boneForBvhName(joint.name);
-    const b = bone === undefined ? -1 : model.jointIndex[bone];
-    let ok = b >= 0 && srcOf[b] < 0;
-    for (let a = ok ? modelParents[b] : -1; ok && a >= 0; a = modelParents[a]) {
-      if (srcOf[a] >= 0) {
-        ok = isAncestor(srcParents, srcOf[a], s);
-        break;
-      }
-    }
-    if (ok) srcOf[b] = s;
-    else ignored.push(joint.name);
-  });
-  if (srcOf[0] < 0) {
-    const r = ignored.indexOf(src[0].name);
-    if (r >= 0) ignored.splice(r, 1);
-    srcOf[0] = 0;
-  }
+  // 1. Mapping by name and structure.
+  const map = mapSkeleton(model, src);
+  const srcOf = map.positionOf, rotOf = map.rotationOf;
+  const ignored = map.ignored.map((i) => i.joint);
 
   // Rest world positions of the source (world-aligned frames: offsets add up).
   const srcRest = src.map(() => vec3());
@@ -108,38 +97,22 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
   const scale = options.scale ?? lengthRatio(model, other);
   if (!(scale > 0 && Number.isFinite(scale))) throw new RangeError(`scale: expected a positive number of metres per unit, got ${String(scale)}`);
   const correction = restCorrections(model, other);
+  const hinges = alignHinges(model, doc, map, srcRest, correction);
 
   // 3. Frames.
   const srcWorld = src.map(() => quat());
   const srcPos = src.map(() => vec3());
-  const local = quat(), step = quat(), wanted = quat();
-  const translation = vec3();
+  const local = quat(), wanted = quat();
   const realised = model.joints.map(() => quat());
   const frames: Pose[] = [];
   let maxProjection = 0;
+  const worst = new Float64Array(nModel), worstFrame = new Int32Array(nModel);
   for (let f = 0; f < doc.frameCount; f++) {
-    const row = f * doc.channelCount;
-    src.forEach((joint, s) => {
-      local.set([0, 0, 0, 1]);
-      translation.set(joint.offset);
-      joint.channels.forEach((c, k) => {
-        const v = doc.values[row + joint.channelOffset + k];
-        if (c.endsWith("position")) translation[AXIS_INDEX[c[0] as "X" | "Y" | "Z"]] += v;
-        else multiplyQuat(local, local, axisAngleQuat(step, AXES[c[0] as "X" | "Y" | "Z"], (v * Math.PI) / 180));
-      });
-      if (joint.parent < 0) {
-        srcWorld[s].set(local);
-        srcPos[s].set(translation);
-      } else {
-        multiplyQuat(srcWorld[s], srcWorld[joint.parent], local);
-        rotateVec3(translation, srcWorld[joint.parent], translation);
-        add3(srcPos[s], srcPos[joint.parent], translation);
-      }
-    });
+    bvhFrameWorld(doc, f, srcWorld, srcPos);
 
     const pose = createPose(model);
     const hips = srcOf[0];
-    multiplyQuat(pose.rootRotation, srcWorld[hips], correction[0]);
+    multiplyQuat(pose.rootRotation, srcWorld[rotOf[0]], correction[0]);
     pose.rootPosition.set([srcPos[hips][0] * scale, srcPos[hips][1] * scale, srcPos[hips][2] * scale]);
     realised[0].set(pose.rootRotation);
     for (let b = 1; b < nModel; b++) {
@@ -149,9 +122,14 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
         realised[b].set(parent);
         continue;
       }
-      multiplyQuat(wanted, srcWorld[srcOf[b]], correction[b]);
+      multiplyQuat(wanted, srcWorld[rotOf[b]], correction[b]);
       multiplyConjQuat(local, parent, wanted);
-      maxProjection = Math.max(maxProjection, jointAngles(pose.angles, joint, local));
+      const projection = jointAngles(pose.angles, joint, local);
+      maxProjection = Math.max(maxProjection, projection);
+      if (projection > worst[b]) {
+        worst[b] = projection;
+        worstFrame[b] = f;
+      }
       jointRotation(local, joint, pose.angles);
       multiplyQuat(realised[b], parent, local);
     }
@@ -165,7 +143,12 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
     if (s >= 0) mapping[name] = src[s].name;
     else missing.push(name);
   });
-  return { clip: { fps: frameRate(doc.frameTime), frames }, mapping, missing, ignored, scale, maxProjection };
+  const projections = model.joints
+    .filter((j) => (worst[j.index] * 180) / Math.PI > PROJECTION_REPORT_DEGREES)
+    .map((j) => ({ bone: j.name, joint: src[srcOf[j.index]].name, degrees: (worst[j.index] * 180) / Math.PI, frame: worstFrame[j.index] }))
+    .sort((a, b) => b.degrees - a.degrees);
+  const ignoredWhy = Object.fromEntries(map.ignored.map((i) => [i.joint, i.why]));
+  return { clip: { fps: frameRate(doc.frameTime), frames }, mapping, missing, ignored, scale, maxProjection, rules: map.bones, ignoredWhy, hinges, projections };
 }
 
 /** Frames per second from a frame time, snapped to a whole number when it is one to rounding. */

@@ -3,7 +3,8 @@
  * (Hips, Spine, Spine1, Spine2, Neck, Head, LeftShoulder, LeftArm, LeftForeArm, LeftHand,
  * LeftHandThumb1…3, LeftHandIndex1…3, …): Blender, MotionBuilder, Maya's HumanIK, Unity and
  * most retargeting tools map it automatically. Import also accepts the model's own VRM names and
- * the spellings of CMU, 3ds Max Biped and Unreal exports (aliases below).
+ * the spellings of CMU, Poser/DAZ, 3ds Max Biped and Unreal exports (aliases below). A name is
+ * only a hint: `skeletonMapping.ts` decides by the hierarchy where a name is ambiguous.
  */
 import { BoneName, type Side } from "../../core/index.ts";
 
@@ -53,6 +54,11 @@ function aliases(): [string, BoneName][] {
     ["upperchest", "upperChest"],
     ["chest2", "upperChest"],
     ["neck01", "neck"],
+    // CMU (ASF-derived), Poser/DAZ
+    ["upperback", "chest"],
+    ["thorax", "upperChest"],
+    ["lowerneck", "neck"],
+    ["abdomen", "spine"],
   ];
   for (const side of ["left", "right"] as const) {
     const L = side === "left" ? "l" : "r";
@@ -62,6 +68,11 @@ function aliases(): [string, BoneName][] {
         [`${prefix}clavicle`, v("Shoulder")],
         [`${prefix}collar`, v("Shoulder")],
         [`${prefix}upperarm`, v("UpperArm")],
+        [`${prefix}uparm`, v("UpperArm")],
+        [`${prefix}shldr`, v("UpperArm")],
+        [`${prefix}shldrbend`, v("UpperArm")],
+        [`${prefix}lowarm`, v("LowerArm")],
+        [`${prefix}forearmbend`, v("LowerArm")],
         [`${prefix}humerus`, v("UpperArm")],
         [`${prefix}lowerarm`, v("LowerArm")],
         [`${prefix}forearm`, v("LowerArm")],
@@ -72,7 +83,7 @@ function aliases(): [string, BoneName][] {
         [`${prefix}thumb`, v("ThumbMetacarpal")],
       );
       for (const finger of ["Thumb", "Index", "Middle", "Ring", "Little"] as const) {
-        const names = finger === "Little" ? ["pinky", "little"] : [finger.toLowerCase()];
+        const names = finger === "Little" ? ["pinky", "little"] : finger === "Middle" ? ["middle", "mid"] : [finger.toLowerCase()];
         const parts = finger === "Thumb" ? ["Metacarpal", "Proximal", "Distal"] : ["Proximal", "Intermediate", "Distal"];
         for (const n of names) {
           parts.forEach((part, k) => {
