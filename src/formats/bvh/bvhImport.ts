@@ -14,7 +14,7 @@
  *    rotation is W_b = W_source·A_b: the model's bone points where the source's points, and
  *    rotations carry over as rotations relative to rest. The elbows' corrections are then
  *    turned about the arm so the model's hinge lies on the file's, found from the motion
- *    (`alignHinges`, hingeAlignment.ts).
+ *    (`fitHinges`, hingeAlignment.ts).
  * 3. Each local rotation W_parent⁻¹·W_b becomes angles by `jointAngles`; where the model has fewer
  *    DOFs than the source (the elbow is a hinge) that is a projection, and the children are
  *    solved against the parent as realised, so what one joint cannot make the next one can (an
@@ -37,7 +37,7 @@ import {
 import { jointAngles } from "../../core/jointAngles.ts";
 import { bvhFrameWorld } from "./bvhFrame.ts";
 import type { BvhDocument } from "./bvhParse.ts";
-import { type HingeFit, alignHinges } from "./hingeAlignment.ts";
+import { type HingeFit, fitHinges, hingeTargets } from "./hingeAlignment.ts";
 import type { MotionClip } from "./motionClip.ts";
 import { type OtherRest, lengthRatio, restCorrections } from "./restAlignment.ts";
 import { type BoneMapping, mapSkeleton } from "./skeletonMapping.ts";
@@ -96,8 +96,9 @@ export function importBvh(model: BodyModel, doc: BvhDocument, options: BvhImport
   };
   const scale = options.scale ?? lengthRatio(model, other);
   if (!(scale > 0 && Number.isFinite(scale))) throw new RangeError(`scale: expected a positive number of metres per unit, got ${String(scale)}`);
-  const correction = restCorrections(model, other);
-  const hinges = alignHinges(model, doc, map, srcRest, correction);
+  let correction = restCorrections(model, other);
+  const hinges = fitHinges(model, doc, map, srcRest, correction);
+  if (hinges.some((h) => h.fromMotion)) correction = restCorrections(model, { ...other, hinge: hingeTargets(model, hinges) });
 
   // 3. Frames.
   const srcWorld = src.map(() => quat());

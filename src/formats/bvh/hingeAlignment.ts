@@ -12,8 +12,9 @@
  * W_upper⁻¹·W_lower turn about one axis h (in the upper arm's rest frame, which BVH aligns with
  * the world). h is the principal axis of their rotation vectors (the part along the forearm, a
  * twist the wrist takes, left out). When the motion bends the elbow enough (RMS ≥ 3°) and about
- * one axis (≤ 10 % of the squared rotation off it), the upper-arm and forearm corrections are
- * turned about their source bones until they carry the model's hinge axis m onto h: then
+ * one axis (≤ 10 % of the squared rotation off it), rest alignment is run again with the
+ * upper-arm and forearm corrections turned about their source bones until they carry the model's
+ * hinge axis m onto h (`hingeTargets`; the hand and fingers below inherit the turn): then
  * A_upper⁻¹·R(h, θ)·A_lower is a rotation about m, which the hinge makes exactly. Otherwise the
  * rest alignment stays and the report says so. The sign of h is the one nearer the current
  * alignment, so no correction turns by more than 90°.
@@ -23,12 +24,9 @@ import {
   type BoneName,
   type Quat,
   type ReadonlyVec3,
-  axisAngleQuat,
-  cross3,
   dot3,
   length3,
   multiplyConjQuat,
-  multiplyQuat,
   normalize3,
   quat,
   rotateVec3,
@@ -39,6 +37,7 @@ import {
 } from "../../core/index.ts";
 import { bvhFrameWorld } from "./bvhFrame.ts";
 import type { BvhDocument } from "./bvhParse.ts";
+import { turnOnto } from "./restAlignment.ts";
 import type { SkeletonMapping } from "./skeletonMapping.ts";
 
 export interface HingeFit {
@@ -52,6 +51,10 @@ export interface HingeFit {
   readonly rmsDegrees: number;
   /** Share of the squared rotation off the fitted axis (0 for a perfect hinge). */
   readonly spread: number;
+  /** The upper arm above it, turned with it. */
+  readonly upper: BoneName;
+  /** The fitted hinge axis in the file's rest frame, or null. */
+  readonly onto: ReadonlyVec3 | null;
 }
 
 /** At most this many frames are sampled for the fit (evenly spread). */
@@ -59,7 +62,7 @@ export const HINGE_SAMPLE_FRAMES = 2000;
 const MIN_RMS = (3 * Math.PI) / 180;
 const MAX_SPREAD = 0.1;
 
-export function alignHinges(model: BodyModel, doc: BvhDocument, mapping: SkeletonMapping, srcRest: readonly ReadonlyVec3[], correction: Quat[]): HingeFit[] {
+export function fitHinges(model: BodyModel, doc: BvhDocument, mapping: SkeletonMapping, srcRest: readonly ReadonlyVec3[], correction: Quat[]): HingeFit[] {
   const sides = (["left", "right"] as const).flatMap((side) => {
     const u = model.jointIndex[`${side}UpperArm`], l = model.jointIndex[`${side}LowerArm`], h = model.jointIndex[`${side}Hand`];
     const [pu, pl, ph] = [u, l, h].map((b) => mapping.positionOf[b]);
@@ -102,24 +105,24 @@ export function alignHinges(model: BodyModel, doc: BvhDocument, mapping: Skeleto
     for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) lambda += x[i] * s.m[3 * i + j] * x[j];
     const rms = Math.sqrt(Math.max(0, lambda) / count);
     const spread = trace > 0 ? Math.max(0, 1 - lambda / trace) : 1;
-    const report = { bone, rmsDegrees: (rms * 180) / Math.PI, spread };
-    if (!(rms >= MIN_RMS && spread <= MAX_SPREAD)) return { ...report, fromMotion: false, turnDegrees: 0 };
-    const turn = turnOnto(correction[s.l], hingeAxis, s.dLower, x);
-    turnOnto(correction[s.u], hingeAxis, s.dUpper, x);
-    return { ...report, fromMotion: true, turnDegrees: (turn * 180) / Math.PI };
+    const report = { bone, upper: model.joints[s.u].name, rmsDegrees: (rms * 180) / Math.PI, spread };
+    if (!(rms >= MIN_RMS && spread <= MAX_SPREAD)) return { ...report, fromMotion: false, turnDegrees: 0, onto: null };
+    const turn = turnOnto(quat(), rotateVec3(vec3(), correction[s.l], hingeAxis), s.dLower, x);
+    return { ...report, fromMotion: true, turnDegrees: (turn * 180) / Math.PI, onto: x };
   });
 }
 
-const _along = vec3(), _a = vec3(), _w = vec3(), _c = vec3(), _turn = quat();
-
-/** Turns `correction` about the unit `bone` so that it carries `axis` onto ±`target` (both made ⊥ bone); returns the angle. */
-function turnOnto(correction: Quat, axis: ReadonlyVec3, bone: ReadonlyVec3, target: ReadonlyVec3): number {
-  rotateVec3(_a, correction, axis);
-  sub3(_a, _a, scale3(_along, bone, dot3(_a, bone)));
-  sub3(_w, target, scale3(_along, bone, dot3(target, bone)));
-  if (!(length3(_a) > 1e-9 && length3(_w) > 1e-9)) return 0;
-  if (dot3(_a, _w) < 0) scale3(_w, _w, -1);
-  const angle = Math.atan2(dot3(bone, cross3(_c, _a, _w)), dot3(_a, _w));
-  multiplyQuat(correction, axisAngleQuat(_turn, bone, angle), correction);
-  return angle;
+/** The `hinge` of an `OtherRest` from the fits: the elbow's axis onto the fitted one, for the forearm and the upper arm. */
+export function hingeTargets(model: BodyModel, fits: readonly HingeFit[]): (b: number) => { axis: ReadonlyVec3; onto: ReadonlyVec3 } | null {
+  const byJoint = new Map<number, { axis: ReadonlyVec3; onto: ReadonlyVec3 }>();
+  for (const fit of fits) {
+    if (!fit.onto) continue;
+    const l = model.jointIndex[fit.bone];
+    const target = { axis: model.joints[l].dofs[0].axis, onto: fit.onto };
+    byJoint.set(l, target);
+    byJoint.set(model.jointIndex[fit.upper], target);
+  }
+  return (b) => byJoint.get(b) ?? null;
 }
+
+const _along = vec3();

@@ -21,6 +21,7 @@ import {
   type Quat,
   type ReadonlyVec3,
   axisAngleQuat,
+  copy3,
   cross3,
   distance3,
   dot3,
@@ -41,6 +42,12 @@ export interface OtherRest {
   joint(b: number): ReadonlyVec3 | null;
   /** Rest world direction from that joint to its end (a BVH End Site), or null if unknown. */
   tip(b: number): ReadonlyVec3 | null;
+  /**
+   * Optionally, for bone b, a hinge axis `axis` (in the model's rest frame) that the correction
+   * must carry onto the other skeleton's hinge `onto` (world, at its rest): the twist about the
+   * bone is then chosen for that instead of the parent's (see hingeAlignment.ts).
+   */
+  hinge?(b: number): { readonly axis: ReadonlyVec3; readonly onto: ReadonlyVec3 } | null;
 }
 
 /** The point a model bone points at: its main child joint, or a landmark at a leaf. */
@@ -83,7 +90,9 @@ export function restCorrections(model: BodyModel, other: OtherRest): Quat[] {
     if ("joint" in target) {
       sub3(dModel, rest[target.joint], rest[b]);
       const end = other.joint(target.joint);
-      to = end === null ? null : sub3(dOther, end, from);
+      // Without the joint, an End Site where it stands (a hand without fingers) gives the direction.
+      const tip = end === null ? other.tip(b) : null;
+      to = end !== null ? sub3(dOther, end, from) : tip !== null ? copy3(dOther, tip) : null;
     } else {
       dModel.set(model.landmarks[target.landmark].offset);
       to = other.tip(b);
@@ -95,6 +104,8 @@ export function restCorrections(model: BodyModel, other: OtherRest): Quat[] {
     rotateVec3(dModel, parentCorrection, dModel);
     if (swingQuat(swing, dModel, dOther)) multiplyQuat(correction[b], swing, parentCorrection);
     alignTwist(model, other, rest, b, dOther, correction[b]);
+    const hinge = other.hinge?.(b);
+    if (hinge) turnOnto(correction[b], hinge.axis, dOther, hinge.onto);
   }
   return correction;
 }
@@ -129,6 +140,22 @@ function alignTwist(model: BodyModel, other: OtherRest, rest: Float64Array[], b:
   }
 }
 
+const _a = vec3(), _w = vec3(), _c = vec3(), _turn = quat();
+
+/**
+ * Turns `correction` about the unit `bone` so that it carries `axis` onto ±`onto` (both taken
+ * perpendicular to the bone; the sign nearer, so the turn is at most 90°). Returns the angle.
+ */
+export function turnOnto(correction: Quat, axis: ReadonlyVec3, bone: ReadonlyVec3, onto: ReadonlyVec3): number {
+  rotateVec3(_a, correction, axis);
+  sub3(_a, _a, scale3(_along, bone, dot3(_a, bone)));
+  sub3(_w, onto, scale3(_along, bone, dot3(onto, bone)));
+  if (!(length3(_a) > 1e-9 && length3(_w) > 1e-9)) return 0;
+  if (dot3(_a, _w) < 0) scale3(_w, _w, -1);
+  const angle = Math.atan2(dot3(bone, cross3(_c, _a, _w)), dot3(_a, _w));
+  multiplyQuat(correction, axisAngleQuat(_turn, bone, angle), correction);
+  return angle;
+}
 
 /**
  * Metres of the model per unit of the other skeleton: the ratio of the summed lengths of the

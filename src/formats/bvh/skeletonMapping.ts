@@ -132,13 +132,14 @@ export function mapSkeleton(model: BodyModel, joints: readonly SourceJoint[]): S
   const assign = (bone: BoneName, s: number, structural: string, rotation = s): void => {
     const b = model.jointIndex[bone];
     if (positionOf[b] >= 0) return;
+    why.delete(rotation);
     positionOf[b] = s;
     rotationOf[b] = rotation;
     const named = hints[s].bone;
     const rule: MappingRule = named === bone ? "name" : "structure";
     const note = named === bone || named === undefined ? structural : `${structural}; its name says ${named}`;
     bones[bone] = { joint: joints[s].name, rotation: joints[rotation].name, rule, why: note };
-    if (rotation !== s) why.set(rotation, `twist joint of ${joints[s].name}: drives ${bone}'s rotation`);
+    void why;
   };
 
   // Hands: the deepest hand-named joint above all of that side's fingers.
@@ -176,7 +177,11 @@ export function mapSkeleton(model: BodyModel, joints: readonly SourceJoint[]): S
     for (let k = joints[h].parent; k >= 0 && !trunk.has(k); k = joints[k].parent) chain.unshift(k);
     const top = chain.length > 0 ? joints[chain[0]].parent : joints[h].parent;
     if (top >= 0 && (armBranch < 0 || depth[top] > depth[armBranch])) armBranch = top;
-    assign(`${side}Hand`, h, hints[h].bone === `${side}Hand` ? "the hand: deepest hand-named joint above the fingers" : "the hand: where the fingers meet");
+    // Hand-named joints right above the hand (CMU's lwrist above lhand) are the same segment:
+    // the topmost is where the forearm ends, the hand's own joint turns it.
+    let wrist = h;
+    for (let c = chain.length - 1; c >= 0 && hints[chain[c]].bone === `${side}Hand` && !hints[chain[c]].twist; c--) wrist = chain[c];
+    assign(`${side}Hand`, wrist, hints[h].bone === `${side}Hand` ? `the hand: ${wrist === h ? "" : `from ${joints[wrist].name}, turned by `}the deepest hand-named joint above the fingers` : "the hand: where the fingers meet", h);
     const roles: BoneName[] = [`${side}LowerArm`, `${side}UpperArm`, `${side}Shoulder`];
     let role = 0;
     for (let c = chain.length - 1; c >= 0; c--) {
@@ -186,13 +191,14 @@ export function mapSkeleton(model: BodyModel, joints: readonly SourceJoint[]): S
         continue;
       }
       if (hints[s].bone === `${side}Hand`) {
-        why.set(s, `hand-named joint above the hand ${joints[h].name}: its rotation passes on`);
+        if (s !== wrist) why.set(s, `hand-named joint above the hand ${joints[h].name}: its rotation passes on`);
         continue;
       }
-      // The twist joints right below it in the chain belong to its segment: the deepest one's
-      // world rotation carries the segment's twist.
+      // The twist joints right below the upper arm or collar belong to its segment: the deepest
+      // one's world rotation carries the twist, which turns the next segment. (A forearm twist
+      // only turns the hand, which takes it at the wrist: the elbow keeps its bend joint.)
       let rotation = s;
-      for (let i = c + 1; i < chain.length && hints[chain[i]].twist; i++) rotation = chain[i];
+      for (let i = c + 1; role > 0 && i < chain.length && hints[chain[i]].twist; i++) rotation = chain[i];
       if (role < roles.length) assign(roles[role], s, `${ordinal(role + 1)} joint above the hand (not counting twist joints)`, rotation);
       else why.set(s, "above the collar in the arm chain: its rotation passes on");
       role++;
