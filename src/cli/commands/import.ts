@@ -2,7 +2,8 @@
  * `import --format bvh [--stature m] [--scale m-per-unit]`: a BVH file on stdin → a project on
  * stdout, retargeted onto the model (see bvhImport.ts) and keyed every frame with recovered arm
  * IK. A malformed file exits 2 with `line N: …` on stderr and writes nothing. As a JSON request:
- * `{ "bvh": "<file text>", "stature"?, "scale"? }` → `{ "project", "mapping", "missing", "ignored", "scale" }`.
+ * `{ "bvh": "<file text>", "stature"?, "scale"? }` → `{ "project", "mapping", "missing", "ignored", "scale",
+ * "rules", "projections", "hinges" }`.
  */
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
@@ -47,7 +48,16 @@ export const importCommand: Command = {
     );
     const text = requirePresent(req.bvh, "bvh", "the text of a BVH file");
     const { project, report } = convert(text, req.stature, req.scale, "bvh");
-    return { project: projectToJson(project), mapping: report.mapping, missing: report.missing, ignored: report.ignored, scale: report.scale };
+    return {
+      project: projectToJson(project),
+      mapping: report.mapping,
+      missing: report.missing,
+      ignored: report.ignored,
+      scale: report.scale,
+      rules: report.rules,
+      projections: report.projections,
+      hinges: report.hinges,
+    };
   },
   async stream(input, options) {
     if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);

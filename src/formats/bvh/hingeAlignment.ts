@@ -108,7 +108,7 @@ export function fitHinges(model: BodyModel, doc: BvhDocument, mapping: SkeletonM
     const report = { bone, upper: model.joints[s.u].name, rmsDegrees: (rms * 180) / Math.PI, spread };
     if (!(rms >= MIN_RMS && spread <= MAX_SPREAD)) return { ...report, fromMotion: false, turnDegrees: 0, onto: null };
     const turn = turnOnto(quat(), rotateVec3(vec3(), correction[s.l], hingeAxis), s.dLower, x);
-    return { ...report, fromMotion: true, turnDegrees: (turn * 180) / Math.PI, onto: x };
+    return { ...report, fromMotion: true, turnDegrees: (turn * 180) / Math.PI, onto: [x[0], x[1], x[2]] };
   });
 }
 
