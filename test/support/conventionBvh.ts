@@ -468,3 +468,28 @@ export function conventionBvh(model: BodyModel, convention: Convention, clip: Mo
   }
   return `${lines.join("\n")}\n`;
 }
+
+/**
+ * A smooth motion of `frames` frames: from pose A to pose B (drawn with `seed`, angles within a
+ * third of each joint's range around its middle) by a raised cosine, with a slow sway of the
+ * hips' position on top — what a capture of one movement looks like.
+ */
+export function smoothClip(model: BodyModel, seed: number, frames: number, fps = 30): MotionClip {
+  let state = seed >>> 0;
+  const random = () => {
+    state = (Math.imul(state, 1664525) + 1013904223) >>> 0;
+    return state / 2 ** 32;
+  };
+  const draw = () =>
+    model.joints.flatMap((j) => j.dofs.map((d) => ((d.min + d.max) / 2 + ((random() - 0.5) * (d.max - d.min)) / 3) * 1));
+  const a = draw(), b = draw();
+  const out: Pose[] = [];
+  for (let f = 0; f < frames; f++) {
+    const s = 0.5 - 0.5 * Math.cos((Math.PI * f) / Math.max(1, frames - 1));
+    const pose = createPose(model);
+    for (let i = 0; i < a.length; i++) pose.angles[i] = a[i] + s * (b[i] - a[i]);
+    pose.rootPosition.set([0.02 * Math.sin(f / 9), 0.95, 0.01 * f / frames]);
+    out.push(pose);
+  }
+  return { fps, frames: out };
+}
