@@ -1,9 +1,10 @@
 /**
- * `import --format bvh [--stature m] [--scale m-per-unit]`: a BVH file on stdin → a project on
- * stdout, retargeted onto the model (see bvhImport.ts) and keyed every frame with recovered arm
- * IK. A malformed file exits 2 with `line N: …` on stderr and writes nothing. As a JSON request:
+ * `import --format bvh [--stature m] [--scale m-per-unit] [--simplify on|off]`: a BVH file on stdin
+ * → a project on stdout, retargeted onto the model (see bvhImport.ts), keyed every frame with
+ * recovered arm IK and then reduced to the fewest keys within 0.5 mm / 0.2° (`--simplify off`
+ * keeps every frame). A malformed file exits 2 with `line N: …` on stderr and writes nothing. As a JSON request:
  * `{ "bvh": "<file text>", "stature"?, "scale"? }` → `{ "project", "mapping", "missing", "ignored", "scale",
- * "rules", "projections", "hinges" }`.
+ * "rules", "projections", "hinges", "keys" }` (`"simplify": false` keeps every frame).
  */
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
@@ -24,9 +25,9 @@ function positive(text: string | undefined, field: string, what: string): number
  * The project and report of `importBvhProject`, with a malformed file's line (under `field` in
  * a JSON request) or a bad stature or scale as a RequestError.
  */
-function convert(text: string, stature: number | undefined, scale: number | undefined, field: string) {
+function convert(text: string, stature: number | undefined, scale: number | undefined, field: string, simplify = true) {
   try {
-    return importBvhProject(text, { stature, scale });
+    return importBvhProject(text, { stature, scale, simplify });
   } catch (e) {
     if (e instanceof DocumentError) throw field === "" ? new RequestError(e.path, e.message.slice(e.path.length + 2)) : new RequestError(field, e.message);
     if (e instanceof RangeError && /^(stature|scale): /.test(e.message)) {
@@ -38,16 +39,16 @@ function convert(text: string, stature: number | undefined, scale: number | unde
 }
 
 export const importCommand: Command = {
-  summary: '--format bvh [--stature m] [--scale m]: BVH on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
-  options: ["format", "stature", "scale"],
+  summary: '--format bvh [--stature m] [--scale m] [--simplify on|off]: BVH on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
+  options: ["format", "stature", "scale", "simplify"],
   run(request) {
     const req = parseRequest(
-      { bvh: z.string().optional(), stature: z.number().optional(), scale: z.number().optional() },
-      'an import request { "bvh", "stature"?, "scale"? }',
+      { bvh: z.string().optional(), stature: z.number().optional(), scale: z.number().optional(), simplify: z.boolean().optional() },
+      'an import request { "bvh", "stature"?, "scale"?, "simplify"? }',
       request,
     );
     const text = requirePresent(req.bvh, "bvh", "the text of a BVH file");
-    const { project, report } = convert(text, req.stature, req.scale, "bvh");
+    const { project, report } = convert(text, req.stature, req.scale, "bvh", req.simplify ?? true);
     return {
       project: projectToJson(project),
       mapping: report.mapping,
@@ -57,12 +58,20 @@ export const importCommand: Command = {
       rules: report.rules,
       projections: report.projections,
       hinges: report.hinges,
+      keys: report.keys && {
+        before: report.keys.before,
+        after: report.keys.after,
+        pathSegments: report.keys.pathSegments,
+        error: { fingertipMm: report.keys.error.fingertipMetres * 1000, jointDegrees: (report.keys.error.jointRadians * 180) / Math.PI },
+      },
     };
   },
   async stream(input, options) {
     if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);
     const stature = positive(options.stature, "--stature", "a standing height in metres");
     const scale = positive(options.scale, "--scale", "metres per unit of the file");
-    return serializeProject(convert(input, stature, scale, "").project);
+    const simplify = options.simplify ?? "on";
+    if (simplify !== "on" && simplify !== "off") throw new RequestError("--simplify", `expected on or off, got "${simplify}"`);
+    return serializeProject(convert(input, stature, scale, "", simplify === "on").project);
   },
 };

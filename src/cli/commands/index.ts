@@ -7,6 +7,7 @@ import { fkCommand } from "./fk.ts";
 import { importCommand } from "./import.ts";
 import { recoverCommand } from "./recover.ts";
 import { sampleCommand } from "./sample.ts";
+import { simplifyCommand } from "./simplify.ts";
 import { skeletonCommand } from "./skeleton.ts";
 import { solveCommand } from "./solve.ts";
 
@@ -20,4 +21,5 @@ export const commands: Readonly<Record<string, Command>> = {
   sample: sampleCommand,
   export: exportCommand,
   import: importCommand,
+  simplify: simplifyCommand,
 };
