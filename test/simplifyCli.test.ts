@@ -24,10 +24,11 @@ async function cli(args: string[], input: string) {
 describe("elbowroom simplify", () => {
   it("takes a project on stdin and writes it back with fewer keys", async () => {
     const r = await cli(["simplify"], projectText);
+    expect(r.stderr).toBe("");
     expect(r.code).toBe(0);
     const keys = allKeys(parseProject(r.stdout).animation).length;
     expect(keys).toBeLessThanOrEqual(90); // 86 measured
-    const loose = await cli(["simplify", "--fingertip-mm", "5", "--joint-deg", "2"], projectText);
+    const loose = await cli(["simplify", "--mm", "5", "--degrees", "2"], projectText);
     expect(loose.code).toBe(0);
     expect(allKeys(parseProject(loose.stdout).animation).length).toBeLessThan(keys);
   });
@@ -43,9 +44,9 @@ describe("elbowroom simplify", () => {
   });
 
   it("refuses a bad tolerance with exit code 2 naming the option", async () => {
-    const r = await cli(["simplify", "--joint-deg", "-1"], projectText);
+    const r = await cli(["simplify", "--degrees", "-1"], projectText);
     expect(r.code).toBe(2);
-    expect(r.stderr).toMatch(/--joint-deg/);
+    expect(r.stderr).toMatch(/--degrees/);
     expect(r.stdout).toBe("");
   });
 

@@ -1,5 +1,5 @@
 /**
- * `simplify [--fingertip-mm 0.5] [--joint-deg 0.2]`: a project on stdin → the same project with
+ * `simplify [--mm 0.5] [--degrees 0.2]`: a project on stdin → the same project with
  * the fewest keys that reproduce it within the tolerance at every frame (see
  * animation/simplifyKeys.ts), on stdout. A project document given as the JSON request (no
  * options) also comes back as one. As a JSON request:
@@ -31,8 +31,8 @@ function simplify(project: Project, mm: number | undefined, degrees: number | un
 }
 
 export const simplifyCommand: Command = {
-  summary: '[--fingertip-mm 0.5] [--joint-deg 0.2]: project on stdin → the fewest keys within the tolerance ({ "project" } → { "project", "before", "after", … } as JSON)',
-  options: ["fingertip-mm", "joint-deg"],
+  summary: '[--mm 0.5] [--degrees 0.2] (fingertips, joints): project on stdin → the fewest keys within the tolerance ({ "project" } → { "project", "before", "after", … } as JSON)',
+  options: ["mm", "degrees"],
   run(request) {
     if (request !== null && typeof request === "object" && !Array.isArray(request) && "version" in request && !("project" in request)) {
       const project = readProject(() => projectFromJson(request), "");
@@ -55,8 +55,8 @@ export const simplifyCommand: Command = {
     };
   },
   async stream(input, options) {
-    const mm = tolerance(options["fingertip-mm"], "--fingertip-mm", MAX_MM, "millimetres");
-    const degrees = tolerance(options["joint-deg"], "--joint-deg", MAX_DEG, "degrees");
+    const mm = tolerance(options["mm"], "--mm", MAX_MM, "millimetres");
+    const degrees = tolerance(options["degrees"], "--degrees", MAX_DEG, "degrees");
     const project = readProject(() => parseProject(input), "");
     simplify(project, mm, degrees);
     return serializeProject(project);
