@@ -10,6 +10,7 @@ import { button, el, fixed } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
 import type { Playback } from "./playback.ts";
 import { playableProject } from "./playableProject.ts";
+import { simplifyButton } from "./simplifyButton.ts";
 import { addKeyEdit, deleteKeysEdit, moveKeysEdit, pasteKeysEdit, setFpsEdit, setInterpolationEdit, snapToFrame } from "./timelineEdits.ts";
 import type { TimelineState } from "./timelineState.ts";
 
@@ -59,6 +60,7 @@ export class TimelinePanel {
       button("Delete", () => this.deleteSelected()),
       button("Copy", () => this.copySelected()),
       button("Paste", () => this.paste()),
+      simplifyButton(store),
       el("span", { class: "timeline-sep" }),
       this.playButton,
       el("label", {}, [this.loopBox, " Loop"]),
