@@ -33,6 +33,8 @@ export default defineConfig({
   root,
   define: { __EXAMPLE_PAGES__: JSON.stringify(examplePages()) },
   build: {
+    // dist/ itself holds the library build (npm run build:lib); the app goes beside it.
+    outDir: "dist/app",
     target: "es2022",
     chunkSizeWarningLimit: 1500,
     rolldownOptions: { input: pages() },

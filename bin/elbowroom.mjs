@@ -1,6 +1,8 @@
 #!/usr/bin/env node
-// Runs the TypeScript CLI directly (no build step) through tsx's ESM loader.
-import { register } from "tsx/esm/api";
+// The CLI: in a checkout, the TypeScript sources directly (no build step) through tsx's ESM
+// loader; in the installed package (which ships dist/, not src/), the built JavaScript.
+import { existsSync } from "node:fs";
+import { URL } from "node:url";
 
 // A reader that stops early (`… --lines | head`) closes the pipe: that ends the job, not an error.
 process.stdout.on("error", (error) => {
@@ -8,6 +10,12 @@ process.stdout.on("error", (error) => {
   throw error;
 });
 
-register();
-const { main } = await import("../src/cli/main.ts");
+let main;
+if (existsSync(new URL("../src/cli/main.ts", import.meta.url))) {
+  const { register } = await import("tsx/esm/api");
+  register();
+  ({ main } = await import("../src/cli/main.ts"));
+} else {
+  ({ main } = await import("../dist/cli/main.js"));
+}
 process.exitCode = await main(process.argv.slice(2), process);

@@ -7,7 +7,6 @@
 import { z } from "zod";
 import { exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
-import { exportGlb } from "../../formats/gltf/glbExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -71,6 +70,9 @@ export const exportCommand: Command = {
       model = p.model;
       clip = clipFromProject(p, fps);
     }
-    return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip));
+    if (format === "bvh") return exportBvh(model, clip);
+    // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
+    const { exportGlb } = await import("../../formats/gltf/glbExport.ts");
+    return new Uint8Array(await exportGlb(model, clip));
   },
 };
