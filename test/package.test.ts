@@ -105,6 +105,25 @@ describe("the npm package", () => {
     execFileSync(process.execPath, [path.join(NM, "typescript/bin/tsc"), "-p", cwd], { cwd, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
   });
 
+  it("is tree-shakable: a bundle of one core function holds no three.js, animation or formats code", async () => {
+    const cwd = path.join(dir, "with-three");
+    writeFileSync(path.join(cwd, "entry.js"), 'import { createBodyModel } from "elbowroom";\nconsole.log(createBodyModel().stature);\n');
+    const { build } = await import("vite");
+    const bundle = async (entry: string) => {
+      const out = await build({ root: cwd, configFile: false, logLevel: "silent", build: { write: false, minify: false, lib: { entry: path.join(cwd, entry), formats: ["es"], fileName: "out" } } });
+      const outputs = (Array.isArray(out) ? out : [out]) as { output: { type: string; code?: string }[] }[];
+      return outputs.flatMap((o) => o.output).map((c) => c.code ?? "").join("\n");
+    };
+    const code = await bundle("entry.js");
+    expect(code).toContain("createBodyModel");
+    for (const absent of ["GLTFExporter", "WebGLRenderer", "VRMHumanBoneName", "simplifyKeys", "parseBvh", "keyPose", "solveArm"]) expect(code, absent).not.toContain(absent);
+    // The same bundler keeps what is used: the check above can fail.
+    writeFileSync(path.join(cwd, "entry2.js"), 'import { parseBvh } from "elbowroom/formats";\nimport { createVrmPoseAdapter } from "elbowroom/three";\nconsole.log(parseBvh, createVrmPoseAdapter);\n');
+    const both = await bundle("entry2.js");
+    expect(both).toContain("parseBvh");
+    expect(both).toContain("createVrmPoseAdapter");
+  });
+
   it("runs the CLI from the package (npx elbowroom)", () => {
     const cwd = path.join(dir, "no-three");
     const help = execFileSync("npx", ["--offline", "--no-install", "elbowroom", "--help"], { cwd, encoding: "utf8" });
