@@ -3,9 +3,10 @@
  *
  * The animation is sampled at its frame rate first (the reference). Then track by track (torso,
  * hands, arms: an arm in path mode depends on the torso it is solved against), greedily from the
- * first key: from the last kept key, the segment is stretched over the next key, and the next,
- * as long as some interpolation of the kept key makes every frame of the span — and of the
- * neighbouring segments a spline would change — match the reference within the tolerance:
+ * first key: from the last kept key, the segment is stretched over as many keys as some
+ * interpolation of the kept key allows while every frame of the span — and of the neighbouring
+ * segments a spline would change — matches the reference within the tolerance (found by
+ * galloping then bisecting over the next keys, so a long capture costs O(n log n) checks):
  *
  * - every joint's local rotation (and the root's) within `jointRadians` (default 0.2°), and
  * - every fingertip's world position within `fingertipMetres` (default 0.5 mm).
@@ -85,10 +86,10 @@ export function simplifyKeys(animation: Animation, fps: number, tolerance: Parti
       const setKeys = (list: readonly Key[]) => track.keys.splice(0, track.keys.length, ...list);
       while (a < orig.length - 1) {
         const own = copyInterpolation({ mode: "joint", curve: "line", ease: "linear" }, orig[a].interpolation);
-        let best = a + 1;
-        const bestInterp = copyInterpolation({ mode: "joint", curve: "line", ease: "linear" }, own);
         const options = candidates(orig[a]);
-        for (let j = a + 2; j < orig.length; j++) {
+        // The segment from orig[a] to orig[j] (the keys between removed), under the first
+        // interpolation of orig[a] that keeps every affected frame within the tolerance.
+        const attempt = (j: number): Interpolation | undefined => {
           const from = kept.length > 1 ? kept[kept.length - 2].time : orig[a].time;
           const to = j + 1 < orig.length ? orig[j + 1].time : orig[j].time;
           setKeys([...kept, ...orig.slice(j)]);
@@ -96,13 +97,34 @@ export function simplifyKeys(animation: Animation, fps: number, tolerance: Parti
             copyInterpolation(orig[a].interpolation, c);
             return check.within(from, to, tol);
           });
-          if (!fit) break;
-          best = j;
-          copyInterpolation(bestInterp, fit);
+          return fit && copyInterpolation({ mode: "joint", curve: "line", ease: "linear" }, fit);
+        };
+        // Galloping, then bisecting, for the farthest key that still fits: O(span · log span)
+        // frames checked per kept key. Every accepted span was checked frame by frame.
+        let good = a + 1, bad = orig.length;
+        let goodFit = own;
+        for (let step = 1; good + step < bad; step *= 2) {
+          const j = Math.min(good + step, orig.length - 1);
+          const fit = attempt(j);
+          if (!fit) {
+            bad = j;
+            break;
+          }
+          good = j;
+          goodFit = fit;
+          if (j === orig.length - 1) break;
         }
-        copyInterpolation(orig[a].interpolation, best === a + 1 ? own : bestInterp);
-        kept.push(orig[best]);
-        a = best;
+        while (bad - good > 1 && bad < orig.length) {
+          const mid = (good + bad) >> 1;
+          const fit = attempt(mid);
+          if (fit) {
+            good = mid;
+            goodFit = fit;
+          } else bad = mid;
+        }
+        copyInterpolation(orig[a].interpolation, goodFit);
+        kept.push(orig[good]);
+        a = good;
       }
       setKeys(kept);
     }
