@@ -10,7 +10,6 @@ import { clipFromProject, projectFrames } from "../../formats/bvh/projectClip.ts
 import { frameCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import type { Project } from "../../formats/projectDocument.ts";
-import { exportGlb } from "../../formats/gltf/glbExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -95,6 +94,9 @@ export const exportCommand: Command = {
       model = p.model;
       clip = clipFromProject(p, fps);
     }
-    return format === "bvh" ? bvhChunks(model, clipFrames(clip)) : new Uint8Array(await exportGlb(model, clip));
+    if (format === "bvh") return bvhChunks(model, clipFrames(clip));
+    // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
+    const { exportGlb } = await import("../../formats/gltf/glbExport.ts");
+    return new Uint8Array(await exportGlb(model, clip));
   },
 };
