@@ -54,6 +54,8 @@ export interface CollisionModel {
   readonly pairs: Int32Array;
   /** Every joint a capsule hangs on, parent-first (what has to be placed by FK). */
   readonly joints: Int32Array;
+  /** The joints the torso, neck and head capsules hang on and their parents, parent-first. */
+  readonly bodyJoints: Int32Array;
 }
 
 function restPositions(model: BodyModel): Vec3[] {
@@ -178,13 +180,17 @@ export function createCollisionModel(model: BodyModel): CollisionModel {
   for (const side of ["right", "left"] as const) for (const i of armOf(side)) for (const j of body) pairs.push(i, j);
   for (const i of armOf("right")) for (const j of armOf("left")) pairs.push(i, j);
 
-  const used = new Set<number>();
-  for (const c of capsules) for (let j = c.joint; j >= 0; j = model.joints[j].parent) used.add(j);
+  const pathOf = (list: readonly CollisionCapsule[]) => {
+    const used = new Set<number>();
+    for (const c of list) for (let j = c.joint; j >= 0; j = model.joints[j].parent) used.add(j);
+    return Int32Array.from([...used].sort((x, y) => x - y));
+  };
   return {
     capsules,
     body: Int32Array.from(body),
     arms,
     pairs: Int32Array.from(pairs),
-    joints: Int32Array.from([...used].sort((x, y) => x - y)),
+    joints: pathOf(capsules),
+    bodyJoints: pathOf(capsules.filter((c) => c.side === "center")),
   };
 }

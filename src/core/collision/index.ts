@@ -2,3 +2,4 @@ export * from "./segmentDistance.ts";
 export * from "./bodyCollisionModel.ts";
 export * from "./capsulePlacement.ts";
 export * from "./penetrations.ts";
+export * from "./collisionFreeElevation.ts";
