@@ -10,6 +10,7 @@ import {
   penetrations,
   placeCapsules,
   segmentDistanceSquared,
+  segmentResult,
 } from "../src/core/collision/index.ts";
 import { poseArb } from "./support/arbitraries.ts";
 
@@ -43,7 +44,8 @@ describe("segment distance", () => {
     fc.assert(
       fc.property(segments, ([p0, p1, q0, q1]) => {
         const e = [...p0, ...p1, ...q0, ...q1];
-        const exact = Math.sqrt(segmentDistanceSquared(e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], e[9], e[10], e[11]));
+        segmentDistanceSquared(e, 0, e, 6);
+        const exact = Math.sqrt(segmentResult[0]);
         const brute = bruteSegmentDistance(e, 0, 6, 201);
         expect(exact).toBeLessThanOrEqual(brute.distance + 1e-12);
         expect(brute.distance - exact).toBeLessThanOrEqual(brute.slack + 1e-12);

@@ -40,12 +40,12 @@ import {
 import { type LimitModel, limitModelOf } from "../limits/limitModel.ts";
 import { type CollisionModel, collisionModelOf } from "./bodyCollisionModel.ts";
 import { type CapsulePlacement, createCapsulePlacement, placeCapsule } from "./capsulePlacement.ts";
-import { segmentDistanceSquared } from "./segmentDistance.ts";
+import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
 
 const TURN = 2 * Math.PI;
 /** Below this width (radians) a piece with a sign change is taken to hold one zero. */
-export const ISOLATION_WIDTH = 1e-9;
-const START_PIECES = 16;
+export const ISOLATION_WIDTH = 1e-7;
+const START_PIECES = 8;
 
 /**
  * The circles of the arm's capsule ends for the last `armCircles` call: for capsule end k
@@ -89,7 +89,7 @@ function circleOf(chain: ArmChain, P: Quat, collar: Quat, c: Vec3, k: number): v
   _p[1] = 0;
   _p[2] = -c[0];
   toWorld(chain, P, collar, _p, _circles, o + 6);
-  _rho[k] = Math.hypot(c[0], c[2]);
+  _rho[k] = Math.sqrt(c[0] * c[0] + c[2] * c[2]);
 }
 
 /** A point of an arm joint's frame in the right arm's form (the left arm's are reflected). */
@@ -136,57 +136,92 @@ function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData,
   }
 }
 
-// The pair being searched: arm segment (circle ends e0, e1), body segment, sum of radii.
+// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, the sum of radii.
 let _e0 = 0, _e1 = 0, _sumRadii = 0;
-let _b0x = 0, _b0y = 0, _b0z = 0, _b1x = 0, _b1y = 0, _b1z = 0;
+const _armSegment = new Float64Array(6);
+const _bodySegment = new Float64Array(6);
+/** [δ in, g(δ) out] of `clearance`: passed through an array so that V8 boxes nothing. */
+const _g = new Float64Array(2);
 
-/** g(δ) of the current pair: axis distance minus the sum of radii (metres). */
-function clearance(delta: number): number {
+/** g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres). */
+function clearance(): void {
+  const delta = _g[0];
   const c = Math.cos(delta), s = Math.sin(delta);
-  const C = _circles;
+  const C = _circles, A = _armSegment;
   const a = 9 * _e0, b = 9 * _e1;
-  return (
-    Math.sqrt(
-      segmentDistanceSquared(
-        C[a] + c * C[a + 3] + s * C[a + 6], C[a + 1] + c * C[a + 4] + s * C[a + 7], C[a + 2] + c * C[a + 5] + s * C[a + 8],
-        C[b] + c * C[b + 3] + s * C[b + 6], C[b + 1] + c * C[b + 4] + s * C[b + 7], C[b + 2] + c * C[b + 5] + s * C[b + 8],
-        _b0x, _b0y, _b0z, _b1x, _b1y, _b1z,
-      ),
-    ) - _sumRadii
-  );
+  A[0] = C[a] + c * C[a + 3] + s * C[a + 6];
+  A[1] = C[a + 1] + c * C[a + 4] + s * C[a + 7];
+  A[2] = C[a + 2] + c * C[a + 5] + s * C[a + 8];
+  A[3] = C[b] + c * C[b + 3] + s * C[b + 6];
+  A[4] = C[b + 1] + c * C[b + 4] + s * C[b + 7];
+  A[5] = C[b + 2] + c * C[b + 5] + s * C[b + 8];
+  segmentDistanceSquared(A, 0, _bodySegment, 0);
+  _g[1] = Math.sqrt(segmentResult[0]) - _sumRadii;
 }
 
-const STACK_DEPTH = 4 * 80;
+function clearanceAt(delta: number): number {
+  _g[0] = delta;
+  clearance();
+  return _g[1];
+}
+
+const STACK_DEPTH = 4 * 64;
 const _stack = new Float64Array(STACK_DEPTH);
 /** Sign changes of the current pair, in increasing δ: position and whether g goes below zero there. */
 const _zeroAt = new Float64Array(64);
 const _zeroEnters = new Uint8Array(64);
 let _zeroCount = 0;
+const _root = new Float64Array(4);
 
-/** The zero in [a, b] (g(a), g(b) of different signs), bisected until the halves no longer differ. */
-function bisectZero(a: number, ga: number, b: number): number {
-  const below = ga < 0;
-  for (let i = 0; i < 64; i++) {
-    const m = 0.5 * (a + b);
-    if (m <= a || m >= b) break;
-    if (clearance(m) < 0 === below) a = m;
-    else b = m;
+/**
+ * The zero in [a, b] (g(a), g(b) of different signs) to machine precision, by the Illinois
+ * variant of regula falsi (superlinear, and never leaves the bracket); into `_root[0]`.
+ */
+function refineZero(): void {
+  let a = _root[0], ga = _root[1], b = _root[2], gb = _root[3];
+  let side = 0;
+  for (let i = 0; i < 80; i++) {
+    let x = (a * gb - b * ga) / (gb - ga);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    if (x <= a || x >= b) break;
+    const gx = clearanceAt(x);
+    if (gx === 0) {
+      a = b = x;
+      break;
+    }
+    if (gx < 0 === gb < 0) {
+      b = x;
+      gb = gx;
+      if (side === -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = x;
+      ga = gx;
+      if (side === 1) gb *= 0.5;
+      side = 1;
+    }
+    if (b - a <= 1e-15) break;
   }
-  return 0.5 * (a + b);
+  _root[0] = 0.5 * (a + b);
 }
 
-/** Finds every sign change of g on [−π, π) (see the file comment). Returns g(−π) < 0. */
-function isolateZeros(L: number): boolean {
+/**
+ * Finds every sign change of g on the arc [from, from + length] (see the file comment), in
+ * increasing order. Returns whether g(from) < 0.
+ */
+function isolateZeros(L: number, from: number, length: number): boolean {
   _zeroCount = 0;
-  const step = TURN / START_PIECES;
-  const g0 = clearance(-Math.PI);
+  const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
+  const step = length / pieces;
+  const end = from + length;
+  const g0 = clearanceAt(from);
   let top = 0;
   // The pieces are pushed right to left, so that the stack hands them out left to right.
-  let gRight = g0; // g(π) = g(−π)
-  for (let piece = START_PIECES - 1; piece >= 0; piece--) {
-    const a = -Math.PI + piece * step;
-    const b = piece === START_PIECES - 1 ? Math.PI : a + step;
-    const ga = piece === 0 ? g0 : clearance(a);
+  let gRight = length >= TURN ? g0 : clearanceAt(end); // on the whole circle g(π) = g(−π)
+  for (let piece = pieces - 1; piece >= 0; piece--) {
+    const a = from + piece * step;
+    const b = piece === pieces - 1 ? end : a + step;
+    const ga = piece === 0 ? g0 : clearanceAt(a);
     _stack[top++] = a;
     _stack[top++] = ga;
     _stack[top++] = b;
@@ -203,14 +238,19 @@ function isolateZeros(L: number): boolean {
       if (w <= ISOLATION_WIDTH) continue; // a graze shallower than L·w/2: see the file comment
     } else if (w <= ISOLATION_WIDTH) {
       if (_zeroCount < _zeroAt.length) {
-        _zeroAt[_zeroCount] = bisectZero(a, gA, b);
+        _root[0] = a;
+        _root[1] = gA;
+        _root[2] = b;
+        _root[3] = gB;
+        refineZero();
+        _zeroAt[_zeroCount] = _root[0];
         _zeroEnters[_zeroCount++] = belowB ? 1 : 0;
       }
       continue;
     }
-    if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/16/ISOLATION_WIDTH) + 1 ≈ 30
+    if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
     const m = 0.5 * (a + b);
-    const gm = clearance(m);
+    const gm = clearanceAt(m);
     _stack[top++] = m;
     _stack[top++] = gm;
     _stack[top++] = b;
@@ -223,37 +263,63 @@ function isolateZeros(L: number): boolean {
   return g0 < 0;
 }
 
-/** Removes from `free` the runs of δ where the current pair's g < 0. Returns false if g < 0 everywhere. */
-function removeInside(free: ArcSet, L: number): boolean {
-  const startsInside = isolateZeros(L);
-  if (_zeroCount === 0) {
-    if (startsInside) free.count = 0;
-    return !startsInside;
+/** Removes [a, b] from `free` (b − a < 2π). */
+function removeRun(free: ArcSet, a: number, b: number): void {
+  if (b - a >= TURN) free.count = 0;
+  else intersectArc(free, b, TURN - (b - a));
+}
+
+/** Edges of a run cut off by the end of the searched arc go this far past it, so that no sliver of it stays free. */
+const EDGE = 1e-12;
+const _searchStart = new Float64Array(16);
+const _searchLength = new Float64Array(16);
+
+/**
+ * Removes from `free` the runs of δ where the current pair's g < 0, searching only where `free`
+ * still has room (what earlier pairs removed is not searched again).
+ */
+function removeInside(free: ArcSet, L: number): void {
+  const arcs = free.count;
+  for (let k = 0; k < arcs; k++) {
+    _searchStart[k] = free.start[k];
+    _searchLength[k] = free.length[k];
   }
-  // Runs below zero go from an entering zero to the next leaving one (wrapping round the circle).
-  for (let k = 0; k < _zeroCount; k++) {
-    if (!_zeroEnters[k]) continue;
-    const from = _zeroAt[k];
-    let to = Number.NaN;
-    for (let j = k + 1; j < _zeroCount; j++) {
-      if (!_zeroEnters[j]) {
-        to = _zeroAt[j];
-        break;
+  for (let k = 0; k < arcs; k++) {
+    const from = _searchStart[k], length = _searchLength[k];
+    const startsInside = isolateZeros(L, from, length);
+    if (length >= TURN) {
+      // The whole circle: runs below zero wrap round.
+      if (_zeroCount === 0) {
+        if (startsInside) free.count = 0;
+        continue;
+      }
+      for (let z = 0; z < _zeroCount; z++) {
+        if (!_zeroEnters[z]) continue;
+        let to = Number.NaN;
+        for (let j = z + 1; j < _zeroCount && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j];
+        for (let j = 0; j < z && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j] + TURN;
+        if (!Number.isNaN(to)) removeRun(free, _zeroAt[z], to);
+      }
+      continue;
+    }
+    let runStart = startsInside ? from - EDGE : Number.NaN;
+    for (let z = 0; z < _zeroCount; z++) {
+      if (_zeroEnters[z]) runStart = _zeroAt[z];
+      else if (!Number.isNaN(runStart)) {
+        removeRun(free, runStart, _zeroAt[z]);
+        runStart = Number.NaN;
       }
     }
-    if (Number.isNaN(to)) {
-      for (let j = 0; j < k; j++) {
-        if (!_zeroEnters[j]) {
-          to = _zeroAt[j] + TURN;
-          break;
-        }
-      }
-    }
-    if (Number.isNaN(to)) to = from + TURN; // never leaves: cannot happen on a circle, kept safe
-    // Keep the complement of [from, to]: [to, from + 2π].
-    intersectArc(free, to, TURN - (to - from));
+    if (!Number.isNaN(runStart)) removeRun(free, runStart, from + length + EDGE);
   }
-  return free.count > 0;
+  // Drop what the cuts leave of zero length.
+  let n = 0;
+  for (let k = 0; k < free.count; k++) {
+    if (free.length[k] <= EDGE) continue;
+    free.start[n] = free.start[k];
+    free.length[n++] = free.length[k];
+  }
+  free.count = n;
 }
 
 const _placement = new WeakMap<CollisionModel, CapsulePlacement>();
@@ -272,13 +338,83 @@ function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: n
   _e1 = 2 * armSegment + 1;
   _sumRadii = _armRadius[armSegment] + collision.capsules[body].radius;
   const o = 6 * body;
-  _b0x = ends[o];
-  _b0y = ends[o + 1];
-  _b0z = ends[o + 2];
-  _b1x = ends[o + 3];
-  _b1y = ends[o + 4];
-  _b1z = ends[o + 5];
+  for (let k = 0; k < 6; k++) _bodySegment[k] = ends[o + k];
   return Math.max(_rho[_e0], _rho[_e1]);
+}
+
+/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and a[j..j+3]. */
+function segmentMinNorm(a: ArrayLike<number>, i: number, b: ArrayLike<number>, j: number): number {
+  const ux = a[i], uy = a[i + 1], uz = a[i + 2];
+  const dx = b[j] - ux, dy = b[j + 1] - uy, dz = b[j + 2] - uz;
+  const dd = dx * dx + dy * dy + dz * dz;
+  let s = dd > 0 ? -(ux * dx + uy * dy + uz * dz) / dd : 0;
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  const x = ux + s * dx, y = uy + s * dy, z = uz + s * dz;
+  return Math.sqrt(x * x + y * y + z * z);
+}
+
+function gap(lo1: number, hi1: number, lo2: number, hi2: number): number {
+  return Math.max(0, lo1 - hi2, lo2 - hi1);
+}
+
+// The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
+const _n = vec3();
+const _h = new Float64Array(4);
+const _perp = new Float64Array(6);
+let _axisKnown = false;
+
+/** The axis of the circles and each arm end's coordinate along it (from the shoulder). */
+function axisOfCircles(): void {
+  let best = 0, k = -1;
+  for (let i = 0; i < 4; i++) {
+    if (_rho[i] > best) {
+      best = _rho[i];
+      k = i;
+    }
+  }
+  _axisKnown = k >= 0 && best > 1e-9;
+  if (!_axisKnown) return;
+  const C = _circles, o = 9 * k;
+  const ux = C[o + 3], uy = C[o + 4], uz = C[o + 5], vx = C[o + 6], vy = C[o + 7], vz = C[o + 8];
+  const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  const len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+  _n[0] = nx / len;
+  _n[1] = ny / len;
+  _n[2] = nz / len;
+  for (let i = 0; i < 4; i++) {
+    const p = 9 * i;
+    _h[i] = (C[p] - _shoulder[0]) * _n[0] + (C[p + 1] - _shoulder[1]) * _n[1] + (C[p + 2] - _shoulder[2]) * _n[2];
+  }
+}
+
+/**
+ * Whether the current pair can never meet, whatever δ: in cylindrical coordinates about the axis
+ * (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and along a segment h is
+ * linear and ρ lies between the smallest distance of the segment from the axis and the larger of
+ * its ends'. So the gap between the two (h, ρ) boxes bounds the distance from below.
+ */
+function pairApart(): boolean {
+  if (!_axisKnown) return false;
+  const C = _circles, B = _bodySegment;
+  const h0 = _h[_e0], h1 = _h[_e1];
+  const rMin = segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
+  const rMax = Math.max(_rho[_e0], _rho[_e1]);
+  let qh0 = 0, qh1 = 0;
+  for (let e = 0; e < 2; e++) {
+    const o = 3 * e;
+    const x = B[o] - _shoulder[0], y = B[o + 1] - _shoulder[1], z = B[o + 2] - _shoulder[2];
+    const h = x * _n[0] + y * _n[1] + z * _n[2];
+    if (e === 0) qh0 = h;
+    else qh1 = h;
+    _perp[o] = x - h * _n[0];
+    _perp[o + 1] = y - h * _n[1];
+    _perp[o + 2] = z - h * _n[2];
+  }
+  const qMin = segmentMinNorm(_perp, 0, _perp, 3);
+  const qMax = Math.max(segmentMinNorm(_perp, 0, _perp, 0), segmentMinNorm(_perp, 3, _perp, 3));
+  const dh = gap(Math.min(h0, h1), Math.max(h0, h1), Math.min(qh0, qh1), Math.max(qh0, qh1));
+  const dr = gap(rMin, rMax, qMin, qMax);
+  return dh * dh + dr * dr > _sumRadii * _sumRadii;
 }
 
 let _lastCollision: CollisionModel | null = null;
@@ -303,15 +439,15 @@ export function collisionFreeDeltaArcs(
   const body = collision.body;
   for (let i = 0; i < body.length; i++) placeCapsule(collision, body[i], data, placement);
   armCircles(model, chain, pose, data, family, collision);
+  axisOfCircles();
   _lastCollision = collision;
   setFullCircle(out);
   for (let segment = 0; segment < 2; segment++) {
     for (let i = 0; i < body.length; i++) {
       const L = selectPair(collision, placement.ends, segment, body[i]);
-      if (!removeInside(out, L)) {
-        out.count = 0;
-        return out;
-      }
+      if (pairApart()) continue;
+      removeInside(out, L);
+      if (out.count === 0) return out;
     }
   }
   return out;
@@ -329,7 +465,7 @@ export function armBodyDepthAt(delta: number): number {
   for (let segment = 0; segment < 2; segment++) {
     for (let i = 0; i < collision.body.length; i++) {
       selectPair(collision, placement.ends, segment, collision.body[i]);
-      worst = Math.max(worst, -clearance(delta));
+      worst = Math.max(worst, -clearanceAt(delta));
     }
   }
   return worst;

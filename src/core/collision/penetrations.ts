@@ -10,7 +10,7 @@ import type { FkData } from "../forwardKinematics.ts";
 import type { Pose } from "../pose.ts";
 import { type CollisionModel, collisionModelOf } from "./bodyCollisionModel.ts";
 import { type CapsulePlacement, createCapsulePlacement, placeCapsulesFromPose } from "./capsulePlacement.ts";
-import { segmentDistanceSquared } from "./segmentDistance.ts";
+import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
 
 /** Depths up to this (metres) count as touching, not entering: a contact placed on the skin rests exactly there. */
 export const PENETRATION_TOLERANCE = 1e-6;
@@ -31,10 +31,8 @@ export function createPenetrationList(collision: CollisionModel): PenetrationLis
 
 /** Depth (metres, negative: the clearance) of capsules i and j as placed. */
 export function capsuleDepth(collision: CollisionModel, placement: CapsulePlacement, i: number, j: number): number {
-  const e = placement.ends;
-  const a = 6 * i, b = 6 * j;
-  const d2 = segmentDistanceSquared(e[a], e[a + 1], e[a + 2], e[a + 3], e[a + 4], e[a + 5], e[b], e[b + 1], e[b + 2], e[b + 3], e[b + 4], e[b + 5]);
-  return collision.capsules[i].radius + collision.capsules[j].radius - Math.sqrt(d2);
+  segmentDistanceSquared(placement.ends, 6 * i, placement.ends, 6 * j);
+  return collision.capsules[i].radius + collision.capsules[j].radius - Math.sqrt(segmentResult[0]);
 }
 
 /** Every checked pair deeper than `PENETRATION_TOLERANCE`, from placed capsules. Allocation-free. */

@@ -1,31 +1,31 @@
 /**
  * The distance between two line segments in space — the one primitive of the capsule collision
  * model (two capsules intersect exactly when the distance of their axes is below the sum of their
- * radii). Allocation-free; the closest points' parameters are left in `closestSegmentParameters`.
+ * radii). Allocation-free: the segments are read from arrays and the result written to
+ * `segmentResult`, because V8 boxes doubles passed to or returned from calls it does not inline.
  */
 
-/** Parameters s (on the first segment) and t (on the second) of the last call's closest points. */
-export const closestSegmentParameters = new Float64Array(2);
+/** [squared distance, s on the first segment, t on the second] of the last call. */
+export const segmentResult = new Float64Array(3);
 
 function clamp01(x: number): number {
   return x < 0 ? 0 : x > 1 ? 1 : x;
 }
 
 /**
- * Squared distance between segments p0 + s·(p1 − p0) and q0 + t·(q1 − q0), s, t ∈ [0, 1],
- * given as scalar coordinates. Exact up to rounding; degenerate (point) segments are fine.
+ * Squared distance between segments p[po..po+3] → p[po+3..po+6] and q[qo..qo+3] → q[qo+3..qo+6],
+ * into `segmentResult[0]` (closest-point parameters in [1], [2]). Exact up to rounding;
+ * degenerate (point) and parallel segments are fine.
  *
- * Minimises |r + s·d1 − t·d2|² (r = p0 − q0): for fixed s the best t is clamp((r·d2 + s·d1·d2)/|d2|²);
- * the unconstrained minimum of the quadratic is taken, clamped, and re-solved on the boundary edge
- * it leaves the square through — the minimum of a convex quadratic on a square lies where its
- * clamped partial minimisers agree.
+ * Minimises |r + s·d1 − t·d2|² (r = p0 − q0) over the unit square: the unconstrained minimum of
+ * the quadratic, s clamped, the best t for it, and if that t leaves [0, 1] it is clamped and the
+ * best s for it taken — for a convex quadratic this lands on the minimum of the square.
  */
-export function segmentDistanceSquared(
-  p0x: number, p0y: number, p0z: number, p1x: number, p1y: number, p1z: number,
-  q0x: number, q0y: number, q0z: number, q1x: number, q1y: number, q1z: number,
-): number {
-  const d1x = p1x - p0x, d1y = p1y - p0y, d1z = p1z - p0z;
-  const d2x = q1x - q0x, d2y = q1y - q0y, d2z = q1z - q0z;
+export function segmentDistanceSquared(p: ArrayLike<number>, po: number, q: ArrayLike<number>, qo: number): void {
+  const p0x = p[po], p0y = p[po + 1], p0z = p[po + 2];
+  const q0x = q[qo], q0y = q[qo + 1], q0z = q[qo + 2];
+  const d1x = p[po + 3] - p0x, d1y = p[po + 4] - p0y, d1z = p[po + 5] - p0z;
+  const d2x = q[qo + 3] - q0x, d2y = q[qo + 4] - q0y, d2z = q[qo + 5] - q0z;
   const rx = p0x - q0x, ry = p0y - q0y, rz = p0z - q0z;
   const a = d1x * d1x + d1y * d1y + d1z * d1z;
   const e = d2x * d2x + d2y * d2y + d2z * d2z;
@@ -57,8 +57,8 @@ export function segmentDistanceSquared(
       }
     }
   }
-  closestSegmentParameters[0] = s;
-  closestSegmentParameters[1] = t;
   const dx = rx + s * d1x - t * d2x, dy = ry + s * d1y - t * d2y, dz = rz + s * d1z - t * d2z;
-  return dx * dx + dy * dy + dz * dz;
+  segmentResult[0] = dx * dx + dy * dy + dz * dz;
+  segmentResult[1] = s;
+  segmentResult[2] = t;
 }
