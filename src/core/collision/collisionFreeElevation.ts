@@ -29,7 +29,7 @@ import { type FkData, updateJointPath } from "../forwardKinematics.ts";
 import { type Quat, axisAngleQuat, quat, rotateVec3 } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArc, setFullCircle } from "../limits/circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArc, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
 import {
   type ElevationIntervals,
   type ShoulderFamily,
@@ -523,4 +523,68 @@ export function feasibleElevationOutside(
   collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free);
   if (options.limits === false) return arcsToElevationIntervals(_free, out);
   return arcsToElevationIntervals(intersectArcSets(_free, _limitArcs, _both), out);
+}
+
+const GOLDEN = 0.5 * (Math.sqrt(5) - 1);
+const SEARCH_POINTS = 48;
+
+
+/**
+ * The δ within `arcs` where the upper arm and forearm of the last `collisionFreeDeltaArcs` request
+ * go least deep into the body, and that depth (metres), into `out` [δ, depth]. A search, not an
+ * exact answer (used only when no elevation is free): 48 points over the arcs (their ends and the
+ * request among them), then golden-section refinement around the best to 1e-9 rad. Ties go to
+ * the point nearest the request.
+ */
+export function leastPenetratingDelta(arcs: ArcSet, requested: number, out: Float64Array): Float64Array {
+  let total = 0;
+  for (let k = 0; k < arcs.count; k++) total += arcs.length[k];
+  let best = requested, bestDepth = Infinity, bestStep = 0, bestLo = requested, bestHi = requested;
+  const consider = (x: number, lo: number, hi: number, step: number) => {
+    const d = armBodyDepthAt(x);
+    if (d < bestDepth - 1e-15 || (d <= bestDepth + 1e-15 && Math.abs(x - requested) < Math.abs(best - requested))) {
+      best = x;
+      bestDepth = d;
+      bestStep = step;
+      bestLo = lo;
+      bestHi = hi;
+    }
+  };
+  for (let k = 0; k < arcs.count; k++) {
+    const from = arcs.start[k], length = arcs.length[k];
+    const n = Math.max(2, Math.ceil((SEARCH_POINTS * length) / Math.max(total, 1e-12)));
+    const step = length / (n - 1);
+    for (let i = 0; i < n; i++) consider(from + i * step, from, from + length, step);
+    const r = from + wrapFrom(requested, from);
+    if (r <= from + length) consider(r, from, from + length, step);
+  }
+  // Golden section on [best − step, best + step] within its arc.
+  let a = Math.max(bestLo, best - bestStep), b = Math.min(bestHi, best + bestStep);
+  let x1 = b - GOLDEN * (b - a), x2 = a + GOLDEN * (b - a);
+  let f1 = armBodyDepthAt(x1), f2 = armBodyDepthAt(x2);
+  for (let i = 0; i < 60 && b - a > 1e-9; i++) {
+    if (f1 <= f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - GOLDEN * (b - a);
+      f1 = armBodyDepthAt(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + GOLDEN * (b - a);
+      f2 = armBodyDepthAt(x2);
+    }
+  }
+  const x = 0.5 * (a + b);
+  const fx = armBodyDepthAt(x);
+  if (fx < bestDepth) {
+    best = x;
+    bestDepth = fx;
+  }
+  out[0] = best;
+  out[1] = bestDepth;
+
+  return out;
 }

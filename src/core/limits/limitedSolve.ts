@@ -33,13 +33,26 @@ import { jointRotation, swingTwistAngles } from "../jointRotation.ts";
 import { type Quat, axisAngleQuat, multiplyConjQuat, multiplyQuat, multiplyQuatConj, quat, rotateVec3, rotationYQuat } from "../math/quat.ts";
 import { type Vec3, cross3, dot3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { createArcSet, nearestInArcSet } from "./circleArcs.ts";
+import { type ArcSet, createArcSet, nearestInArcSet, setFullCircle } from "./circleArcs.ts";
+import { type CollisionModel, collisionModelOf } from "../collision/bodyCollisionModel.ts";
+import { collisionFreeDeltaArcs, intersectArcSets, leastPenetratingDelta } from "../collision/collisionFreeElevation.ts";
 import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { type ShoulderExcess, type ShoulderLimit, shoulderExcess } from "./shoulderLimit.ts";
 import { hypot2, hypot3 } from "../math/hypot.ts";
 
 export type LimitMode = "off" | "clamp";
+
+/** `avoid`: keep the upper arm and forearm outside the torso, neck and head (docs/limits.md). */
+export type CollisionMode = "ignore" | "avoid";
+
+/** What a solve with `collisions: "avoid"` found: whether the arm is outside, else how deep it had to stay in. */
+export interface AvoidanceReport {
+  /** True when an elevation (within the limits, if clamped) keeps the arm outside the body. */
+  free: boolean;
+  /** How deep the upper arm or forearm is in the torso, neck or head (metres; 0 when free). */
+  depth: number;
+}
 
 /**
  * The solve's status with limits: `limited` when no elevation keeps the arm within its limits
@@ -48,15 +61,30 @@ export type LimitMode = "off" | "clamp";
  */
 export type LimitedArmStatus = ArmStatus | "limited";
 
+/**
+ * With `collisions: "avoid"` also `penetrating`: the target is reached within the limits, but no
+ * elevation keeps the arm outside the body (the arm is where it goes least deep; see `avoidance`).
+ */
+export type AvoidingArmStatus = LimitedArmStatus | "penetrating";
+
 export interface SolveLimitOptions {
   /** Default `"off"`: the plain solve, limits ignored. */
   readonly limits?: LimitMode;
   /** Default: the model's own (`limitModelOf`). */
   readonly limitModel?: LimitModel;
+  /** Default `"ignore"`. `"avoid"` solves at the elevation nearest the request that keeps the arm outside the body. */
+  readonly collisions?: CollisionMode;
+  /** Default: the model's own (`collisionModelOf`). */
+  readonly collisionModel?: CollisionModel;
+  /** Filled by a solve with `collisions: "avoid"`. */
+  readonly avoidance?: AvoidanceReport;
 }
 
 const _family = createShoulderFamily();
 const _arcs = createArcSet();
+const _free = createArcSet();
+const _both = createArcSet();
+const _least = new Float64Array(2);
 const _excess: ShoulderExcess = { cone: 0, twist: 0 };
 const _q = quat();
 const _r = quat();
@@ -138,6 +166,35 @@ export function projectShoulderOntoLimits(limit: ShoulderLimit, q: Quat): Quat {
   return q;
 }
 
+/**
+ * The solve among the elevations `allowed` (the limits' arcs, or the whole circle) that also keeps
+ * the upper arm and forearm outside the body: the nearest such elevation to the request, or, if
+ * there is none, the allowed elevation where the arm goes least deep (status `penetrating`).
+ */
+function solveOutside(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, options: SolveLimitOptions, allowed: ArcSet): AvoidingArmStatus {
+  const collision = options.collisionModel ?? collisionModelOf(model);
+  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free);
+  intersectArcSets(_free, allowed, _both);
+  const requested = -ik.elevation;
+  const report = options.avoidance;
+  if (_both.count > 0) {
+    ik.elevation = -nearestInArcSet(_both, requested);
+    if (report) {
+      report.free = true;
+      report.depth = 0;
+    }
+    return solveArm(model, chain, pose, data, ik).status;
+  }
+  leastPenetratingDelta(allowed, requested, _least);
+  ik.elevation = -_least[0];
+  if (report) {
+    report.free = false;
+    report.depth = _least[1];
+  }
+  solveArm(model, chain, pose, data, ik);
+  return ik.status === "ok" ? "penetrating" : ik.status;
+}
+
 /** Bisection steps along the way to the target in the limited case: 2⁻³⁰ of the way. */
 const APPROACH_STEPS = 30;
 const _from = vec3();
@@ -168,13 +225,36 @@ export function solveArmWithLimits(
   pose: Pose,
   data: FkData,
   ik: ArmIk,
+  options: SolveLimitOptions & { readonly collisions: "avoid" },
+): AvoidingArmStatus;
+export function solveArmWithLimits(
+  model: BodyModel,
+  chain: ArmChain,
+  pose: Pose,
+  data: FkData,
+  ik: ArmIk,
+  options?: SolveLimitOptions & { readonly collisions?: "ignore" },
+): LimitedArmStatus;
+export function solveArmWithLimits(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, options?: SolveLimitOptions): AvoidingArmStatus;
+export function solveArmWithLimits(
+  model: BodyModel,
+  chain: ArmChain,
+  pose: Pose,
+  data: FkData,
+  ik: ArmIk,
   options: SolveLimitOptions = {},
-): LimitedArmStatus {
+): AvoidingArmStatus {
   const mode = options.limits ?? "off";
-  if (mode === "off") return solveArm(model, chain, pose, data, ik).status;
-  if (mode !== "clamp") throw new RangeError(`limits: expected "off" or "clamp", got ${JSON.stringify(mode)}`);
+  const collisions = options.collisions ?? "ignore";
+  if (collisions !== "ignore" && collisions !== "avoid") throw new RangeError(`collisions: expected "ignore" or "avoid", got ${JSON.stringify(collisions)}`);
+  if (mode === "off" && collisions === "ignore") return solveArm(model, chain, pose, data, ik).status;
+  if (mode !== "clamp" && mode !== "off") throw new RangeError(`limits: expected "off" or "clamp", got ${JSON.stringify(mode)}`);
   if (!Number.isFinite(ik.elevation)) throw new TypeError("elevation: expected a finite number");
   const limits = options.limitModel ?? limitModelOf(model);
+  if (mode === "off") {
+    feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
+    return solveOutside(model, chain, pose, data, ik, options, setFullCircle(_arcs));
+  }
 
   const wristOffset = model.joints[chain.wrist].dofOffset;
   for (let k = 0; k < 3; k++) {
@@ -186,8 +266,14 @@ export function solveArmWithLimits(
   feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
   const requested = -ik.elevation;
   if (_arcs.count > 0) {
+    if (collisions === "avoid") return solveOutside(model, chain, pose, data, ik, options, _arcs);
     ik.elevation = -nearestInArcSet(_arcs, requested);
     return solveArm(model, chain, pose, data, ik).status;
+  }
+  if (options.avoidance) {
+    // No elevation within the limits at all: the limited pose below, collisions not considered.
+    options.avoidance.free = false;
+    options.avoidance.depth = Number.NaN;
   }
 
   ik.elevation = -leastViolatingDelta(limits.shoulder, _family, requested);
