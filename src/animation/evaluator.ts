@@ -21,6 +21,9 @@ import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts"
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
+import { contactTarget } from "./skinContact.ts";
+import { collisionModelOf } from "../core/collision/bodyCollisionModel.ts";
+import { avoidingElevation } from "../core/collision/avoidingElevation.ts";
 import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
 import { catmullRomPoint, linePoint } from "./pathCurve.ts";
@@ -43,13 +46,35 @@ export interface AnimationEvaluator {
   readonly target: Vec3;
   readonly before: Vec3;
   readonly after: Vec3;
+  readonly options: EvaluatorOptions;
+  /** Collision avoidance: the elevation each arm was solved at, the time of that frame, and the depth left (metres). */
+  readonly avoidance: { readonly elevation: Record<Side, number>; readonly time: Record<Side, number>; readonly depth: Record<Side, number> };
+  /** The time being evaluated. */
+  time: number;
 }
+
+export interface EvaluatorOptions {
+  /** Contacts put the articulator's skin on the body's skin (`contactTarget`), not its point on the landmark. Default false. */
+  readonly skinContacts?: boolean;
+  /**
+   * `"avoid"`: path and contact segments solve at the keyed elevation if it keeps the upper arm and
+   * forearm outside the body, else at the nearer end of the blocked stretch — continuous from frame
+   * to frame (`avoidingElevation`). Default `"ignore"`.
+   */
+  readonly collisions?: "ignore" | "avoid";
+}
+
+/** Frames closer than this (seconds) count as consecutive for the avoidance's continuity. */
+const CONSECUTIVE = 0.1;
 
 function armTrackDofCount(model: BodyModel): number {
   return Math.max(trackDofs(model, "leftArm").length, trackDofs(model, "rightArm").length);
 }
 
-export function createEvaluator(model: BodyModel): AnimationEvaluator {
+export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}): AnimationEvaluator {
+  if (options.collisions !== undefined && options.collisions !== "ignore" && options.collisions !== "avoid") {
+    throw new RangeError(`collisions: expected "ignore" or "avoid", got ${JSON.stringify(options.collisions)}`);
+  }
   const armDofs = armTrackDofCount(model);
   const ik = (side: Side) => createArmIk(side, createArticulator(model, side, `${side}MiddleTip`));
   return {
@@ -65,6 +90,9 @@ export function createEvaluator(model: BodyModel): AnimationEvaluator {
     target: vec3(),
     before: vec3(),
     after: vec3(),
+    options: { ...options },
+    avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 } },
+    time: 0,
   };
 }
 
@@ -142,8 +170,12 @@ function sameArticulator(a: Articulator, b: Articulator): boolean {
 /** Where key `k`'s articulator goes at this frame: its contact point now, or its keyed target. */
 function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 {
   const arm = k.arm!;
-  return arm.contact ? contactPoint(ev.model, pose, ev.fk, arm.contact, out) : copy3(out, arm.target);
+  if (!arm.contact) return copy3(out, arm.target);
+  if (ev.options.skinContacts) return contactTarget(ev.model, pose, ev.fk, arm.contact, arm.articulator, out);
+  return contactPoint(ev.model, pose, ev.fk, arm.contact, out);
 }
+
+const _choice = new Float64Array(2);
 
 /** Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in `ev.ik[side]`). */
 function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3): void {
@@ -152,6 +184,15 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   ik.articulator = arm.articulator;
   ik.mode = arm.mode;
   copy3(ik.target, target);
+  if (ev.options.collisions === "avoid") {
+    const a = ev.avoidance;
+    const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
+    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collisionModelOf(ev.model), previous, _choice);
+    ik.elevation = _choice[0];
+    a.elevation[side] = _choice[0];
+    a.time[side] = ev.time;
+    a.depth[side] = _choice[1];
+  }
   solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
   ev.status[side] = ik.status;
 }
@@ -228,6 +269,7 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
 export function evaluate(animation: Animation, time: number, pose: Pose, evaluator: AnimationEvaluator): Pose {
   if (!Number.isFinite(time)) throw new TypeError(`time: expected a finite number of seconds, got ${String(time)}`);
   const tracks = animation.tracks;
+  evaluator.time = time;
   evaluateFkTrack(tracks.torso, time, pose);
   evaluateFkTrack(tracks.leftHand, time, pose);
   evaluateFkTrack(tracks.rightHand, time, pose);
