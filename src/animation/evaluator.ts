@@ -201,7 +201,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
 function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key): void {
   writeAngles(pose, dofs, k.angles);
   const arm = k.arm!;
-  if (!arm.contact) return;
+  if (!arm.contact && ev.options.collisions !== "avoid") return;
+  // With avoidance a key on its own is placed by its IK parameters too, so a path ends where it arrived.
   ev.ik[side].wrist.set(arm.wrist);
   ev.ik[side].elevation = arm.elevation;
   solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA));
