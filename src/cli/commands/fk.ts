@@ -4,16 +4,17 @@
  */
 import { bodyJson } from "../bodyJson.ts";
 import { violationsJson } from "../limitsJson.ts";
+import { penetrationsJson } from "../collisionJson.ts";
 import { modelContext } from "../modelContext.ts";
 import { parseRequest, poseField, requestPose, requirePresent, statureField } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 export const fkCommand: Command = {
-  summary: '{ "pose" } → { "pose", "positions", "landmarks", "violations" }: world positions by forward kinematics',
+  summary: '{ "pose" } → { "pose", "positions", "landmarks", "violations", "penetrations" }: world positions by forward kinematics',
   run(request) {
     const req = parseRequest({ stature: statureField, pose: poseField }, `an fk request { "pose", "stature"? }`, request);
     const context = modelContext(req.stature);
     const pose = requestPose(context, requirePresent(req.pose, "pose", "a pose { \"root\"?, \"joints\"? }"));
-    return { ...bodyJson(context, pose), violations: violationsJson(context, pose) };
+    return { ...bodyJson(context, pose), violations: violationsJson(context, pose), penetrations: penetrationsJson(context.model, pose, context.fk) };
   },
 };

@@ -8,6 +8,7 @@ import { DocumentError } from "../../formats/documentError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
+import { penetrationsJson } from "../collisionJson.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
@@ -20,7 +21,7 @@ const fpsField = z
   .optional();
 
 export const sampleCommand: Command = {
-  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks" }] }: a project sampled frame by frame',
+  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations" }] }: a project sampled frame by frame',
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: fpsField }, `a sample request { "project", "fps"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
@@ -34,7 +35,7 @@ export const sampleCommand: Command = {
     const fk = createFkData(project.model);
     const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);
-      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk) };
+      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
     });
     return { frames };
   },

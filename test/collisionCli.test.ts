@@ -1,0 +1,43 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import { commands } from "../src/cli/commands/index.ts";
+import { RequestError } from "../src/cli/requestError.ts";
+
+type Json = Record<string, unknown> & { [key: string]: any }; // eslint-disable-line @typescript-eslint/no-explicit-any
+const run = (name: string, request: unknown): Json => commands[name].run(JSON.parse(JSON.stringify(request))) as Json;
+
+describe("CLI: penetrations", () => {
+  it("fk lists which capsules enter which, in millimetres, and none for the rest pose", () => {
+    expect(run("fk", { pose: {} }).penetrations).toEqual([]);
+    // Swung forward 120° with the elbow fully bent: the hand goes into the chest.
+    const res = run("fk", { pose: { joints: { rightUpperArm: { angles: [120, 0, 0] }, rightLowerArm: { angles: [150] } } } });
+    expect(res.penetrations.length).toBeGreaterThan(0);
+    expect(res.penetrations[0]).toEqual({ a: "rightForearm", b: "chest", depth: expect.any(Number) });
+    expect(res.penetrations[0].depth).toBeGreaterThan(10);
+  });
+
+  it('solve with "collisions": "avoid" takes the arm out of the torso for a target behind the back', () => {
+    const request = { arm: "right", articulator: "rightIndexTip", target: [-0.4, 0.85, -0.2], elevation: -40, limits: "clamp" };
+    const plain = run("solve", request);
+    expect(plain.penetrations.some((p: Json) => p.a === "rightForearm")).toBe(true);
+    expect(plain.avoidance).toBeUndefined();
+    const avoided = run("solve", { ...request, collisions: "avoid" });
+    expect(avoided.status).toBe("ok");
+    expect(avoided.penetrations).toEqual([]);
+    expect(avoided.avoidance).toEqual({ free: true, depth: 0 });
+    expect(avoided.violations).toEqual([]);
+  });
+
+  it("solve rejects an unknown collisions mode, naming the field", () => {
+    expect(() => run("solve", { arm: "right", articulator: "rightIndexTip", target: [0, 1, 0], collisions: "dodge" })).toThrow(RequestError);
+    expect(() => run("solve", { arm: "right", articulator: "rightIndexTip", target: [0, 1, 0], collisions: "dodge" })).toThrow(/^collisions: /);
+  });
+
+  it("sample reports penetrations per frame (FOOD's fingertips on the lips)", () => {
+    const project = JSON.parse(readFileSync(new URL("../examples/signs/food.json", import.meta.url), "utf8"));
+    const res = run("sample", { project, fps: 30 });
+    const hit = res.frames.filter((f: Json) => f.penetrations.length > 0);
+    expect(hit.length).toBeGreaterThan(0);
+    expect(hit[0].penetrations[0].b).toBe("head");
+  });
+});
