@@ -18,3 +18,4 @@ export * from "./bodySpec.ts";
 export { buildBodyModel, mirrorJointSpec } from "./bodyModelBuilder.ts";
 export { defaultBodySpec } from "./defaultProportions.ts";
 export * from "./avatarModel.ts";
+export * from "./collision/index.ts";

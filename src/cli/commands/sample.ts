@@ -10,6 +10,7 @@ import { sampleProject } from "../../formats/sampleProject.ts";
 import { frameCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
+import { penetrationsJson } from "../collisionJson.ts";
 import { modelContext } from "../modelContext.ts";
 import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
@@ -22,7 +23,7 @@ const fpsField = z
   .optional();
 
 export const sampleCommand: Command = {
-  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks" }] }: a project sampled frame by frame',
+  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations" }] }: a project sampled frame by frame',
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField }, `a sample request { "project", "fps"?, "avatar"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
@@ -39,7 +40,7 @@ export const sampleCommand: Command = {
     const fk = createFkData(project.model);
     const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);
-      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk) };
+      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
     });
     return { frames };
   },

@@ -1,0 +1,590 @@
+/**
+ * The elevations at which one arm's upper arm and forearm stay outside the torso, neck and head,
+ * for a given target, articulator and wrist — found by exact root finding, not by sampling.
+ *
+ * For a fixed solve everything below the shoulder turns rigidly about the line shoulder → target
+ * as the elevation changes: q(δ) = P·R_y(δ)·Q (`feasibleElevation.ts`), so every point of the
+ * upper arm and the forearm runs on a circle about that line, p(δ) = O + cos δ·U + sin δ·V with
+ * |U| = |V| = ρ (its distance from the line) and U ⊥ V. For one arm capsule against one body
+ * capsule let g(δ) = (distance of their axes) − (sum of radii); the arm enters the body where
+ * g < 0. g is continuous and, because every point of the arm segment moves at most
+ * 2·ρmax·sin(|Δδ|/2) ≤ ρmax·|Δδ| (ρmax: the larger ρ of the segment's two ends), it obeys
+ *
+ *   |g(δ₁) − g(δ₀)| ≤ ρmax·|δ₁ − δ₀|  and  ≤ 2·ρmax·sin(|δ₁ − δ₀|/2).
+ *
+ * So an interval [a, b] whose end values have one sign and satisfy |g(a)| + |g(b)| > ρmax·(b − a),
+ * or min(|g(a)|, |g(b)|) > 2·ρmax·sin((b − a)/4), provably contains no zero. Starting from 16
+ * pieces of the circle, pieces that cannot be excluded are halved (depth first, left to right);
+ * a piece whose ends differ in sign and that has shrunk below `ISOLATION_WIDTH` holds the zero,
+ * which is then bisected to machine precision. The zeros split the circle into runs of one sign:
+ * the runs where g < 0 are removed from the circle. What this can miss is a graze inside one
+ * piece narrower than `ISOLATION_WIDTH` with both ends outside: a dip of g below zero by less than
+ * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see.
+ */
+import type { ArmChain } from "../armChain.ts";
+import type { ArmIk } from "../armIk.ts";
+import { shoulderFrame } from "../armGeometry.ts";
+import type { BodyModel } from "../bodyModel.ts";
+import { type FkData, updateJointPath } from "../forwardKinematics.ts";
+import { type Quat, axisAngleQuat, quat, rotateVec3 } from "../math/quat.ts";
+import { type Vec3, vec3 } from "../math/vec3.ts";
+import type { Pose } from "../pose.ts";
+import { type ArcSet, createArcSet, intersectArc, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
+import {
+  type ElevationIntervals,
+  type ShoulderFamily,
+  arcsToElevationIntervals,
+  createShoulderFamily,
+  feasibleDeltaArcs,
+} from "../limits/feasibleElevation.ts";
+import { type LimitModel, limitModelOf } from "../limits/limitModel.ts";
+import { type CollisionModel, collisionModelOf } from "./bodyCollisionModel.ts";
+import { type CapsulePlacement, createCapsulePlacement, placeCapsule } from "./capsulePlacement.ts";
+import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
+
+const TURN = 2 * Math.PI;
+/** Below this width (radians) a piece with a sign change is taken to hold one zero. */
+export const ISOLATION_WIDTH = 1e-7;
+const START_PIECES = 8;
+
+/**
+ * The circles of the arm's capsule ends for the last `armCircles` call: for capsule end k
+ * (0, 1: upper arm a, b; 2, 3: forearm a, b) O at [9k, 9k + 3), U at [9k + 3, …), V at [9k + 6, …).
+ */
+const _circles = new Float64Array(36);
+const _rho = new Float64Array(4);
+const _armRadius = new Float64Array(2);
+const _elbow: Quat = quat();
+const _p: Vec3 = vec3();
+const _c: Vec3 = vec3();
+const _w: Vec3 = vec3();
+const _axis: Vec3 = vec3();
+const _shoulder: Vec3 = vec3();
+
+/** v (right-arm form, canonical child coordinates) → world direction: P, the mirror, the collar. */
+function toWorld(chain: ArmChain, P: Quat, collar: Quat, v: Vec3, out: Float64Array, o: number): void {
+  rotateVec3(_w, P, v);
+  if (chain.mirrored) _w[0] = -_w[0];
+  rotateVec3(_w, collar, _w);
+  out[o] = _w[0];
+  out[o + 1] = _w[1];
+  out[o + 2] = _w[2];
+}
+
+/** Circle of one arm point given in right-arm form as c = Q·p (the shoulder's child frame). */
+function circleOf(chain: ArmChain, P: Quat, collar: Quat, c: Vec3, k: number): void {
+  const o = 9 * k;
+  _p[0] = 0;
+  _p[1] = c[1];
+  _p[2] = 0;
+  toWorld(chain, P, collar, _p, _circles, o);
+  _circles[o] += _shoulder[0];
+  _circles[o + 1] += _shoulder[1];
+  _circles[o + 2] += _shoulder[2];
+  _p[0] = c[0];
+  _p[1] = 0;
+  _p[2] = c[2];
+  toWorld(chain, P, collar, _p, _circles, o + 3);
+  _p[0] = c[2];
+  _p[1] = 0;
+  _p[2] = -c[0];
+  toWorld(chain, P, collar, _p, _circles, o + 6);
+  _rho[k] = Math.sqrt(c[0] * c[0] + c[2] * c[2]);
+}
+
+/** A point of an arm joint's frame in the right arm's form (the left arm's are reflected). */
+function rightForm(chain: ArmChain, v: ArrayLike<number>, out: Vec3): Vec3 {
+  out[0] = chain.mirrored ? -v[0] : v[0];
+  out[1] = v[1];
+  out[2] = v[2];
+  return out;
+}
+
+/**
+ * Fills the circles of the upper arm's and forearm's capsule ends for the solve described by
+ * `family` (after `feasibleDeltaArcs` on the same request). Places the collar through FK in `data`.
+ */
+function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, family: ShoulderFamily, collision: CollisionModel): void {
+  const collar = shoulderFrame(model, chain, pose, data, _shoulder);
+  const arm = collision.arms[chain.side];
+  const upper = collision.capsules[arm.upperArm], fore = collision.capsules[arm.forearm];
+  _armRadius[0] = upper.radius;
+  _armRadius[1] = fore.radius;
+  rotateVec3(_c, family.Q, rightForm(chain, upper.a, _p));
+  circleOf(chain, family.P, collar, _c, 0);
+  rotateVec3(_c, family.Q, rightForm(chain, upper.b, _p));
+  circleOf(chain, family.P, collar, _c, 1);
+  // Forearm points: through the elbow offset and the elbow's flexion γ.
+  const elbow = model.joints[chain.elbow];
+  rightForm(chain, elbow.dofs[0].axis, _axis);
+  if (chain.mirrored) {
+    // An axis is a pseudo-vector: the reflected joint's axis is −S·a.
+    _axis[0] = -_axis[0];
+    _axis[1] = -_axis[1];
+    _axis[2] = -_axis[2];
+  }
+  axisAngleQuat(_elbow, _axis, family.gamma);
+  for (let k = 0; k < 2; k++) {
+    rightForm(chain, k === 0 ? fore.a : fore.b, _p);
+    rotateVec3(_c, _elbow, _p);
+    rightForm(chain, elbow.offset, _p);
+    _c[0] += _p[0];
+    _c[1] += _p[1];
+    _c[2] += _p[2];
+    rotateVec3(_c, family.Q, _c);
+    circleOf(chain, family.P, collar, _c, 2 + k);
+  }
+}
+
+// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, the sum of radii.
+let _e0 = 0, _e1 = 0, _sumRadii = 0;
+const _armSegment = new Float64Array(6);
+const _bodySegment = new Float64Array(6);
+/** [δ in, g(δ) out] of `clearance`: passed through an array so that V8 boxes nothing. */
+const _g = new Float64Array(2);
+
+/** g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres). */
+function clearance(): void {
+  const delta = _g[0];
+  const c = Math.cos(delta), s = Math.sin(delta);
+  const C = _circles, A = _armSegment;
+  const a = 9 * _e0, b = 9 * _e1;
+  A[0] = C[a] + c * C[a + 3] + s * C[a + 6];
+  A[1] = C[a + 1] + c * C[a + 4] + s * C[a + 7];
+  A[2] = C[a + 2] + c * C[a + 5] + s * C[a + 8];
+  A[3] = C[b] + c * C[b + 3] + s * C[b + 6];
+  A[4] = C[b + 1] + c * C[b + 4] + s * C[b + 7];
+  A[5] = C[b + 2] + c * C[b + 5] + s * C[b + 8];
+  segmentDistanceSquared(A, 0, _bodySegment, 0);
+  _g[1] = Math.sqrt(segmentResult[0]) - _sumRadii;
+}
+
+function clearanceAt(delta: number): number {
+  _g[0] = delta;
+  clearance();
+  return _g[1];
+}
+
+const STACK_DEPTH = 4 * 64;
+const _stack = new Float64Array(STACK_DEPTH);
+/** Sign changes of the current pair, in increasing δ: position and whether g goes below zero there. */
+const _zeroAt = new Float64Array(64);
+const _zeroEnters = new Uint8Array(64);
+let _zeroCount = 0;
+const _root = new Float64Array(4);
+
+/**
+ * The zero in [a, b] (g(a), g(b) of different signs) to machine precision, by the Illinois
+ * variant of regula falsi (superlinear, and never leaves the bracket); into `_root[0]`.
+ */
+function refineZero(): void {
+  let a = _root[0], ga = _root[1], b = _root[2], gb = _root[3];
+  let side = 0;
+  for (let i = 0; i < 80; i++) {
+    let x = (a * gb - b * ga) / (gb - ga);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    if (x <= a || x >= b) break;
+    const gx = clearanceAt(x);
+    if (gx === 0) {
+      a = b = x;
+      break;
+    }
+    if (gx < 0 === gb < 0) {
+      b = x;
+      gb = gx;
+      if (side === -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = x;
+      ga = gx;
+      if (side === 1) gb *= 0.5;
+      side = 1;
+    }
+    if (b - a <= 1e-15) break;
+  }
+  _root[0] = 0.5 * (a + b);
+}
+
+/**
+ * Finds every sign change of g on the arc [from, from + length] (see the file comment), in
+ * increasing order. Returns whether g(from) < 0.
+ */
+function isolateZeros(L: number, from: number, length: number): boolean {
+  _zeroCount = 0;
+  const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
+  const step = length / pieces;
+  const end = from + length;
+  const g0 = clearanceAt(from);
+  let top = 0;
+  // The pieces are pushed right to left, so that the stack hands them out left to right.
+  let gRight = length >= TURN ? g0 : clearanceAt(end); // on the whole circle g(π) = g(−π)
+  for (let piece = pieces - 1; piece >= 0; piece--) {
+    const a = from + piece * step;
+    const b = piece === pieces - 1 ? end : a + step;
+    const ga = piece === 0 ? g0 : clearanceAt(a);
+    _stack[top++] = a;
+    _stack[top++] = ga;
+    _stack[top++] = b;
+    _stack[top++] = gRight;
+    gRight = ga;
+  }
+  while (top > 0) {
+    const gB = _stack[--top], b = _stack[--top], gA = _stack[--top], a = _stack[--top];
+    const w = b - a;
+    const belowA = gA < 0, belowB = gB < 0;
+    if (belowA === belowB) {
+      const ma = Math.abs(gA), mb = Math.abs(gB);
+      if (ma + mb > L * w || Math.min(ma, mb) > 2 * L * Math.sin(0.25 * w)) continue;
+      if (w <= ISOLATION_WIDTH) continue; // a graze shallower than L·w/2: see the file comment
+    } else if (w <= ISOLATION_WIDTH) {
+      if (_zeroCount < _zeroAt.length) {
+        _root[0] = a;
+        _root[1] = gA;
+        _root[2] = b;
+        _root[3] = gB;
+        refineZero();
+        _zeroAt[_zeroCount] = _root[0];
+        _zeroEnters[_zeroCount++] = belowB ? 1 : 0;
+      }
+      continue;
+    }
+    if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
+    const m = 0.5 * (a + b);
+    const gm = clearanceAt(m);
+    _stack[top++] = m;
+    _stack[top++] = gm;
+    _stack[top++] = b;
+    _stack[top++] = gB;
+    _stack[top++] = a;
+    _stack[top++] = gA;
+    _stack[top++] = m;
+    _stack[top++] = gm;
+  }
+  return g0 < 0;
+}
+
+/** Removes [a, b] from `free` (b − a < 2π). */
+function removeRun(free: ArcSet, a: number, b: number): void {
+  if (b - a >= TURN) free.count = 0;
+  else intersectArc(free, b, TURN - (b - a));
+}
+
+/** Edges of a run cut off by the end of the searched arc go this far past it, so that no sliver of it stays free. */
+const EDGE = 1e-12;
+const _searchStart = new Float64Array(16);
+const _searchLength = new Float64Array(16);
+
+/**
+ * Removes from `free` the runs of δ where the current pair's g < 0, searching only where `free`
+ * still has room (what earlier pairs removed is not searched again).
+ */
+function removeInside(free: ArcSet, L: number): void {
+  const arcs = free.count;
+  for (let k = 0; k < arcs; k++) {
+    _searchStart[k] = free.start[k];
+    _searchLength[k] = free.length[k];
+  }
+  for (let k = 0; k < arcs; k++) {
+    const from = _searchStart[k], length = _searchLength[k];
+    const startsInside = isolateZeros(L, from, length);
+    if (length >= TURN) {
+      // The whole circle: runs below zero wrap round.
+      if (_zeroCount === 0) {
+        if (startsInside) free.count = 0;
+        continue;
+      }
+      for (let z = 0; z < _zeroCount; z++) {
+        if (!_zeroEnters[z]) continue;
+        let to = Number.NaN;
+        for (let j = z + 1; j < _zeroCount && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j];
+        for (let j = 0; j < z && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j] + TURN;
+        if (!Number.isNaN(to)) removeRun(free, _zeroAt[z], to);
+      }
+      continue;
+    }
+    let runStart = startsInside ? from - EDGE : Number.NaN;
+    for (let z = 0; z < _zeroCount; z++) {
+      if (_zeroEnters[z]) runStart = _zeroAt[z];
+      else if (!Number.isNaN(runStart)) {
+        removeRun(free, runStart, _zeroAt[z]);
+        runStart = Number.NaN;
+      }
+    }
+    if (!Number.isNaN(runStart)) removeRun(free, runStart, from + length + EDGE);
+  }
+  // Drop what the cuts leave of zero length.
+  let n = 0;
+  for (let k = 0; k < free.count; k++) {
+    if (free.length[k] <= EDGE) continue;
+    free.start[n] = free.start[k];
+    free.length[n++] = free.length[k];
+  }
+  free.count = n;
+}
+
+const _placement = new WeakMap<CollisionModel, CapsulePlacement>();
+
+function placementOf(collision: CollisionModel): CapsulePlacement {
+  let p = _placement.get(collision);
+  if (!p) {
+    p = createCapsulePlacement(collision);
+    _placement.set(collision, p);
+  }
+  return p;
+}
+
+function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: number, body: number): number {
+  _e0 = 2 * armSegment;
+  _e1 = 2 * armSegment + 1;
+  _sumRadii = _armRadius[armSegment] + collision.capsules[body].radius;
+  const o = 6 * body;
+  for (let k = 0; k < 6; k++) _bodySegment[k] = ends[o + k];
+  return Math.max(_rho[_e0], _rho[_e1]);
+}
+
+/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and a[j..j+3]. */
+function segmentMinNorm(a: ArrayLike<number>, i: number, b: ArrayLike<number>, j: number): number {
+  const ux = a[i], uy = a[i + 1], uz = a[i + 2];
+  const dx = b[j] - ux, dy = b[j + 1] - uy, dz = b[j + 2] - uz;
+  const dd = dx * dx + dy * dy + dz * dz;
+  let s = dd > 0 ? -(ux * dx + uy * dy + uz * dz) / dd : 0;
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  const x = ux + s * dx, y = uy + s * dy, z = uz + s * dz;
+  return Math.sqrt(x * x + y * y + z * z);
+}
+
+function gap(lo1: number, hi1: number, lo2: number, hi2: number): number {
+  return Math.max(0, lo1 - hi2, lo2 - hi1);
+}
+
+// The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
+const _n = vec3();
+const _h = new Float64Array(4);
+const _perp = new Float64Array(6);
+let _axisKnown = false;
+
+/** The axis of the circles and each arm end's coordinate along it (from the shoulder). */
+function axisOfCircles(): void {
+  let best = 0, k = -1;
+  for (let i = 0; i < 4; i++) {
+    if (_rho[i] > best) {
+      best = _rho[i];
+      k = i;
+    }
+  }
+  _axisKnown = k >= 0 && best > 1e-9;
+  if (!_axisKnown) return;
+  const C = _circles, o = 9 * k;
+  const ux = C[o + 3], uy = C[o + 4], uz = C[o + 5], vx = C[o + 6], vy = C[o + 7], vz = C[o + 8];
+  const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  const len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+  _n[0] = nx / len;
+  _n[1] = ny / len;
+  _n[2] = nz / len;
+  for (let i = 0; i < 4; i++) {
+    const p = 9 * i;
+    _h[i] = (C[p] - _shoulder[0]) * _n[0] + (C[p + 1] - _shoulder[1]) * _n[1] + (C[p + 2] - _shoulder[2]) * _n[2];
+  }
+}
+
+/**
+ * Whether the current pair can never meet, whatever δ: in cylindrical coordinates about the axis
+ * (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and along a segment h is
+ * linear and ρ lies between the smallest distance of the segment from the axis and the larger of
+ * its ends'. So the gap between the two (h, ρ) boxes bounds the distance from below.
+ */
+function pairApart(): boolean {
+  if (!_axisKnown) return false;
+  const C = _circles, B = _bodySegment;
+  const h0 = _h[_e0], h1 = _h[_e1];
+  const rMin = segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
+  const rMax = Math.max(_rho[_e0], _rho[_e1]);
+  let qh0 = 0, qh1 = 0;
+  for (let e = 0; e < 2; e++) {
+    const o = 3 * e;
+    const x = B[o] - _shoulder[0], y = B[o + 1] - _shoulder[1], z = B[o + 2] - _shoulder[2];
+    const h = x * _n[0] + y * _n[1] + z * _n[2];
+    if (e === 0) qh0 = h;
+    else qh1 = h;
+    _perp[o] = x - h * _n[0];
+    _perp[o + 1] = y - h * _n[1];
+    _perp[o + 2] = z - h * _n[2];
+  }
+  const qMin = segmentMinNorm(_perp, 0, _perp, 3);
+  const qMax = Math.max(segmentMinNorm(_perp, 0, _perp, 0), segmentMinNorm(_perp, 3, _perp, 3));
+  const dh = gap(Math.min(h0, h1), Math.max(h0, h1), Math.min(qh0, qh1), Math.max(qh0, qh1));
+  const dr = gap(rMin, rMax, qMin, qMax);
+  return dh * dh + dr * dr > _sumRadii * _sumRadii;
+}
+
+let _lastCollision: CollisionModel | null = null;
+
+/**
+ * The δ arcs (internal elevation, −ik.elevation) at which the upper arm and the forearm of the
+ * solve described by `family` stay outside every torso, neck and head capsule, written to `out`.
+ * `family` must come from `feasibleDeltaArcs` on the same request. Places the torso, neck, head
+ * and collar through FK in `data`. Allocation-free.
+ */
+export function collisionFreeDeltaArcs(
+  model: BodyModel,
+  chain: ArmChain,
+  pose: Pose,
+  data: FkData,
+  family: ShoulderFamily,
+  collision: CollisionModel,
+  out: ArcSet,
+): ArcSet {
+  updateJointPath(model, pose, data, collision.bodyJoints);
+  const placement = placementOf(collision);
+  const body = collision.body;
+  for (let i = 0; i < body.length; i++) placeCapsule(collision, body[i], data, placement);
+  armCircles(model, chain, pose, data, family, collision);
+  axisOfCircles();
+  _lastCollision = collision;
+  setFullCircle(out);
+  for (let segment = 0; segment < 2; segment++) {
+    for (let i = 0; i < body.length; i++) {
+      const L = selectPair(collision, placement.ends, segment, body[i]);
+      if (pairApart()) continue;
+      removeInside(out, L);
+      if (out.count === 0) return out;
+    }
+  }
+  return out;
+}
+
+/**
+ * How deep (metres, 0 when outside) the upper arm and forearm of the last `collisionFreeDeltaArcs`
+ * request are in the torso, neck or head at δ — the deepest of the pairs.
+ */
+export function armBodyDepthAt(delta: number): number {
+  const collision = _lastCollision;
+  if (!collision) return 0;
+  const placement = placementOf(collision);
+  let worst = 0;
+  for (let segment = 0; segment < 2; segment++) {
+    for (let i = 0; i < collision.body.length; i++) {
+      selectPair(collision, placement.ends, segment, collision.body[i]);
+      worst = Math.max(worst, -clearanceAt(delta));
+    }
+  }
+  return worst;
+}
+
+const _family = createShoulderFamily();
+const _limitArcs = createArcSet();
+const _free = createArcSet();
+const _both = createArcSet();
+const _copy = createArcSet();
+
+/** out = a ∩ b (arc sets). `out` may not alias `a` or `b`. */
+export function intersectArcSets(a: ArcSet, b: ArcSet, out: ArcSet): ArcSet {
+  out.count = 0;
+  for (let k = 0; k < b.count; k++) {
+    _copy.count = a.count;
+    for (let i = 0; i < a.count; i++) {
+      _copy.start[i] = a.start[i];
+      _copy.length[i] = a.length[i];
+    }
+    intersectArc(_copy, b.start[k], b.length[k]);
+    for (let i = 0; i < _copy.count && out.count < out.start.length; i++) {
+      out.start[out.count] = _copy.start[i];
+      out.length[out.count++] = _copy.length[i];
+    }
+  }
+  return out;
+}
+
+export interface OutsideElevationOptions {
+  /** Intersect with the joint-limit intervals (default true). */
+  readonly limits?: boolean;
+  readonly limitModel?: LimitModel;
+  readonly collisionModel?: CollisionModel;
+}
+
+/**
+ * The elevations (user convention, radians, sorted within [−π, π]) of the solve of `ik` at which
+ * its upper arm and forearm stay outside the torso, neck and head — intersected with the exact
+ * joint-limit intervals of `feasibleElevation` unless `limits: false`. Leaves `ik` and the pose's
+ * angles untouched (FK scratch in `data` changes). Allocation-free.
+ */
+export function feasibleElevationOutside(
+  model: BodyModel,
+  chain: ArmChain,
+  pose: Pose,
+  data: FkData,
+  ik: ArmIk,
+  out: ElevationIntervals,
+  options: OutsideElevationOptions = {},
+): ElevationIntervals {
+  const limits = options.limitModel ?? limitModelOf(model);
+  const collision = options.collisionModel ?? collisionModelOf(model);
+  feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _limitArcs);
+  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free);
+  if (options.limits === false) return arcsToElevationIntervals(_free, out);
+  return arcsToElevationIntervals(intersectArcSets(_free, _limitArcs, _both), out);
+}
+
+const GOLDEN = 0.5 * (Math.sqrt(5) - 1);
+const SEARCH_POINTS = 48;
+
+
+/**
+ * The δ within `arcs` where the upper arm and forearm of the last `collisionFreeDeltaArcs` request
+ * go least deep into the body, and that depth (metres), into `out` [δ, depth]. A search, not an
+ * exact answer (used only when no elevation is free): 48 points over the arcs (their ends and the
+ * request among them), then golden-section refinement around the best to 1e-9 rad. Ties go to
+ * the point nearest the request.
+ */
+export function leastPenetratingDelta(arcs: ArcSet, requested: number, out: Float64Array): Float64Array {
+  let total = 0;
+  for (let k = 0; k < arcs.count; k++) total += arcs.length[k];
+  let best = requested, bestDepth = Infinity, bestStep = 0, bestLo = requested, bestHi = requested;
+  const consider = (x: number, lo: number, hi: number, step: number) => {
+    const d = armBodyDepthAt(x);
+    if (d < bestDepth - 1e-15 || (d <= bestDepth + 1e-15 && Math.abs(x - requested) < Math.abs(best - requested))) {
+      best = x;
+      bestDepth = d;
+      bestStep = step;
+      bestLo = lo;
+      bestHi = hi;
+    }
+  };
+  for (let k = 0; k < arcs.count; k++) {
+    const from = arcs.start[k], length = arcs.length[k];
+    const n = Math.max(2, Math.ceil((SEARCH_POINTS * length) / Math.max(total, 1e-12)));
+    const step = length / (n - 1);
+    for (let i = 0; i < n; i++) consider(from + i * step, from, from + length, step);
+    const r = from + wrapFrom(requested, from);
+    if (r <= from + length) consider(r, from, from + length, step);
+  }
+  // Golden section on [best − step, best + step] within its arc.
+  let a = Math.max(bestLo, best - bestStep), b = Math.min(bestHi, best + bestStep);
+  let x1 = b - GOLDEN * (b - a), x2 = a + GOLDEN * (b - a);
+  let f1 = armBodyDepthAt(x1), f2 = armBodyDepthAt(x2);
+  for (let i = 0; i < 60 && b - a > 1e-9; i++) {
+    if (f1 <= f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - GOLDEN * (b - a);
+      f1 = armBodyDepthAt(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + GOLDEN * (b - a);
+      f2 = armBodyDepthAt(x2);
+    }
+  }
+  const x = 0.5 * (a + b);
+  const fx = armBodyDepthAt(x);
+  if (fx < bestDepth) {
+    best = x;
+    bestDepth = fx;
+  }
+  out[0] = best;
+  out[1] = bestDepth;
+
+  return out;
+}
