@@ -7,3 +7,6 @@ export * from "./animation.ts";
 export * from "./keyPose.ts";
 export * from "./evaluator.ts";
 export * from "./sampleAnimation.ts";
+export * from "./faceExpressions.ts";
+export * from "./face.ts";
+export * from "./faceEvaluator.ts";

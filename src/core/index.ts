@@ -13,3 +13,4 @@ export * from "./math/vec3.ts";
 export * from "./math/quat.ts";
 export * from "./jointAngles.ts";
 export * from "./limits/index.ts";
+export * from "./eyeGaze.ts";
