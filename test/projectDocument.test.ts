@@ -93,8 +93,8 @@ describe("project document", () => {
     expect(errorOf("{ not json").message).toMatch(/^project: not JSON/);
     expect(errorOf("[1, 2]").message).toBe("project: expected a project object, got an array of 2");
     expect(errorOf('{ "keys": [] }').message).toMatch(/^version: missing/);
-    expect(errorOf('{ "version": 7 }').message).toBe("version: this file is version 7, written by a newer elbowroom; this one reads versions up to 1");
-    expect(errorOf('{ "version": "1" }').message).toBe('version: expected a project format version (1), got "1"');
+    expect(errorOf('{ "version": 7 }').message).toBe("version: this file is version 7, written by a newer elbowroom; this one reads versions up to 2");
+    expect(errorOf('{ "version": "1" }').message).toBe('version: expected a project format version (2), got "1"');
     const wrongType = errorOf(edited((d) => ((d.keys[2] as { pose: { joints: Record<string, { angles: unknown[] }> } }).pose.joints.leftHand.angles[1] = "12")));
     expect(wrongType.path).toBe("keys[2].pose.joints.leftHand.angles[1]");
     expect(wrongType.message).toBe('keys[2].pose.joints.leftHand.angles[1]: expected a finite number of degrees, got "12"');

@@ -10,3 +10,4 @@ export * from "./sampleAnimation.ts";
 export * from "./faceExpressions.ts";
 export * from "./face.ts";
 export * from "./faceEvaluator.ts";
+export * from "./nonManualMarkers.ts";

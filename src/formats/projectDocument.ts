@@ -2,11 +2,12 @@
  * The project document: an animation and the settings it is worked on with, as versioned JSON
  * (degrees and metres):
  *
- *   { "format": "elbowroom-project", "version": 1,
+ *   { "format": "elbowroom-project", "version": 2,
  *     "model": { "stature": 1.75 }, "fps": 30,
  *     "camera": { "position": [x, y, z], "target": [x, y, z], "fov": deg },
  *     "reference": { "front": clip | null, "side": clip | null },
- *     "keys": [{ "id", "time", "part", "pose": <pose document>, "ik"?, "interpolation"? }] }
+ *     "keys": [{ "id", "time", "part", "pose": <pose document>, "ik"?, "interpolation"? }],
+ *     "face"?: <face document, see faceDocument.ts> }
  *
  * A key's `pose` is a pose document (see poseDocument.ts) holding only the joints of its part
  * (torso keys also the root). Arm keys carry `ik`: articulator, elevation mode, target, elevation,
@@ -14,6 +15,9 @@
  * cross-key rules — before it builds anything, and returns a new project or throws a
  * DocumentError naming the field (`keys[3].pose.joints.leftHand.angles[1]: expected …`); it never
  * changes a project that exists, so a bad file cannot half-apply.
+ *
+ * Version 2 added the face (expression and gaze tracks, marker mappings); a version-1 file is
+ * migrated by `migrateProject` and opens with an empty face, everything else unchanged.
  */
 import { z } from "zod";
 import {
@@ -46,11 +50,13 @@ import {
   trackNames,
 } from "../animation/index.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
+import { type AvatarMarkerMappings, faceFromJson, faceSchema, faceToJson } from "./faceDocument.ts";
+import { type FaceAnimation, createFaceAnimation } from "../animation/index.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
 import { type PoseDocument, type Vec3Json, poseDocumentSchema, poseFromDocument } from "./poseDocument.ts";
 
 export const PROJECT_FORMAT = "elbowroom-project";
-export const PROJECT_VERSION = 1;
+export const PROJECT_VERSION = 2;
 
 export interface CameraSettings {
   position: Vec3Json;
@@ -81,6 +87,10 @@ export interface Project {
   fps: number;
   camera: CameraSettings;
   reference: ReferenceSettings;
+  /** Expression and gaze tracks (version 2). */
+  readonly face: FaceAnimation;
+  /** Per avatar, the non-manual marker mappings edited for it (version 2). */
+  markers: AvatarMarkerMappings;
 }
 
 export const DEFAULT_FPS = 30;
@@ -91,7 +101,7 @@ export function defaultCamera(): CameraSettings {
 
 export function createProject(stature: number = DEFAULT_STATURE): Project {
   const model = createBodyModel({ stature });
-  return { model, animation: createAnimation(model), fps: DEFAULT_FPS, camera: defaultCamera(), reference: { front: null, side: null } };
+  return { model, animation: createAnimation(model), fps: DEFAULT_FPS, camera: defaultCamera(), reference: { front: null, side: null }, face: createFaceAnimation(), markers: {} };
 }
 
 const DEG = Math.PI / 180;
@@ -180,17 +190,28 @@ const projectSchema = closedObject(
     ).default(defaultCamera),
     reference: closedObject({ front: clipSchema.nullable().default(null), side: clipSchema.nullable().default(null) }, `reference footage { "front"?, "side"? }`).default({ front: null, side: null }),
     keys: z.array(keySchema, { error: "expected an array of keys" }).default([]),
+    face: faceSchema,
   },
-  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"? }`,
+  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"?, "face"? }`,
 );
 
 type ParsedProject = z.output<typeof projectSchema>;
 type KeyJson = ParsedProject["keys"][number];
 
 /**
+ * Upgrade steps, each from the version before it (index 0: 1 → 2). A step returns a new object
+ * and never changes its input.
+ *
+ * 1 → 2: the face arrives (an empty face); nothing of version 1 changes meaning.
+ */
+const upgrades: ((doc: Record<string, unknown>) => Record<string, unknown>)[] = [
+  (doc) => ({ ...doc, version: 2, face: doc.face ?? { expressions: [], gaze: [] } }),
+];
+
+/**
  * Brings a document of any version this code knows to the current one, or says why it cannot.
- * Version 1 is the first; fields added later must be optional with defaults in the schema, and a
- * change that is not (a rename, a new unit) adds a step here from the version before it.
+ * Fields added within a version must be optional with defaults in the schema; a change that is not
+ * (a rename, a new unit, a new part) adds a step to `upgrades` and raises PROJECT_VERSION.
  */
 export function migrateProject(value: unknown): unknown {
   if (value === null || typeof value !== "object" || Array.isArray(value)) {
@@ -206,7 +227,12 @@ export function migrateProject(value: unknown): unknown {
   if (version > PROJECT_VERSION) {
     throw new DocumentError("version", `this file is version ${version}, written by a newer elbowroom; this one reads versions up to ${PROJECT_VERSION}`);
   }
-  return value;
+  if (version < PROJECT_VERSION && (value as { face?: unknown }).face !== undefined) {
+    throw new DocumentError("face", `a version-${version} file has no face (faces arrived in version 2)`);
+  }
+  let doc = value as Record<string, unknown>;
+  for (let v = version; v < PROJECT_VERSION; v++) doc = upgrades[v - 1](doc);
+  return doc;
 }
 
 /** Runs `fn`, turning a core error about a field (its message starts with the field) into a DocumentError. */
@@ -281,9 +307,10 @@ export function projectFromJson(value: unknown): Project {
     if (m) highest = Math.max(highest, Number(m[1]));
   }
   animation.nextKeyNumber = highest + 1;
+  const { face, markers } = faceFromJson(model, json.face, new Set(json.keys.map((k) => k.id)));
   const { position, target, fov } = json.camera;
   const camera: CameraSettings = { position: [position[0], position[1], position[2]], target: [target[0], target[1], target[2]], fov };
-  return { model, animation, fps: json.fps, camera, reference: json.reference };
+  return { model, animation, fps: json.fps, camera, reference: json.reference, face, markers };
 }
 
 /** Project file text → a new project. Throws a DocumentError naming what is wrong and where. */
@@ -366,6 +393,7 @@ export function projectToJson(project: Project) {
     camera: project.camera,
     reference: project.reference,
     keys: allKeys(project.animation).map((k) => keyJson(project.model, k)),
+    face: faceToJson(project.face, project.markers),
   };
 }
 
