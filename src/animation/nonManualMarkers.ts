@@ -223,3 +223,10 @@ export function applyMarker(animation: Animation, face: FaceAnimation, options: 
   }
   return { faceKeys, torsoKeys, notices };
 }
+
+/** The mappings an avatar uses: its defaults, with the ones edited for it (saved with the project) on top. */
+export function resolveMarkerMappings(edited: Partial<Record<MarkerName, MarkerMapping>> | undefined, available: Iterable<string>): MarkerMappings {
+  const out = defaultMarkerMappings(available);
+  if (edited) for (const name of markerNames) if (edited[name]) out[name] = structuredClone(edited[name]) as MarkerMapping;
+  return out;
+}
