@@ -14,15 +14,18 @@ export interface Frame {
   readonly pose: Pose;
 }
 
-/** Frames from 0 to the last key at `fps`; tracks without keys stay at rest. */
-export function frameCount(animation: Animation, fps: number): number {
+/**
+ * Frames from 0 to the last key at `fps` (or to `duration` seconds, when the face tracks run
+ * longer than the body's); tracks without keys stay at rest.
+ */
+export function frameCount(animation: Animation, fps: number, duration: number = animationDuration(animation)): number {
   if (!Number.isFinite(fps) || fps <= 0) throw new RangeError(`fps: expected frames per second above 0, got ${String(fps)}`);
   // The small slack keeps a duration that is a whole number of frames from gaining one by rounding.
-  return Math.ceil(animationDuration(animation) * fps - 1e-9) + 1;
+  return Math.ceil(duration * fps - 1e-9) + 1;
 }
 
-export function sampleAnimation(animation: Animation, fps: number): Frame[] {
-  const count = frameCount(animation, fps);
+export function sampleAnimation(animation: Animation, fps: number, duration: number = animationDuration(animation)): Frame[] {
+  const count = frameCount(animation, fps, duration);
   const evaluator = createEvaluator(animation.model);
   const frames: Frame[] = [];
   for (let i = 0; i < count; i++) {

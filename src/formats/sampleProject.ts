@@ -1,7 +1,12 @@
 /** A project's animation as frames of core poses at the project's frame rate or a given one. */
-import { type Frame, sampleAnimation } from "../animation/index.ts";
+import { type Frame, animationDuration, faceDuration, sampleAnimation } from "../animation/index.ts";
 import type { Project } from "./projectDocument.ts";
 
+/** The time of the project's last key, body or face, seconds. */
+export function projectDuration(project: Project): number {
+  return Math.max(animationDuration(project.animation), faceDuration(project.face));
+}
+
 export function sampleProject(project: Project, fps: number = project.fps): Frame[] {
-  return sampleAnimation(project.animation, fps);
+  return sampleAnimation(project.animation, fps, projectDuration(project));
 }

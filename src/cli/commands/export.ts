@@ -8,6 +8,9 @@ import { z } from "zod";
 import { exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
 import { exportGlb } from "../../formats/gltf/glbExport.ts";
+import { type FaceClip, faceClipFromSamples } from "../../formats/gltf/faceMorphs.ts";
+import { sampleFaceFrames } from "../../formats/sampleFace.ts";
+import { faceKeyCount } from "../../animation/index.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -62,6 +65,7 @@ export const exportCommand: Command = {
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;
+    let face: FaceClip | undefined;
     if (pose) {
       const m = createBodyModel();
       model = m;
@@ -70,7 +74,8 @@ export const exportCommand: Command = {
       const p = readProject(() => parseProject(input), "");
       model = p.model;
       clip = clipFromProject(p, fps);
+      if (format === "glb" && faceKeyCount(p.face) > 0) face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
     }
-    return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip));
+    return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip, face));
   },
 };

@@ -1,12 +1,15 @@
 /**
  * `sample`: a project → the world position of every joint and landmark at every frame (each frame
- * shaped like the `fk` response), at the project's frame rate unless `fps` is given.
+ * shaped like the `fk` response), at the project's frame rate unless `fps` is given. A project
+ * with face keys also reports each frame's expression weights and gaze (see sampleFace.ts).
  */
 import { z } from "zod";
 import { createFkData, forwardKinematics } from "../../core/index.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
+import { createFaceSampler } from "../../formats/sampleFace.ts";
+import { faceKeyCount } from "../../animation/index.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -20,7 +23,7 @@ const fpsField = z
   .optional();
 
 export const sampleCommand: Command = {
-  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks" }] }: a project sampled frame by frame',
+  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "expressions"?, "gaze"? }] }: a project sampled frame by frame',
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: fpsField }, `a sample request { "project", "fps"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
@@ -32,9 +35,13 @@ export const sampleCommand: Command = {
       throw e;
     }
     const fk = createFkData(project.model);
+    const face = faceKeyCount(project.face) > 0 ? createFaceSampler(project) : null;
     const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);
-      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk) };
+      const body = { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk) };
+      if (!face) return body;
+      const { expressions, gaze } = face(time);
+      return { ...body, expressions, gaze };
     });
     return { frames };
   },
