@@ -24,7 +24,7 @@ import {
   setAngle,
   solveArm,
 } from "../src/core/index.ts";
-import { type Contact, type Interpolation, createContact, keyPose } from "../src/animation/index.ts";
+import { type Contact, type Interpolation, type MarkerName, applyMarker, createContact, createGazeTarget, figureExpressions, keyExpression, keyGaze, keyPose, resolveMarkerMappings } from "../src/animation/index.ts";
 import { findHandshape, writeHandshape } from "../src/animation/handshapes.ts";
 import { type Project, createProject, serializeProject } from "../src/formats/projectDocument.ts";
 
@@ -120,6 +120,20 @@ class Sign {
     return ik;
   }
 
+  /** The non-manual marker `marker` (the default figure's mapping) over [start, end] seconds. */
+  marker(marker: MarkerName, start: number, end: number): this {
+    const mapping = resolveMarkerMappings(undefined, figureExpressions)[marker];
+    const { notices } = applyMarker(this.project.animation, this.project.face, { marker, start, end, mapping, available: figureExpressions });
+    if (notices.length > 0) throw new Error(notices.join("; "));
+    return this;
+  }
+
+  /** The eyes look at the viewer from `time` on. */
+  lookAtViewer(time: number): this {
+    keyGaze(this.project.face, { time, target: createGazeTarget(this.model, { kind: "viewer" }) });
+    return this;
+  }
+
   save(name: string): void {
     built.push({ name, project: this.project });
   }
@@ -152,23 +166,50 @@ function ms(seconds: number): number {
   return Math.round(seconds * 1000) / 1000;
 }
 
-/** Taps: away, touch, away, touch, away — `tap` seconds per touch-and-back. */
-function taps(sign: Sign, touch: Placement, away: Placement, tap: number): Sign {
+/** Taps: away, touch, away, touch, away — `tap` seconds per touch-and-back, from `start` seconds. */
+function taps(sign: Sign, touch: Placement, away: Placement, tap: number, start = 0): Sign {
   const seg = { mode: "joint" as const, ease: "inOut" as const };
-  for (let n = 0; n <= 4; n++) sign.key(ms((n * tap) / 2), { right: { ...(n % 2 === 1 ? touch : away), segment: seg } });
+  for (let n = 0; n <= 4; n++) sign.key(ms(start + (n * tap) / 2), { right: { ...(n % 2 === 1 ? touch : away), segment: seg } });
   return sign;
 }
 
-function food(): void {
-  // Flat O, fingertips to the lips, two taps of ≈0.4 s.
-  const sign = new Sign({ right: { handshape: "flat O", articulator: "rightMiddleTip" } });
+/** FOOD's hand: flat O, fingertips to the lips, two taps of ≈0.4 s from `start`. */
+function foodTaps(sign: Sign, start: number): Sign {
   const wrist = [40, 0, 0] as const;
-  taps(
+  return taps(
     sign,
     { at: sign.near("mouth"), wrist, elevation: -20, contact: sign.on("mouth") },
     { at: sign.near("mouth", [0, -0.02, 0.07]), wrist, elevation: -20 },
     0.4,
-  ).save("food");
+    start,
+  );
+}
+
+function food(): void {
+  // The mouth opens as the hand arrives at the lips (and closes a little as it leaves), twice.
+  const sign = foodTaps(new Sign({ right: { handshape: "flat O", articulator: "rightMiddleTip" } }), 0);
+  const face = sign.project.face;
+  // Opening eases out (arriving open), closing eases in (staying open while the fingertips touch).
+  const mouth = (time: number, weight: number, ease: "in" | "out") => keyExpression(face, { expression: "mouthOpen", time, weight, interpolation: { mode: "blend", ease } });
+  for (const [t, w, e] of [[0, 0, "out"], [0.2, 0.6, "in"], [0.4, 0.15, "out"], [0.6, 0.6, "in"], [0.8, 0, "in"]] as const) mouth(t, w, e);
+  sign.lookAtViewer(0).save("food");
+}
+
+function yesNoQuestion(): void {
+  // "FOOD?" (is it food?): FOOD's two taps, the last sign held, under the yes/no-question marker —
+  // brows raised, eyes wide and the head forward from just before the first sign to the end of the held one.
+  const sign = foodTaps(new Sign({ right: { handshape: "flat O", articulator: "rightMiddleTip" } }), 0.2);
+  const held = { at: sign.near("mouth", [0, -0.02, 0.07]), wrist: [40, 0, 0] as const, elevation: -20 };
+  sign.key(1.3, { right: held }).marker("yesNoQuestion", 0.15, 1.3).lookAtViewer(0).save("yes-no-question");
+}
+
+function whQuestion(): void {
+  // "WHO?": L hand, thumb tip tapping the chin twice, under the wh-question marker — brows furrowed
+  // (knit and lowered) and the head tilted, across the question.
+  const sign = new Sign({ right: { handshape: "L", articulator: "rightThumbTip" } });
+  const wrist = [70, 0, 0] as const;
+  taps(sign, { at: sign.near("chin"), wrist, elevation: -10, contact: sign.on("chin") }, { at: sign.near("chin", [-0.01, 0, 0.06]), wrist, elevation: -10 }, 0.4, 0.2);
+  sign.marker("whQuestion", 0.15, 1.0).lookAtViewer(0).save("wh-question");
 }
 
 function idea(): void {
@@ -236,6 +277,8 @@ export function buildSigns(): { name: string; project: Project }[] {
   thumbTaps("mother", "chin", [70, 0, 0], -10);
   thumbTaps("father", "forehead", [70, 0, 0], -10);
   thankYou();
+  yesNoQuestion();
+  whQuestion();
   return [...built];
 }
 

@@ -4,6 +4,8 @@ import { type FkData, createFkData, createPose, distance3, forwardKinematics } f
 import { animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { type Project, parseProject, serializeProject } from "../src/formats/projectDocument.ts";
 import { buildSigns } from "../scripts/make-examples.ts";
+import { createFaceSampler } from "../src/formats/sampleFace.ts";
+import { getAngle } from "../src/core/index.ts";
 
 const FPS = 120;
 
@@ -72,7 +74,7 @@ function expectTaps(name: string, articulators: string[], target: string) {
 describe("sign examples, checked by their contacts", () => {
   it("the committed files are what scripts/make-examples.ts makes (numbers within 1e-9)", () => {
     const signs = buildSigns();
-    expect(signs.map((s) => s.name)).toEqual(["food", "idea", "clothes", "mother", "father", "thank-you"]);
+    expect(signs.map((s) => s.name)).toEqual(["food", "idea", "clothes", "mother", "father", "thank-you", "yes-no-question", "wh-question"]);
     for (const { name, project } of signs) {
       const made = JSON.parse(serializeProject(project));
       const committed = JSON.parse(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
@@ -138,5 +140,72 @@ describe("sign examples, checked by their contacts", () => {
     const start = s.at(0, "rightMiddleTip"), end = s.at(last, "rightMiddleTip");
     expect(end[2] - start[2]).toBeGreaterThan(0.15);
     expect(start[1] - end[1]).toBeGreaterThan(0.05);
+  });
+});
+
+describe("sign examples with non-manual markers, checked by their face and head", () => {
+  /** Frames of `name` at FPS up to `end` seconds: each expression weight, the neck and head angles (degrees), landmarks. */
+  function faceFrames(name: string, end: number) {
+    const s = sample(name);
+    const face = createFaceSampler(s.project);
+    const ev = createEvaluator(s.project.model);
+    const pose = createPose(s.project.model);
+    const m = s.project.model;
+    return Array.from({ length: Math.round(end * FPS) + 1 }, (_, i) => {
+      const t = i / FPS;
+      evaluate(s.project.animation, t, pose, ev);
+      const g = (joint: "neck" | "head", dof: "flexion" | "lateralBend") => (getAngle(m, pose, joint, dof) * 180) / Math.PI;
+      return { t, w: face(t).expressions, neckFlex: g("neck", "flexion"), headBend: g("head", "lateralBend"), s, i };
+    });
+  }
+
+  it("FOOD: the mouth opens as the hand arrives — rising on each approach, ≥ 0.5 open whenever the fingertips are at the lips, ≤ 0.15 when away", () => {
+    const s = sample("food");
+    const frames = faceFrames("food", 0.8);
+    const gap = (f: number) => Math.min(distance3(s.at(f, "rightIndexTip"), s.at(f, "mouth")), distance3(s.at(f, "rightMiddleTip"), s.at(f, "mouth")));
+    let touching = 0;
+    for (const f of frames) {
+      if (f.i < s.times.length && gap(f.i) < 0.01) {
+        touching++;
+        expect(f.w.mouthOpen, `t=${f.t}`).toBeGreaterThanOrEqual(0.5);
+      }
+    }
+    expect(touching).toBeGreaterThan(10);
+    for (const t of [0, 0.4, 0.8]) expect(frames[Math.round(t * FPS)].w.mouthOpen).toBeLessThanOrEqual(0.15);
+    // Approaching (0 → 0.2 s and 0.4 → 0.6 s): the mouth only opens wider.
+    for (const [a, b] of [[0, 0.2], [0.4, 0.6]]) {
+      for (let i = Math.round(a * FPS) + 1; i <= Math.round(b * FPS); i++) expect(frames[i].w.mouthOpen).toBeGreaterThanOrEqual(frames[i - 1].w.mouthOpen);
+    }
+  });
+
+  it("yes/no question: brows raised and head forward from the first sign to the end of the held last sign; neutral outside", () => {
+    const frames = faceFrames("yes-no-question", 1.6);
+    const inside = frames.filter((f) => f.t >= 0.15 && f.t <= 1.3);
+    for (const f of inside) {
+      expect(f.w.browRaise, `t=${f.t}`).toBe(1);
+      expect(f.w.eyeWide).toBe(0.5);
+      expect(f.neckFlex, `t=${f.t}`).toBeCloseTo(8, 6);
+    }
+    expect(frames[0].w.browRaise).toBe(0);
+    expect(frames[0].neckFlex).toBeCloseTo(0, 9);
+    const after = frames.find((f) => f.t >= 1.45)!;
+    expect(after.w.browRaise).toBe(0);
+    expect(after.neckFlex).toBeCloseTo(0, 9);
+    // The last sign is held: the hand does not move from 1.0 s to 1.3 s.
+    const s = frames[0].s;
+    const held = s.at(Math.round(1.0 * FPS), "rightMiddleTip");
+    for (let i = Math.round(1.0 * FPS); i <= Math.round(1.3 * FPS); i++) expect(distance3(s.at(i, "rightMiddleTip"), held)).toBeLessThan(1e-9);
+  });
+
+  it("wh-question: brows furrowed (knit and lowered) and the head tilted across the question, no brow raise", () => {
+    const frames = faceFrames("wh-question", 1.2);
+    for (const f of frames.filter((f) => f.t >= 0.15 && f.t <= 1.0)) {
+      expect(f.w.browKnit, `t=${f.t}`).toBe(1);
+      expect(f.w.browLower).toBe(0.7);
+      expect(f.headBend).toBeCloseTo(5, 6);
+    }
+    expect(frames[0].w.browKnit).toBe(0);
+    expect(Object.keys(frames[0].w)).not.toContain("browRaise");
+    expectTaps("wh-question", ["rightThumbTip"], "chin");
   });
 });

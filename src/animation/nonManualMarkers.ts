@@ -137,19 +137,12 @@ export interface ApplyMarkerOptions {
 export interface AppliedMarker {
   /** Ids of the face keys and torso keys written. */
   readonly faceKeys: string[];
+  /** Torso keys written or (keys already in the span) offset. */
   readonly torsoKeys: string[];
   readonly notices: string[];
 }
 
 const DEG = Math.PI / 180;
-
-function addHead(model: Animation["model"], pose: Pose, joint: "neck" | "head", deg: readonly number[], scale: number): void {
-  const dofs = ["flexion", "lateralBend", "twist"] as const;
-  for (let i = 0; i < 3; i++) {
-    if (deg[i] === 0) continue;
-    setAngle(model, pose, joint, dofs[i], getAngle(model, pose, joint, dofs[i]) + deg[i] * DEG * scale);
-  }
-}
 
 /**
  * Writes the marker's keys over [start, end] (ramps outside it, clipped at 0). Torso keys take the
@@ -174,42 +167,68 @@ export function applyMarker(animation: Animation, face: FaceAnimation, options: 
   }
   const before = Math.max(0, start - ramp), after = end + ramp;
 
-  // Body poses at the torso key times, taken before any key is written.
+  // The head offset (degrees, neck then head) at time t: the held offset with linear ramps, plus
+  // the nod or shake, linear between its swing points.
   const model = animation.model;
-  const ev = createEvaluator(model);
-  const poseAt = (t: number) => evaluate(animation, t, createPose(model), ev);
-  type Plan = { time: number; pose: Pose };
-  const plans: Plan[] = [];
-  const offsetKey = (time: number, scale: number, extra?: (p: Pose) => void) => {
-    const pose = clonePose(poseAt(time));
-    if (mapping.head) {
-      addHead(model, pose, "neck", mapping.head.neck, scale);
-      addHead(model, pose, "head", mapping.head.head, scale);
+  const swingTimes: number[] = [];
+  const swings: number[] = [];
+  if (mapping.motion) {
+    const steps = mapping.motion.cycles * 2;
+    for (let k = 0; k <= steps; k++) {
+      swingTimes.push(start + ((end - start) * k) / steps);
+      // Nod: down at each odd step, back up between. Shake: left and right in turn, centred at the ends.
+      swings.push(k === 0 || k === steps ? 0 : mapping.motion.kind === "nod" ? (k % 2 === 1 ? 1 : 0) : k % 2 === 1 ? 1 : -1);
     }
-    extra?.(pose);
-    plans.push({ time, pose });
-  };
-  if (mapping.head || mapping.motion) {
-    if (before < start) offsetKey(before, 0);
-    if (mapping.motion) {
-      const { kind, amplitude, cycles } = mapping.motion;
-      const steps = cycles * 2;
-      for (let k = 0; k <= steps; k++) {
-        const t = start + ((end - start) * k) / steps;
-        // Nod: down at each odd step, back up between. Shake: left and right in turn, centred at the ends.
-        const swing = k === 0 || k === steps ? 0 : kind === "nod" ? (k % 2 === 1 ? 1 : 0) : k % 2 === 1 ? 1 : -1;
-        offsetKey(t, 1, (p) => addHead(model, p, "head", kind === "nod" ? [amplitude * swing, 0, 0] : [0, 0, amplitude * swing], 1));
-      }
-    } else {
-      offsetKey(start, 1);
-      offsetKey(end, 1);
-    }
-    offsetKey(after, 0);
   }
+  const offsetAt = (t: number): number[] => {
+    const env = t <= before || t >= after ? 0 : t < start ? (t - before) / (start - before) : t > end ? (after - t) / (after - end) : 1;
+    const out = [0, 0, 0, 0, 0, 0];
+    if (mapping.head) for (let i = 0; i < 3; i++) {
+      out[i] += mapping.head.neck[i] * env;
+      out[3 + i] += mapping.head.head[i] * env;
+    }
+    if (mapping.motion && t >= start && t <= end) {
+      let k = 0;
+      while (k + 1 < swingTimes.length - 1 && swingTimes[k + 1] <= t) k++;
+      const u = Math.min(1, Math.max(0, (t - swingTimes[k]) / (swingTimes[k + 1] - swingTimes[k])));
+      const swing = swings[k] + (swings[k + 1] - swings[k]) * u;
+      out[mapping.motion.kind === "nod" ? 3 : 5] += mapping.motion.amplitude * swing;
+    }
+    return out;
+  };
+  const heads = ["neck", "head"] as const;
+  const dofNames = ["flexion", "lateralBend", "twist"] as const;
+  const addOffset = (pose: Pose, off: number[]) => {
+    for (let j = 0; j < 2; j++) for (let i = 0; i < 3; i++) {
+      if (off[j * 3 + i] !== 0) setAngle(model, pose, heads[j], dofNames[i], getAngle(model, pose, heads[j], dofNames[i]) + off[j * 3 + i] * DEG);
+    }
+  };
+
   const torsoKeys: string[] = [];
-  for (const p of plans) {
-    const interpolation = { torso: { mode: "joint" as const, ease: "inOut" as const } };
-    for (const k of keyPose(animation, { part: "torso", time: p.time, pose: p.pose, interpolation })) torsoKeys.push(k.id);
+  if (mapping.head || mapping.motion) {
+    // New torso keys at the ramps' ends, the span's ends and the swings: the body as animated
+    // before the marker (evaluated first), plus the offset.
+    const times = new Set<number>([before, start, end, after, ...swingTimes]);
+    const ev = createEvaluator(model);
+    const plans = [...times].sort((a, b) => a - b).map((time) => {
+      const pose = clonePose(evaluate(animation, time, createPose(model), ev));
+      addOffset(pose, offsetAt(time));
+      return { time, pose };
+    });
+    // The torso keys already in the span carry the offset too, so they do not pull the head back.
+    const track = animation.tracks.torso;
+    const slot: number[] = [];
+    for (let j = 0; j < 2; j++) for (let i = 0; i < 3; i++) slot.push(track.dofs.indexOf(model.joints[model.jointIndex[heads[j]]].dofOffset + i));
+    for (const key of track.keys) {
+      if (key.time <= before || key.time >= after || times.has(key.time)) continue;
+      const off = offsetAt(key.time);
+      for (let n = 0; n < 6; n++) key.angles[slot[n]] += off[n] * DEG;
+      torsoKeys.push(key.id);
+    }
+    for (const p of plans) {
+      const interpolation = { torso: { mode: "joint" as const, ease: "inOut" as const } };
+      for (const k of keyPose(animation, { part: "torso", time: p.time, pose: p.pose, interpolation })) torsoKeys.push(k.id);
+    }
   }
 
   const faceKeys: string[] = [];

@@ -9,6 +9,8 @@ import food from "../../../examples/signs/food.json";
 import idea from "../../../examples/signs/idea.json";
 import mother from "../../../examples/signs/mother.json";
 import thankYou from "../../../examples/signs/thank-you.json";
+import whQuestion from "../../../examples/signs/wh-question.json";
+import yesNoQuestion from "../../../examples/signs/yes-no-question.json";
 import { type ProjectJson, projectFromJson, projectToJson, parseProject, serializeProject } from "../../formats/projectDocument.ts";
 import { type Pose, copyPose } from "../../core/pose.ts";
 import type { App } from "../app.ts";
@@ -24,6 +26,8 @@ export const EXAMPLES: readonly { readonly name: string; readonly json: unknown 
   { name: "MOTHER", json: mother },
   { name: "FATHER", json: father },
   { name: "THANK-YOU", json: thankYou },
+  { name: "FOOD? (yes/no question)", json: yesNoQuestion },
+  { name: "WHO? (wh-question)", json: whQuestion },
 ];
 
 export class ProjectFiles {
