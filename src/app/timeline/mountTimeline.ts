@@ -10,6 +10,8 @@ import { ProjectFiles } from "./projectFiles.ts";
 import { ReferenceFootage } from "./referenceFootage.ts";
 import { TimelinePanel } from "./timelinePanel.ts";
 import { TimelineState } from "./timelineState.ts";
+import { FacePanel } from "./facePanel.ts";
+import { FaceView } from "./faceView.ts";
 import "./timeline.css";
 
 export interface Timeline {
@@ -19,6 +21,7 @@ export interface Timeline {
   readonly files: ProjectFiles;
   readonly autosave: Autosave;
   readonly footage: ReferenceFootage;
+  readonly face: FacePanel;
 }
 
 export function mountTimeline(app: App): Timeline {
@@ -27,8 +30,10 @@ export function mountTimeline(app: App): Timeline {
   const footage = new ReferenceFootage(app, state);
   const panel = new TimelinePanel(app, state, playback, [footage.controls]);
   app.layout.bottomPanel.append(panel.element);
+  const face = new FacePanel(app, state, playback, new FaceView(app, state));
+  app.layout.bottomPanel.append(face.element);
   showBottomPanel(app.layout);
   const files = new ProjectFiles(app, state, playback);
   const autosave = new Autosave(app, files);
-  return { state, playback, panel, files, autosave, footage };
+  return { state, playback, panel, files, autosave, footage, face };
 }

@@ -3,7 +3,8 @@
  * pose (like a scrub in any animation tool, this is not an edit and not undoable; keying it is),
  * and playback advances the time at the real rate from the clock, looping or stopping at the end.
  */
-import { animationDuration, evaluate } from "../../animation/index.ts";
+import { evaluate } from "../../animation/index.ts";
+import { projectDuration } from "../../formats/sampleProject.ts";
 import type { App } from "../app.ts";
 import { playableProject } from "./playableProject.ts";
 import type { TimelineState } from "./timelineState.ts";
@@ -25,9 +26,9 @@ export class Playback {
     });
   }
 
-  /** Seconds of the last key. */
+  /** Seconds of the last key (body or face). */
   get duration(): number {
-    return animationDuration(playableProject(this.app.store.doc.project).project.animation);
+    return projectDuration(playableProject(this.app.store.doc.project).project);
   }
 
   /** Writes the pose at the current time (an animation without keys leaves the pose alone). */

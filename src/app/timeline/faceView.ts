@@ -1,0 +1,61 @@
+/**
+ * Shows the face at the timeline's time on the figure: evaluates the project's face tracks (the
+ * body is already posed by Playback, so gaze targets on the body are where they are drawn) and
+ * drives the figure's meshes by morph-target name and its `eyeLeft` / `eyeRight` objects. The
+ * default figure gets a stand-in face when it has none of its own (see faceStandIn.ts).
+ */
+import { MorphFaceDriver } from "../../adapters/three/faceDriver.ts";
+import { type FaceEvaluator, type FaceFrame, createFaceEvaluator, createFaceFrame, evaluateFace, missingExpressions, missingExpressionsNotice } from "../../animation/index.ts";
+import type { App } from "../app.ts";
+import { addStandInFace } from "../scene/faceStandIn.ts";
+import { playableProject } from "./playableProject.ts";
+import type { TimelineState } from "./timelineState.ts";
+
+export class FaceView {
+  readonly driver: MorphFaceDriver;
+  private readonly evaluator: FaceEvaluator;
+  readonly frame: FaceFrame = createFaceFrame();
+  private readonly viewer = new Float64Array(3);
+  /** The notice for expressions the figure lacks (null when it has them all). */
+  notice: string | null = null;
+  private readonly listeners: (() => void)[] = [];
+
+  constructor(
+    private readonly app: App,
+    private readonly state: TimelineState,
+  ) {
+    addStandInFace(app.model, app.figure.root, app.figure.jointObjects[app.model.jointIndex.head]);
+    this.driver = new MorphFaceDriver(app.figure.root);
+    this.evaluator = createFaceEvaluator(app.model);
+    state.subscribe((changed) => {
+      if (changed.has("time")) this.show();
+    });
+    app.store.subscribe((change) => {
+      if (!change.temporary) this.show();
+    });
+    this.show();
+  }
+
+  /** The expressions the current figure can show. */
+  get available(): string[] {
+    return [...this.driver.expressions];
+  }
+
+  onShow(listener: () => void): void {
+    this.listeners.push(listener);
+  }
+
+  show(): void {
+    const { project } = playableProject(this.app.store.doc.project);
+    const cam = this.app.viewport.camera.position;
+    this.viewer[0] = cam.x;
+    this.viewer[1] = cam.y;
+    this.viewer[2] = cam.z;
+    evaluateFace(project.face, this.state.value.time, this.app.store.rig.fk, this.viewer, this.evaluator, this.frame);
+    const g = this.frame.gaze;
+    this.driver.apply(this.frame.weights, g.active ? g : null);
+    this.notice = missingExpressionsNotice(missingExpressions(project.face, this.driver.expressions), "The figure");
+    this.app.viewport.requestRender();
+    for (const l of this.listeners) l();
+  }
+}
