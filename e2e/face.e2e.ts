@@ -127,7 +127,7 @@ describe("face tracks in the app", () => {
     await page.setInputFiles('input[aria-label="open project file"]', { name: "food-v1.json", mimeType: "application/json", buffer: Buffer.from(text) });
     await settled(page);
     expect(await page.locator(".file-message").isVisible()).toBe(false);
-    const ids = await page.$$eval(".key-marker:not(.face-key-marker)", (els) => els.map((e) => e.getAttribute("data-key-id")));
+    const ids = await page.$$eval(".key-marker", (els) => els.map((e) => e.getAttribute("data-key-id")));
     expect(ids.sort()).toEqual(v1.keys.map((k: { id: string }) => k.id).sort());
     expect(await faceKeys()).toBe(0);
     expect(app.errors).toEqual([]);

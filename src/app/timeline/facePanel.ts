@@ -156,7 +156,7 @@ export class FacePanel {
     const left = (t: number) => `${(100 * t) / this.span}%`;
     const selected = new Set(this.selection);
     const marker = (id: string, time: number, track: string, mode: string, label: string) =>
-      el("button", { type: "button", class: "key-marker face-key-marker", "data-key-id": id, "data-time": String(time), "data-track": track, "data-mode": mode, "aria-pressed": String(selected.has(id)), "aria-label": label, style: `left: ${left(time)}`, title: label });
+      el("button", { type: "button", class: "face-key-marker", "data-key-id": id, "data-time": String(time), "data-track": track, "data-mode": mode, "aria-pressed": String(selected.has(id)), "aria-label": label, style: `left: ${left(time)}`, title: label });
     const row = (label: string, track: string, keys: HTMLElement[]) =>
       el("div", { class: "timeline-row" }, [el("span", { class: "track-label", text: label, title: label }), el("div", { class: "track-lane face-lane", "data-track": track, "aria-label": `${label} keys` }, keys)]);
     const rows = project.face.expressions.map((t) => row(t.name, `face:${t.name}`, t.keys.map((k) => marker(k.id, k.time, `face:${t.name}`, k.interpolation.mode === "hold" ? "hold" : "joint", `${t.name} ${fixed(k.weight, 2)} at ${fixed(k.time, 2)} s`))));
