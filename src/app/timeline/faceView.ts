@@ -1,13 +1,12 @@
 /**
  * Shows the face at the timeline's time on the figure: evaluates the project's face tracks (the
  * body is already posed by Playback, so gaze targets on the body are where they are drawn) and
- * drives the figure's meshes by morph-target name and its `eyeLeft` / `eyeRight` objects. The
- * default figure gets a stand-in face when it has none of its own (see faceStandIn.ts).
+ * drives the figure's meshes by morph-target name (the default figure's head mesh `face`, see
+ * scene/figure/faceMorphs.ts) and its `eyeLeft` / `eyeRight` objects.
  */
 import { MorphFaceDriver } from "../../adapters/three/faceDriver.ts";
 import { type FaceEvaluator, type FaceFrame, createFaceEvaluator, createFaceFrame, evaluateFace, missingExpressions, missingExpressionsNotice } from "../../animation/index.ts";
 import type { App } from "../app.ts";
-import { addStandInFace } from "../scene/faceStandIn.ts";
 import { playableProject } from "./playableProject.ts";
 import type { TimelineState } from "./timelineState.ts";
 
@@ -24,7 +23,6 @@ export class FaceView {
     private readonly app: App,
     private readonly state: TimelineState,
   ) {
-    addStandInFace(app.model, app.figure.root, app.figure.jointObjects[app.model.jointIndex.head]);
     this.driver = new MorphFaceDriver(app.figure.root);
     this.evaluator = createFaceEvaluator(app.model);
     state.subscribe((changed) => {
