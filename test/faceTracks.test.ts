@@ -164,7 +164,8 @@ describe("eye gaze", () => {
     return { fk, ev, frame };
   }
 
-  it("points each eye at a target inside the range within 0.1° (seed 24), head turned", () => {
+  it("points each eye at a target inside the range within 0.1° (seed 24), head turned; measured worst 1.5e-6° (seed 24: below 2e-6°)", () => {
+    let worst = 0;
     fc.assert(
       fc.property(
         headPoseArb,
@@ -174,22 +175,28 @@ describe("eye gaze", () => {
         (head, sx, sy, dist) => {
           // A direction inside both eyes' ranges (the inner limit bounds both sides), from the midpoint.
           const yaw = sx * r.inner * 0.8, pitch = sy * Math.min(r.up, r.down) * 0.8;
-          const probe = frameFor(head, createGazeTarget(model, { kind: "ahead" }));
-          const { fk, ev } = probe;
+          const { fk } = frameFor(head, createGazeTarget(model, { kind: "ahead" }));
           const hq = fk.worldRotation[model.jointIndex.head];
-          const mid = new Vector3().addVectors(new Vector3(...ev.eye.left), new Vector3(...ev.eye.right)).multiplyScalar(0.5);
+          // Each eye turns about a centre 12 mm behind its eye landmark, along the head's forward axis.
+          const back = new Vector3(0, 0, -0.012).applyQuaternion(new Quaternion(hq[0], hq[1], hq[2], hq[3]));
+          const eye = (side: "left" | "right") => new Vector3(...fk.landmarkPosition[model.landmarkIndex.get(`${side}Eye`)!]).add(back);
+          const mid = eye("left").add(eye("right")).multiplyScalar(0.5);
           const target = threeGaze(hq, yaw, pitch).multiplyScalar(dist).add(mid);
-          const { frame, ev: ev2 } = frameFor(head, createGazeTarget(model, { kind: "point", point: [target.x, target.y, target.z] }));
+          const { frame } = frameFor(head, createGazeTarget(model, { kind: "point", point: [target.x, target.y, target.z] }));
           for (const side of ["left", "right"] as const) {
             const a = frame.gaze[side];
-            const want = target.clone().sub(new Vector3(...ev2.eye[side]));
+            const want = target.clone().sub(eye(side));
             expect(a.clamped).toBe(false);
-            expect(angleDeg(threeGaze(hq, a.yaw, a.pitch), want)).toBeLessThan(0.1);
+            const err = angleDeg(threeGaze(hq, a.yaw, a.pitch), want);
+            expect(err).toBeLessThan(0.1);
+            worst = Math.max(worst, err);
           }
         },
       ),
       { seed: 24, numRuns: 150 },
     );
+    // The requirement is 0.1°; what is left is rounding: Vector3.angleTo (an acos) cannot resolve less than ≈ 1e-6° near 0.
+    expect(worst).toBeLessThan(2e-6);
   });
 
   it("clamps a target outside the range to the range's edge (seed 25)", () => {
