@@ -68,3 +68,34 @@ describe("three.js face adapters", () => {
     expect(lookAt).toEqual({ autoUpdate: false, target: undefined, yaw: 12, pitch: -5 });
   });
 });
+
+describe("applyFaceToVrm on three-vrm's own look-at", () => {
+  it("turns a VRM's eye bones to the core's gaze direction (yaw and pitch signs, identity range maps, 1e-6)", async () => {
+    const { VRMHumanoid, VRMLookAt, VRMLookAtBoneApplier, VRMLookAtRangeMap } = await import("@pixiv/three-vrm-core");
+    const root = new Group();
+    const hips = new Object3D(), head = new Object3D(), leftEye = new Object3D(), rightEye = new Object3D();
+    hips.name = "hips";
+    head.position.set(0, 1.5, 0);
+    leftEye.position.set(0.03, 0.05, 0.08);
+    rightEye.position.set(-0.03, 0.05, 0.08);
+    root.add(hips);
+    hips.add(head);
+    head.add(leftEye, rightEye);
+    root.updateMatrixWorld(true);
+    const humanoid = new VRMHumanoid({ hips: { node: hips }, head: { node: head }, leftEye: { node: leftEye }, rightEye: { node: rightEye } } as never, { autoUpdateHumanBones: true });
+    root.add(humanoid.normalizedHumanBonesRoot);
+    const id = () => new VRMLookAtRangeMap(90, 90);
+    const lookAt = new VRMLookAt(humanoid, new VRMLookAtBoneApplier(humanoid, id(), id(), id(), id()));
+    // Core convention: 10° to the figure's left (towards the left eye's outer side) and 8° up.
+    const yaw = 10, pitch = 8;
+    applyFaceToVrm({ lookAt }, { expressions: {}, lookAt: { yaw, pitch } });
+    lookAt.update(0);
+    humanoid.update();
+    root.updateMatrixWorld(true);
+    const want = gazeDirection({ yaw: yaw * DEG, pitch: pitch * DEG, clamped: false }, Float64Array.of(0, 0, 0, 1), new Float64Array(3));
+    for (const eye of [leftEye, rightEye]) {
+      const got = new Vector3(0, 0, 1).applyQuaternion(eye.getWorldQuaternion(eye.quaternion.clone()));
+      expect(got.distanceTo(new Vector3(want[0], want[1], want[2]))).toBeLessThan(1e-6);
+    }
+  });
+});
