@@ -8,3 +8,7 @@ export * from "./keyPose.ts";
 export * from "./evaluator.ts";
 export * from "./sampleAnimation.ts";
 export * from "./simplifyKeys.ts";
+export * from "./faceExpressions.ts";
+export * from "./face.ts";
+export * from "./faceEvaluator.ts";
+export * from "./nonManualMarkers.ts";

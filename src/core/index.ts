@@ -19,3 +19,4 @@ export { buildBodyModel, mirrorJointSpec } from "./bodyModelBuilder.ts";
 export { defaultBodySpec } from "./defaultProportions.ts";
 export * from "./avatarModel.ts";
 export * from "./collision/index.ts";
+export * from "./eyeGaze.ts";

@@ -10,6 +10,9 @@ import { clipFromProject, projectFrames } from "../../formats/bvh/projectClip.ts
 import { frameCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import type { Project } from "../../formats/projectDocument.ts";
+import { type FaceClip, faceClipFromSamples } from "../../formats/gltf/faceMorphs.ts";
+import { sampleFaceFrames } from "../../formats/sampleFace.ts";
+import { faceKeyCount } from "../../animation/index.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -79,6 +82,7 @@ export const exportCommand: Command = {
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
+    let face: FaceClip | undefined;
     if (pose) {
       const m = avatarModel ?? createBodyModel();
       model = m;
@@ -93,10 +97,11 @@ export const exportCommand: Command = {
       checkedFrames(p, fps, INPUT_BOUNDS.wholeExportFrames, "--fps");
       model = p.model;
       clip = clipFromProject(p, fps);
+      if (format === "glb" && faceKeyCount(p.face) > 0) face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
     }
     if (format === "bvh") return bvhChunks(model, clipFrames(clip));
     // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
     const { exportGlb } = await import("../../formats/gltf/glbExport.ts");
-    return new Uint8Array(await exportGlb(model, clip));
+    return new Uint8Array(await exportGlb(model, clip, face));
   },
 };

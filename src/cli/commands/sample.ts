@@ -1,14 +1,16 @@
 /**
  * `sample`: a project → the world position of every joint and landmark at every frame (each frame
- * shaped like the `fk` response), at the project's frame rate unless `fps` is given.
+ * shaped like the `fk` response), at the project's frame rate unless `fps` is given. A project
+ * with face keys also reports each frame's expression weights and gaze (see sampleFace.ts).
  */
 import { z } from "zod";
 import { createFkData, forwardKinematics } from "../../core/index.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
 import { sampleProject } from "../../formats/sampleProject.ts";
-import { frameCount } from "../../animation/index.ts";
+import { frameCount, faceKeyCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
+import { createFaceSampler } from "../../formats/sampleFace.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
 import { penetrationsJson } from "../collisionJson.ts";
 import { modelContext } from "../modelContext.ts";
@@ -23,7 +25,7 @@ const fpsField = z
   .optional();
 
 export const sampleCommand: Command = {
-  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations" }] }: a project sampled frame by frame',
+  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations", "expressions"?, "gaze"? }] }: a project sampled frame by frame',
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField }, `a sample request { "project", "fps"?, "avatar"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
@@ -38,9 +40,13 @@ export const sampleCommand: Command = {
     const count = frameCount(project.animation, rate);
     assertFrameCount(count, INPUT_BOUNDS.sampleFrames, req.fps === undefined ? "project" : "fps", `the sampling (${(count - 1) / rate} s at ${rate} fps)`);
     const fk = createFkData(project.model);
+    const face = faceKeyCount(project.face) > 0 ? createFaceSampler(project) : null;
     const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);
-      return { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
+      const body = { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
+      if (!face) return body;
+      const { expressions, gaze } = face(time);
+      return { ...body, expressions, gaze };
     });
     return { frames };
   },
