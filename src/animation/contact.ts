@@ -1,11 +1,14 @@
 /**
  * A contact pins an arm's articulator to a point of the body: a landmark (the chin, the
- * sternum…) or any point given in the frame of a torso, neck or head joint. The point is
- * recomputed through FK at every frame, so the contact holds exactly while the torso or head
- * move. Points on the arms are not offered: they would make one arm's solve depend on the other's.
+ * sternum…) or any point given in the frame of a torso, neck or head joint — or, for an arm's
+ * key, a point of the *other* hand (the dominant index on the base hand's palm, two hands
+ * meeting). The point is recomputed through FK at every frame, so the contact holds exactly while
+ * the torso, the head or the other hand move; the evaluator places the other arm first. Points on
+ * the upper or lower arm are not offered, nor a contact on the arm's own hand.
  */
 import type { BodyModel } from "../core/bodyModel.ts";
-import { type BoneName, isBoneName } from "../core/boneNames.ts";
+import { type BoneName, type Side, isBoneName } from "../core/boneNames.ts";
+import { isInHand } from "../core/bodyModel.ts";
 import { type FkData, updateJointPath } from "../core/forwardKinematics.ts";
 import { rotateVec3 } from "../core/math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, vec3 } from "../core/math/vec3.ts";
@@ -20,6 +23,8 @@ export interface Contact {
   readonly landmark?: string;
   /** Joints from the root to `joint`, parent-first (what FK recomputes to place the point). */
   readonly path: Int32Array;
+  /** Set when the point is on a hand: that hand's side (the other arm's). */
+  readonly hand?: Side;
 }
 
 export type ContactSpec = { readonly landmark: string } | { readonly joint: BoneName | string; readonly offset: ReadonlyVec3 };
@@ -30,24 +35,48 @@ function pathTo(model: BodyModel, joint: number): Int32Array {
   return Int32Array.from(path);
 }
 
-/** Resolves a contact; throws a RangeError naming `field` for an unknown or non-body point. */
-export function createContact(model: BodyModel, spec: ContactSpec, field = "contact"): Contact {
+function otherSide(side: Side): Side {
+  return side === "left" ? "right" : "left";
+}
+
+/** The side of the hand joint `j` is in, if it is in a hand. */
+function handOf(model: BodyModel, j: number): Side | undefined {
+  const side = model.joints[j].side;
+  return side !== "center" && isInHand(model, side, j) ? side : undefined;
+}
+
+/**
+ * Resolves a contact; throws a RangeError naming `field` for an unknown or unusable point.
+ * Without `arm` only torso, neck and head points are allowed; with `arm` (the side of the arm
+ * whose articulator the contact pins) also points of the other hand.
+ */
+export function createContact(model: BodyModel, spec: ContactSpec, field = "contact", arm?: Side): Contact {
   if (spec === null || typeof spec !== "object") throw new TypeError(`${field}: expected { landmark } or { joint, offset }`);
+  const allowedHand = arm === undefined ? undefined : otherSide(arm);
+  const where = allowedHand ? `the torso, the head or the ${allowedHand} hand` : "the torso or head";
   if ("landmark" in spec) {
     const index = model.landmarkIndex.get(spec.landmark);
     if (index === undefined) throw new RangeError(`${field}.landmark: unknown landmark "${spec.landmark}"`);
     const l = model.landmarks[index];
-    if (model.joints[l.joint].side !== "center") throw new RangeError(`${field}.landmark: "${spec.landmark}" is not on the torso or head`);
-    return { joint: l.joint, offset: vec3(l.offset[0], l.offset[1], l.offset[2]), landmark: spec.landmark, path: pathTo(model, l.joint) };
+    const hand = handOf(model, l.joint);
+    if (model.joints[l.joint].side !== "center" && (hand === undefined || hand !== allowedHand)) {
+      throw new RangeError(`${field}.landmark: "${spec.landmark}" is not on ${where}`);
+    }
+    const out = { joint: l.joint, offset: vec3(l.offset[0], l.offset[1], l.offset[2]), landmark: spec.landmark, path: pathTo(model, l.joint) };
+    return hand ? { ...out, hand } : out;
   }
   if (typeof spec.joint !== "string" || !isBoneName(spec.joint)) throw new RangeError(`${field}.joint: unknown joint "${String(spec.joint)}"`);
   const joint = model.jointIndex[spec.joint];
-  if (model.joints[joint].side !== "center") throw new RangeError(`${field}.joint: "${spec.joint}" is not a torso, neck or head joint`);
+  const hand = handOf(model, joint);
+  if (model.joints[joint].side !== "center" && (hand === undefined || hand !== allowedHand)) {
+    throw new RangeError(`${field}.joint: "${spec.joint}" is not a joint of ${where}`);
+  }
   const o = spec.offset;
   if (!o || o.length !== 3 || !Number.isFinite(o[0]) || !Number.isFinite(o[1]) || !Number.isFinite(o[2])) {
     throw new TypeError(`${field}.offset: expected [x, y, z], three finite numbers in metres`);
   }
-  return { joint, offset: vec3(o[0], o[1], o[2]), path: pathTo(model, joint) };
+  const out = { joint, offset: vec3(o[0], o[1], o[2]), path: pathTo(model, joint) };
+  return hand ? { ...out, hand } : out;
 }
 
 /** Whether two contacts name the same body point. */

@@ -231,7 +231,26 @@ export function evaluate(animation: Animation, time: number, pose: Pose, evaluat
   evaluateFkTrack(tracks.torso, time, pose);
   evaluateFkTrack(tracks.leftHand, time, pose);
   evaluateFkTrack(tracks.rightHand, time, pose);
-  evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
-  evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
+  // An arm whose contact is on the other hand goes second, so that hand is where it is this
+  // frame. (Both arms on each other's hands at once is a cycle the project refuses; were it to
+  // happen, the left arm would use the right hand as the pose held it before this frame.)
+  if (handContactAt(tracks.leftArm, time) && !handContactAt(tracks.rightArm, time)) {
+    evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
+    evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
+  } else {
+    evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
+    evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
+  }
   return pose;
+}
+
+/** Whether the keys around `time` on an arm track pin its articulator to the other hand. */
+export function handContactAt(track: Track, time: number): boolean {
+  const keys = track.keys;
+  if (keys.length === 0) return false;
+  const i = keyIndexAt(keys, time);
+  const a = keys[Math.max(0, i)];
+  if (a.arm?.contact?.hand !== undefined) return true;
+  const b = i >= 0 && i + 1 < keys.length ? keys[i + 1] : null;
+  return b !== null && b.arm?.contact?.hand !== undefined;
 }

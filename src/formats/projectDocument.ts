@@ -46,6 +46,7 @@ import {
   trackNames,
 } from "../animation/index.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
+import { type Proportions, PROPORTION_RANGE, proportionNames, proportionedModel } from "../core/proportions.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
 import { type PoseDocument, type Vec3Json, poseDocumentSchema, poseFromDocument } from "./poseDocument.ts";
 
@@ -165,13 +166,26 @@ const clipSchema = closedObject(
   `a reference clip { "source", "kind"?, "opacity"?, "offset"? }`,
 );
 
+const proportionFactor = finiteNumber("a length factor")
+  .min(PROPORTION_RANGE[0], { error: `expected a factor from ${PROPORTION_RANGE[0]} to ${PROPORTION_RANGE[1]}` })
+  .max(PROPORTION_RANGE[1], { error: `expected a factor from ${PROPORTION_RANGE[0]} to ${PROPORTION_RANGE[1]}` })
+  .optional();
+/** Optional (added after version 1 without a version change): segment factors, see core/proportions.ts. */
+const proportionsSchema = closedObject(
+  Object.fromEntries(proportionNames.map((n) => [n, proportionFactor])) as Record<(typeof proportionNames)[number], typeof proportionFactor>,
+  `segment factors { ${proportionNames.map((n) => `"${n}"?`).join(", ")} }`,
+);
+
 const projectSchema = closedObject(
   {
     format: z.literal(PROJECT_FORMAT, { error: `expected "${PROJECT_FORMAT}"` }).optional(),
     version: z.literal(PROJECT_VERSION),
     model: closedObject(
-      { stature: finiteNumber("the stature in metres").min(0.5, { error: "expected a stature from 0.5 to 2.5 m" }).max(2.5, { error: "expected a stature from 0.5 to 2.5 m" }).default(DEFAULT_STATURE) },
-      `model settings { "stature"? }`,
+      {
+        stature: finiteNumber("the stature in metres").min(0.5, { error: "expected a stature from 0.5 to 2.5 m" }).max(2.5, { error: "expected a stature from 0.5 to 2.5 m" }).default(DEFAULT_STATURE),
+        proportions: proportionsSchema.optional(),
+      },
+      `model settings { "stature"?, "proportions"? }`,
     ).default({ stature: DEFAULT_STATURE }),
     fps: z.number({ error: "expected frames per second" }).int({ error: "expected a whole number of frames per second" }).min(1, { error: "expected 1 to 240 frames per second" }).max(240, { error: "expected 1 to 240 frames per second" }).default(DEFAULT_FPS),
     camera: closedObject(
@@ -236,8 +250,8 @@ function checkKeysTogether(keys: readonly KeyJson[]): void {
   });
 }
 
-function contactFrom(model: BodyModel, spec: { landmark: string } | { joint: string; offset: number[] }, field: string): Contact {
-  return asDocumentError(field, () => createContact(model, spec, field));
+function contactFrom(model: BodyModel, spec: { landmark: string } | { joint: string; offset: number[] }, field: string, side: Side): Contact {
+  return asDocumentError(field, () => createContact(model, spec, field, side));
 }
 
 function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: number): Key {
@@ -252,7 +266,7 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
     arm.target.set(ik.target);
     arm.elevation = ik.elevation * DEG;
     for (let c = 0; c < 3; c++) arm.wrist[c] = ik.wrist[c] * DEG;
-    arm.contact = ik.contact ? contactFrom(model, ik.contact, `${field}.ik.contact`) : null;
+    arm.contact = ik.contact ? contactFrom(model, ik.contact, `${field}.ik.contact`, side) : null;
   }
   const key = createKey(json.id, json.time, json.part, track.dofs.length, arm);
   const pose = poseFromDocument(model, json.pose as PoseDocument, createPose(model));
@@ -267,13 +281,41 @@ function keyFrom(model: BodyModel, animation: Animation, json: KeyJson, i: numbe
   return key;
 }
 
+/** Proportions a model was made with (by `proportionedModel`), so that saving writes them back. */
+const modelProportions = new WeakMap<BodyModel, Proportions>();
+
+/** Records that `model` is `proportionedModel(createBodyModel({ stature }), proportions)`, for saving. */
+export function recordProportions(model: BodyModel, proportions: Proportions): BodyModel {
+  modelProportions.set(model, { ...proportions });
+  return model;
+}
+
+/** Two arms pinned to each other's hands at one time would make each solve wait for the other. */
+function checkHandContacts(keys: readonly Key[], json: readonly KeyJson[]): void {
+  const onHand = new Map<number, number>();
+  keys.forEach((k, i) => {
+    if (k.track !== "leftArm" || k.arm?.contact?.hand === undefined) return;
+    onHand.set(k.time, i);
+  });
+  keys.forEach((k, i) => {
+    if (k.track !== "rightArm" || k.arm?.contact?.hand === undefined) return;
+    const left = onHand.get(k.time);
+    if (left !== undefined) {
+      throw new DocumentError(`keys[${i}].ik.contact`, `both hands are pinned to each other at ${json[i].time} s (keys[${left}] pins the left hand to the right); pin one hand to the other, not both`);
+    }
+  });
+}
+
 /** A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the field. */
 export function projectFromJson(value: unknown): Project {
   const json = parseDocument(projectSchema, migrateProject(value), "");
   checkKeysTogether(json.keys);
-  const model = createBodyModel({ stature: json.model.stature });
+  const base = createBodyModel({ stature: json.model.stature });
+  const model = json.model.proportions ? proportionedModel(base, json.model.proportions) : base;
+  if (json.model.proportions) modelProportions.set(model, { ...json.model.proportions });
   const animation = createAnimation(model);
   const keys = json.keys.map((k, i) => keyFrom(model, animation, k, i));
+  checkHandContacts(keys, json.keys);
   for (const key of keys) insertKey(animation, key);
   let highest = 0;
   for (const key of keys) {
@@ -356,12 +398,17 @@ function keyJson(model: BodyModel, key: Key): KeyDocument {
 /** A project document as written by `projectToJson`: plain JSON data. */
 export type ProjectJson = ReturnType<typeof projectToJson>;
 
+function modelJson(model: BodyModel): { stature: number; proportions?: Proportions } {
+  const proportions = modelProportions.get(model);
+  return proportions ? { stature: model.stature, proportions } : { stature: model.stature };
+}
+
 /** The project as a JSON-ready document of the current version. */
 export function projectToJson(project: Project) {
   return {
     format: PROJECT_FORMAT,
     version: PROJECT_VERSION,
-    model: { stature: project.model.stature },
+    model: modelJson(project.model),
     fps: project.fps,
     camera: project.camera,
     reference: project.reference,
