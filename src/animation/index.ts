@@ -7,3 +7,4 @@ export * from "./animation.ts";
 export * from "./keyPose.ts";
 export * from "./evaluator.ts";
 export * from "./sampleAnimation.ts";
+export * from "./retarget.ts";
