@@ -6,6 +6,7 @@ import { exportCommand } from "./export.ts";
 import { fkCommand } from "./fk.ts";
 import { importCommand } from "./import.ts";
 import { recoverCommand } from "./recover.ts";
+import { retargetCommand } from "./retarget.ts";
 import { sampleCommand } from "./sample.ts";
 import { skeletonCommand } from "./skeleton.ts";
 import { solveCommand } from "./solve.ts";
@@ -20,4 +21,5 @@ export const commands: Readonly<Record<string, Command>> = {
   sample: sampleCommand,
   export: exportCommand,
   import: importCommand,
+  retarget: retargetCommand,
 };
