@@ -34,13 +34,18 @@ export function snapToFrame(time: number, fps: number): number {
   return Math.max(0, Math.round(time * fps) / fps);
 }
 
-/** A target bound to a torso or head point becomes the key's contact; other bindings are not contacts. */
-function contactOf(model: BodyModel, settings: ArmSettings): Contact | null {
+/**
+ * A target bound to a torso or head point, or to a point of the other hand, becomes the key's
+ * contact; other bindings (a point of the arm's own side) are not contacts.
+ */
+function contactOf(model: BodyModel, side: Side, settings: ArmSettings): Contact | null {
   const b = settings.binding;
   if (b.kind === "free") return null;
-  const joint = b.kind === "landmark" ? model.landmarks[model.landmarkIndex.get(b.name) ?? -1]?.joint : model.jointIndex[b.joint];
-  if (joint === undefined || model.joints[joint].side !== "center") return null;
-  return createContact(model, b.kind === "landmark" ? { landmark: b.name } : { joint: b.joint, offset: b.offset });
+  try {
+    return createContact(model, b.kind === "landmark" ? { landmark: b.name } : { joint: b.joint, offset: b.offset }, "contact", side);
+  } catch {
+    return null;
+  }
 }
 
 export const addKeyEdit = defineEdit<{ part: BodyPart; time: number }>({
@@ -53,7 +58,7 @@ export const addKeyEdit = defineEdit<{ part: BodyPart; time: number }>({
         const s = ctx.doc.arms[side];
         const ref = s.articulator;
         const articulator = createArticulator(project.model, side, ref.kind === "landmark" ? ref.name : { joint: ref.joint, offset: ref.offset });
-        arms[side] = { articulator, mode: s.mode, contact: contactOf(project.model, s) };
+        arms[side] = { articulator, mode: s.mode, contact: contactOf(project.model, side, s) };
       }
       keyPose(project.animation, { part, time: snapToFrame(time, project.fps), pose: ctx.doc.pose, arms });
     });
