@@ -62,7 +62,7 @@ describe("elbowroom export / import", () => {
   });
 
   it("names a bad option", async () => {
-    expect((await cli(["export", "--format", "fbx"], projectText)).stderr).toMatch(/^--format: expected bvh or glb, got "fbx"/);
+    expect((await cli(["export", "--format", "fbx"], projectText)).stderr).toMatch(/^--format: expected bvh, glb or vrma, got "fbx"/);
     expect((await cli(["fk", "--format", "bvh"], "{}")).code).toBe(2);
   });
 });

@@ -54,10 +54,14 @@ export function respond(command: Command, text: string): string {
   return JSON.stringify(response);
 }
 
-async function readAll(stream: Readable): Promise<string> {
+async function readBytes(stream: Readable): Promise<Buffer> {
   const chunks: Buffer[] = [];
   for await (const chunk of stream) chunks.push(typeof chunk === "string" ? Buffer.from(chunk) : (chunk as Buffer));
-  return Buffer.concat(chunks).toString("utf8");
+  return Buffer.concat(chunks);
+}
+
+async function readAll(stream: Readable): Promise<string> {
+  return (await readBytes(stream)).toString("utf8");
 }
 
 function write(stream: Writable, text: string | Uint8Array): Promise<void> {
@@ -135,7 +139,8 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return EXIT_BAD_INPUT;
     }
     try {
-      const out = await command.stream(io.stdin.isTTY ? "" : await readAll(io.stdin), options);
+      const bytes = io.stdin.isTTY ? Buffer.alloc(0) : await readBytes(io.stdin);
+      const out = await command.stream(bytes.toString("utf8"), options, new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
       await write(io.stdout, out);
       return EXIT_OK;
     } catch (e) {

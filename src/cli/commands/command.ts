@@ -10,7 +10,8 @@ export interface Command {
   readonly options?: readonly string[];
   /**
    * The raw form, used when any of `options` is given: stdin's text → stdout's text or bytes
-   * (a BVH file, a .glb) instead of JSON. Bad input throws a RequestError, as in `run`.
+   * (a BVH file, a .glb) instead of JSON; `bytes` is stdin as it came, for binary input (.vrma,
+   * .glb). Bad input throws a RequestError, as in `run`.
    */
-  readonly stream?: (input: string, options: Readonly<Record<string, string>>) => Promise<string | Uint8Array>;
+  readonly stream?: (input: string, options: Readonly<Record<string, string>>, bytes?: Uint8Array) => Promise<string | Uint8Array>;
 }

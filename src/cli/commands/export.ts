@@ -1,5 +1,5 @@
 /**
- * `export --format bvh|glb`: a project on stdin → a BVH file (text) or a .glb (binary) on stdout,
+ * `export --format bvh|glb|vrma`: a project on stdin → a BVH file (text), a .glb or a VRM Animation (.vrma, binary) on stdout,
  * sampled at the project's frame rate (or `--fps`); a pose document on stdin → a one-frame file.
  * As a JSON request (no `--format`):
  * `{ "project", "fps"? }` → `{ "bvh": "<file text>" }`; glTF is binary, so only `--format glb`.
@@ -8,6 +8,7 @@ import { z } from "zod";
 import { exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
 import { exportGlb } from "../../formats/gltf/glbExport.ts";
+import { exportVrma } from "../../formats/vrma/vrmaExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -17,7 +18,7 @@ import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
-const FORMATS = ["bvh", "glb"] as const;
+const FORMATS = ["bvh", "glb", "vrma"] as const;
 
 /** A pose document (it has `joints` or `root` and no `version`), or null for anything else. */
 function poseInput(text: string): unknown {
@@ -49,7 +50,7 @@ function fpsOption(text: string | undefined): number | undefined {
 }
 
 export const exportCommand: Command = {
-  summary: '--format bvh|glb [--fps n]: project (or pose) on stdin → BVH text / .glb bytes on stdout ({ "project" } → { "bvh" } as JSON)',
+  summary: '--format bvh|glb|vrma [--fps n]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps"],
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
@@ -58,7 +59,7 @@ export const exportCommand: Command = {
   },
   async stream(input, options) {
     const format = options.format;
-    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh or glb, got "${format ?? ""}"`);
+    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got "${format ?? ""}"`);
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;
@@ -71,6 +72,7 @@ export const exportCommand: Command = {
       model = p.model;
       clip = clipFromProject(p, fps);
     }
+    if (format === "vrma") return new Uint8Array(await exportVrma(model, clip));
     return format === "bvh" ? exportBvh(model, clip) : new Uint8Array(await exportGlb(model, clip));
   },
 };

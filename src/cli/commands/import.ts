@@ -7,6 +7,7 @@
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
 import { DocumentError } from "../../formats/documentError.ts";
+import { importAnimationProject } from "../../formats/vrma/animationProject.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -36,8 +37,19 @@ function convert(text: string, stature: number | undefined, scale: number | unde
   }
 }
 
+/** A .vrma or .glb file → a project; a bad file or stature is a RequestError. */
+async function importAnimationFile(format: "vrma" | "glb", bytes: Uint8Array, stature: number | undefined) {
+  try {
+    return await importAnimationProject(format, bytes, { stature });
+  } catch (e) {
+    if (e instanceof DocumentError) throw new RequestError(e.path, e.message.slice(e.path.length + 2));
+    if (e instanceof RangeError && /^stature: /.test(e.message)) throw new RequestError("stature", e.message.slice("stature: ".length));
+    throw e;
+  }
+}
+
 export const importCommand: Command = {
-  summary: '--format bvh [--stature m] [--scale m]: BVH on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
+  summary: '--format bvh|vrma|glb [--stature m] [--scale m]: BVH / .vrma / glTF humanoid on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
   options: ["format", "stature", "scale"],
   run(request) {
     const req = parseRequest(
@@ -49,8 +61,13 @@ export const importCommand: Command = {
     const { project, report } = convert(text, req.stature, req.scale, "bvh");
     return { project: projectToJson(project), mapping: report.mapping, missing: report.missing, ignored: report.ignored, scale: report.scale };
   },
-  async stream(input, options) {
-    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got "${options.format ?? ""}"`);
+  async stream(input, options, bytes) {
+    if (options.format === "vrma" || options.format === "glb") {
+      if (options.scale !== undefined) throw new RequestError("--scale", `is for BVH files; a ${options.format} file is in metres`);
+      const stature = positive(options.stature, "--stature", "a standing height in metres");
+      return serializeProject((await importAnimationFile(options.format, bytes ?? new TextEncoder().encode(input), stature)).project);
+    }
+    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, vrma or glb, got "${options.format ?? ""}"`);
     const stature = positive(options.stature, "--stature", "a standing height in metres");
     const scale = positive(options.scale, "--scale", "metres per unit of the file");
     return serializeProject(convert(input, stature, scale, "").project);

@@ -1,0 +1,20 @@
+/**
+ * .vrma and glTF animation files ↔ projects: export samples the project at its frame rate (or a
+ * given one) into a clip; import keys every frame (`projectFromClip`, arm IK recovered) as BVH
+ * import does.
+ */
+import { createBodyModel } from "../../core/index.ts";
+import { projectFromClip } from "../bvh/projectClip.ts";
+import type { Project } from "../projectDocument.ts";
+import { type AnimationImportOptions, type AnimationImportResult, importGltfAnimation, importVrma } from "./animationImport.ts";
+
+export async function importAnimationProject(
+  format: "vrma" | "glb",
+  bytes: Uint8Array,
+  options: AnimationImportOptions & { readonly stature?: number } = {},
+): Promise<{ project: Project; report: Omit<AnimationImportResult, "clip"> }> {
+  const model = createBodyModel(options.stature === undefined ? {} : { stature: options.stature });
+  const result = format === "vrma" ? await importVrma(model, bytes, options) : await importGltfAnimation(model, bytes, options);
+  const { clip, ...report } = result;
+  return { project: projectFromClip(clip, model.stature), report };
+}
