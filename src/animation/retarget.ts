@@ -32,6 +32,7 @@ import { createArmIk, copyArmIk } from "../core/armIk.ts";
 import { solveArm } from "../core/armSolver.ts";
 import { type Articulator, createArticulator } from "../core/articulator.ts";
 import type { BodyModel } from "../core/bodyModel.ts";
+import { isRigidJoint } from "../core/avatarModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { type FkData, createFkData, forwardKinematics } from "../core/forwardKinematics.ts";
 import { solveArmWithLimits } from "../core/limits/limitedSolve.ts";
@@ -164,6 +165,11 @@ function armReach(model: BodyModel): number {
 function dofMap(src: BodyModel, tgt: BodyModel, missing: RetargetMissing[]): Int32Array {
   const out = new Int32Array(tgt.dofCount).fill(-1);
   for (const joint of tgt.joints) {
+    if (isRigidJoint(joint)) {
+      // An avatar without this bone: the model keeps a rigid stand-in that cannot turn.
+      missing.push({ field: "model", name: joint.name, what: "bone", action: "the new model lacks it (a rigid stand-in): its angles are dropped from every key" });
+      continue;
+    }
     const s = src.jointIndex[joint.name];
     if (s === undefined) {
       if (joint.dofs.length > 0) missing.push({ field: "model", name: joint.name, what: "bone", action: "the source has no such joint: kept at rest" });
@@ -387,6 +393,14 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
           arm.contact = createContact(target, spec, "contact", side);
           contactAnchor = { name: contactName(src, c), srcJoint: c.joint, srcOffset: c.offset, tgtJoint: carried.joint, tgtOffset: carried.offset };
         }
+      }
+    }
+    if (arm) {
+      for (const [field, joint] of [["ik.articulator", arm.articulator.joint], ["ik.contact", arm.contact?.joint]] as const) {
+        if (joint === undefined || !isRigidJoint(target.joints[joint])) continue;
+        let carrier = target.joints[joint].parent;
+        while (carrier >= 0 && isRigidJoint(target.joints[carrier])) carrier = target.joints[carrier].parent;
+        missing.push({ key: key.id, field, name: target.joints[joint].name, what: "bone", action: `the new model lacks it: the point rides rigidly on ${carrier >= 0 ? target.joints[carrier].name : "the root"}` });
       }
     }
     const k2 = createKey(key.id, key.time, key.track, dofsT.length, arm);
