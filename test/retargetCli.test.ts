@@ -1,11 +1,13 @@
 import { spawnSync } from "node:child_process";
-import { readFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
 import { commands } from "../src/cli/commands/index.ts";
 import { RequestError } from "../src/cli/requestError.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
+import { AVATAR_FIXTURES, writeAvatarFile } from "./fixtures/avatars.ts";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const food = JSON.parse(readFileSync(path.join(root, "examples/signs/food.json"), "utf8"));
@@ -59,4 +61,22 @@ describe("elbowroom retarget", () => {
     expect(lines[1]).toEqual({ error: expect.stringMatching(/^model: /), line: 2 });
     expect(lines[2]).toEqual(lines[0]);
   });
+
+  it("{ project, avatar: file } through the process: the avatar's measured model (read once for the stream), a missing file named", async () => {
+    const dir = mkdtempSync(path.join(tmpdir(), "elbowroom-retarget-"));
+    const file = path.join(dir, "tall.glb");
+    writeFileSync(file, Buffer.from(await writeAvatarFile(AVATAR_FIXTURES.tall)));
+    const input = [JSON.stringify({ project: food, avatar: file }), JSON.stringify({ project: food, avatar: path.join(dir, "none.vrm") }), JSON.stringify({ project: food, avatar: file })].join("\n") + "\n";
+    const r = spawnSync(process.execPath, [path.join(root, "bin", "elbowroom.mjs"), "retarget", "--lines"], { input, encoding: "utf8", cwd: root });
+    expect(r.status).toBe(0);
+    const lines = r.stdout.trimEnd().split("\n").map((l) => JSON.parse(l));
+    expect(lines.length).toBe(3);
+    expect(lines[0].report.contacts.length).toBe(2);
+    expect(lines[0].report.worstMm).toBeLessThan(1e-6);
+    // The avatar's stature as measured from the file (1.95 m).
+    expect(lines[0].project.model.stature).toBeCloseTo(1.95, 2);
+    expect(lines[1]).toEqual({ error: expect.stringMatching(/^avatar: cannot read ".*none\.vrm" \(ENOENT\)/), line: 2 });
+    expect(lines[2]).toEqual(lines[0]);
+    expect(fieldOf({ project: food, avatar: file })).toMatch(/^avatar: an avatar file is read asynchronously/);
+  }, 60_000);
 });

@@ -39,8 +39,22 @@ export function usage(): string {
   ].join("\n");
 }
 
+/** `respond`, through the command's `runAsync` where it has one. */
+export async function respondAsync(command: Command, text: string): Promise<string> {
+  if (!command.runAsync) return respond(command, text);
+  const response = await command.runAsync(requestOf(text));
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
+  const response = command.run(requestOf(text));
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+function requestOf(text: string): unknown {
   let request: unknown;
   // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
@@ -49,9 +63,7 @@ export function respond(command: Command, text: string): string {
   } catch (e) {
     throw new RequestError("request", `invalid JSON (${(e as Error).message})`);
   }
-  const response = command.run(request);
-  assertFiniteJson(response);
-  return JSON.stringify(response);
+  return request;
 }
 
 async function readBytes(stream: Readable): Promise<Buffer> {
@@ -85,7 +97,7 @@ async function runLines(command: Command, io: Io): Promise<number> {
     if (line.trim() === "") continue;
     let out: string;
     try {
-      out = respond(command, line);
+      out = await respondAsync(command, line);
     } catch (e) {
       out = JSON.stringify({ error: errorText(e), line: n });
     }
@@ -152,7 +164,7 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
 
   const text = io.stdin.isTTY ? "" : await readAll(io.stdin);
   try {
-    await write(io.stdout, respond(command, text) + "\n");
+    await write(io.stdout, (await respondAsync(command, text)) + "\n");
     return EXIT_OK;
   } catch (e) {
     await write(io.stderr, errorText(e) + "\n");

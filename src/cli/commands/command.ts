@@ -6,6 +6,8 @@ export interface Command {
   /** One line for `--help`. */
   readonly summary: string;
   readonly run: (request: unknown) => object;
+  /** When present, what the CLI runs instead of `run`: for requests that read files (an avatar). */
+  readonly runAsync?: (request: unknown) => Promise<object>;
   /** Options taking a value (`--format bvh`), for commands with a `stream` form. */
   readonly options?: readonly string[];
   /**
