@@ -9,6 +9,7 @@ import { exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
 import { exportGlb } from "../../formats/gltf/glbExport.ts";
 import { exportVrma } from "../../formats/vrma/vrmaExport.ts";
+import { exportOntoAvatar } from "./avatarExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -50,8 +51,8 @@ function fpsOption(text: string | undefined): number | undefined {
 }
 
 export const exportCommand: Command = {
-  summary: '--format bvh|glb|vrma [--fps n]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
-  options: ["format", "fps"],
+  summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
+  options: ["format", "fps", "avatar"],
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
     const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document")), "project");
@@ -61,6 +62,7 @@ export const exportCommand: Command = {
     const format = options.format;
     if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got "${format ?? ""}"`);
     const fps = fpsOption(options.fps);
+    if (options.avatar !== undefined) return exportOntoAvatar(format as (typeof FORMATS)[number], input, options.avatar, fps, (fn) => readProject(fn, ""));
     const pose = poseInput(input);
     let model: BodyModel, clip: MotionClip;
     if (pose) {
