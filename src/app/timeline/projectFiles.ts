@@ -10,6 +10,8 @@ import idea from "../../../examples/signs/idea.json";
 import mother from "../../../examples/signs/mother.json";
 import thankYou from "../../../examples/signs/thank-you.json";
 import { type ProjectJson, projectFromJson, projectToJson, parseProject, serializeProject } from "../../formats/projectDocument.ts";
+import type { RetargetReport } from "../../animation/retarget.ts";
+import { type OpenedProject, openOnFigure } from "./retargetOnOpen.ts";
 import { type Pose, copyPose } from "../../core/pose.ts";
 import type { App } from "../app.ts";
 import { cloneDocument } from "../state/appDocument.ts";
@@ -30,6 +32,8 @@ export class ProjectFiles {
   private readonly message = el("div", { class: "file-message", role: "alert", hidden: "" });
   private readonly input = el("input", { type: "file", accept: ".json,application/json", "aria-label": "open project file", hidden: "" });
   private fileName = "project.elbowroom.json";
+  /** The report of the last opened project that had to be retargeted onto the figure (null: none). */
+  lastRetarget: RetargetReport | null = null;
 
   constructor(
     private readonly app: App,
@@ -78,15 +82,17 @@ export class ProjectFiles {
 
   /** Opens project text; on any problem shows it and changes nothing. */
   openText(text: string, name: string): void {
-    let json: ProjectJson;
+    let opened: OpenedProject;
     try {
-      json = projectToJson(parseProject(text));
+      opened = openOnFigure(parseProject(text), this.app.store.model, name);
     } catch (e) {
       this.show(`Could not open ${name}: ${(e as Error).message}. Your work is unchanged.`);
       return;
     }
     this.fileName = name;
-    this.load(json, `Open ${name}`);
+    this.load(opened.json, `Open ${name}`);
+    this.lastRetarget = opened.report;
+    if (opened.message) this.show(opened.message);
   }
 
   /**
