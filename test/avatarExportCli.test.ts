@@ -38,6 +38,6 @@ describe("elbowroom export --avatar", () => {
     const missing = cli(["export", "--format", "glb", "--avatar", path.join(dir, "nope.vrm")], food);
     expect(missing.code).toBe(2);
     expect(missing.stdout.length).toBe(0);
-    expect(missing.stderr).toMatch(/^--avatar: cannot read ".*nope\.vrm" \(ENOENT\)\n$/);
+    expect(missing.stderr).toMatch(/^--avatar: cannot read .*nope\.vrm \(ENOENT\)\n$/);
   }, 120_000);
 });

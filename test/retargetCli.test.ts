@@ -75,8 +75,7 @@ describe("elbowroom retarget", () => {
     expect(lines[0].report.worstMm).toBeLessThan(1e-6);
     // The avatar's stature as measured from the file (1.95 m).
     expect(lines[0].project.model.stature).toBeCloseTo(1.95, 2);
-    expect(lines[1]).toEqual({ error: expect.stringMatching(/^avatar: cannot read ".*none\.vrm" \(ENOENT\)/), line: 2 });
+    expect(lines[1]).toEqual({ error: expect.stringMatching(/^avatar: cannot read .*none\.vrm \(ENOENT\)/), line: 2 });
     expect(lines[2]).toEqual(lines[0]);
-    expect(fieldOf({ project: food, avatar: file })).toMatch(/^avatar: an avatar file is read asynchronously/);
   }, 60_000);
 });

@@ -10,6 +10,7 @@ import { createInterface } from "node:readline";
 import type { Readable, Writable } from "node:stream";
 import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
+import { loadAvatarContext } from "./avatarContext.ts";
 import { RequestError } from "./requestError.ts";
 import { suggestName } from "../formats/documentError.ts";
 
@@ -27,10 +28,11 @@ export function usage(): string {
   const width = Math.max(...Object.keys(commands).map((n) => n.length));
   const lines = Object.entries(commands).map(([name, c]) => `  ${name.padEnd(width)}  ${c.summary}`);
   return [
-    "usage: elbowroom <command> [--lines]",
+    "usage: elbowroom <command> [--lines] [--avatar <path>]",
     "",
     "Reads one JSON request on stdin and writes one JSON response on stdout (degrees, metres).",
-    "  --lines  JSON Lines: one request per line in, one response per line out, in order",
+    "  --lines          JSON Lines: one request per line in, one response per line out, in order",
+    "  --avatar <path>  work on the model of a .vrm/.glb/.gltf avatar (as \"avatar\" in each request)",
     "",
     "commands:",
     ...lines,
@@ -39,22 +41,30 @@ export function usage(): string {
   ].join("\n");
 }
 
-/** `respond`, through the command's `runAsync` where it has one. */
-export async function respondAsync(command: Command, text: string): Promise<string> {
-  if (!command.runAsync) return respond(command, text);
-  const response = await command.runAsync(requestOf(text));
-  assertFiniteJson(response);
-  return JSON.stringify(response);
-}
-
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
-  const response = command.run(requestOf(text));
+  const response = command.run(parseRequestText(text));
   assertFiniteJson(response);
   return JSON.stringify(response);
 }
 
-function requestOf(text: string): unknown {
+/**
+ * `respond` on an avatar: first loads the avatar the request names (`"avatar"`), or `avatar`
+ * (`--avatar`) for a request that names none.
+ */
+export async function respondOnAvatar(command: Command, text: string, avatar: string | undefined): Promise<string> {
+  let request = parseRequestText(text);
+  if (avatar !== undefined && request !== null && typeof request === "object" && !Array.isArray(request) && !("avatar" in request)) {
+    request = { ...request, avatar };
+  }
+  const named = request !== null && typeof request === "object" ? (request as { avatar?: unknown }).avatar : undefined;
+  if (typeof named === "string") await loadAvatarContext(named);
+  const response = command.run(request);
+  assertFiniteJson(response);
+  return JSON.stringify(response);
+}
+
+function parseRequestText(text: string): unknown {
   let request: unknown;
   // Editors on some systems start files with a byte-order mark, which JSON.parse refuses.
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
@@ -89,7 +99,7 @@ function errorText(e: unknown): string {
   return message.startsWith("internal error") ? message : `internal error: ${message}`;
 }
 
-async function runLines(command: Command, io: Io): Promise<number> {
+async function runLines(command: Command, io: Io, avatar: string | undefined): Promise<number> {
   const lines = createInterface({ input: io.stdin, crlfDelay: Infinity });
   let n = 0;
   for await (const line of lines) {
@@ -97,7 +107,7 @@ async function runLines(command: Command, io: Io): Promise<number> {
     if (line.trim() === "") continue;
     let out: string;
     try {
-      out = await respondAsync(command, line);
+      out = await respondOnAvatar(command, line, avatar);
     } catch (e) {
       out = JSON.stringify({ error: errorText(e), line: n });
     }
@@ -121,8 +131,21 @@ function valueOptions(argv: readonly string[]): { rest: string[]; options: Recor
   return { rest, options };
 }
 
+/** Takes `--avatar <path>` (every command's) out of argv. */
+function avatarOption(argv: readonly string[]): { rest: string[]; avatar: string | undefined } {
+  const rest: string[] = [];
+  let avatar: string | undefined;
+  for (let i = 0; i < argv.length; i++) {
+    const m = /^--avatar(?:=(.*))?$/.exec(argv[i]);
+    if (m) avatar = m[1] ?? argv[++i] ?? "";
+    else rest.push(argv[i]);
+  }
+  return { rest, avatar };
+}
+
 export async function main(argvAll: readonly string[], io: Io): Promise<number> {
-  const { rest: argv, options } = valueOptions(argvAll);
+  const { rest: withoutAvatar, avatar } = avatarOption(argvAll);
+  const { rest: argv, options } = valueOptions(withoutAvatar);
   const flags = argv.filter((a) => a.startsWith("-"));
   const names = argv.filter((a) => !a.startsWith("-"));
   if (flags.includes("--help") || flags.includes("-h")) {
@@ -151,8 +174,9 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return EXIT_BAD_INPUT;
     }
     try {
+      if (avatar !== undefined) await loadAvatarContext(avatar, "--avatar");
       const bytes = io.stdin.isTTY ? Buffer.alloc(0) : await readBytes(io.stdin);
-      const out = await command.stream(bytes.toString("utf8"), options, new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
+      const out = await command.stream(bytes.toString("utf8"), avatar === undefined ? options : { ...options, avatar }, new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
       await write(io.stdout, out);
       return EXIT_OK;
     } catch (e) {
@@ -160,11 +184,11 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
       return e instanceof RequestError ? EXIT_BAD_INPUT : EXIT_INTERNAL;
     }
   }
-  if (flags.includes("--lines")) return runLines(command, io);
+  if (flags.includes("--lines")) return runLines(command, io, avatar);
 
   const text = io.stdin.isTTY ? "" : await readAll(io.stdin);
   try {
-    await write(io.stdout, (await respondAsync(command, text)) + "\n");
+    await write(io.stdout, (await respondOnAvatar(command, text, avatar)) + "\n");
     return EXIT_OK;
   } catch (e) {
     await write(io.stderr, errorText(e) + "\n");

@@ -45,6 +45,7 @@ import {
   trackJoints,
   trackNames,
 } from "../animation/index.ts";
+import { type AvatarRecord, avatarRecordSchema, modelFromAvatarRecord } from "./avatarRecord.ts";
 import { DocumentError, describeValue, parseDocument } from "./documentError.ts";
 import { type Proportions, PROPORTION_RANGE, proportionNames, proportionedModel } from "../core/proportions.ts";
 import { closedObject, degreeList, degrees, finiteNumber, point3 } from "./jsonValues.ts";
@@ -78,6 +79,8 @@ export interface ReferenceSettings {
 
 export interface Project {
   readonly model: BodyModel;
+  /** The avatar the project is made on (OPTIONAL project field `avatar`, avatarRecord.ts). */
+  avatar?: AvatarRecord;
   readonly animation: Animation;
   fps: number;
   camera: CameraSettings;
@@ -194,8 +197,9 @@ const projectSchema = closedObject(
     ).default(defaultCamera),
     reference: closedObject({ front: clipSchema.nullable().default(null), side: clipSchema.nullable().default(null) }, `reference footage { "front"?, "side"? }`).default({ front: null, side: null }),
     keys: z.array(keySchema, { error: "expected an array of keys" }).default([]),
+    avatar: avatarRecordSchema.optional(),
   },
-  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"? }`,
+  `a project { "format"?, "version", "model"?, "fps"?, "camera"?, "reference"?, "keys"?, "avatar"? }`,
 );
 
 type ParsedProject = z.output<typeof projectSchema>;
@@ -306,13 +310,17 @@ function checkHandContacts(keys: readonly Key[], json: readonly KeyJson[]): void
   });
 }
 
-/** A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the field. */
-export function projectFromJson(value: unknown): Project {
+/**
+ * A JSON value (already parsed from text) → a new project. Throws a DocumentError naming the
+ * field. `options.model`: the model to build it on instead of the default figure of its stature
+ * (an avatar's; the keys' joint and DOF names are the same on every model).
+ */
+export function projectFromJson(value: unknown, options: { readonly model?: BodyModel } = {}): Project {
   const json = parseDocument(projectSchema, migrateProject(value), "");
   checkKeysTogether(json.keys);
-  const base = createBodyModel({ stature: json.model.stature });
-  const model = json.model.proportions ? proportionedModel(base, json.model.proportions) : base;
-  if (json.model.proportions) modelProportions.set(model, { ...json.model.proportions });
+  const base = json.avatar ? null : createBodyModel({ stature: json.model.stature });
+  const proportioned = base && json.model.proportions ? recordProportions(proportionedModel(base, json.model.proportions), json.model.proportions) : base;
+  const model = options.model ?? (json.avatar ? modelFromAvatarRecord(json.avatar) : proportioned!);
   const animation = createAnimation(model);
   const keys = json.keys.map((k, i) => keyFrom(model, animation, k, i));
   checkHandContacts(keys, json.keys);
@@ -325,18 +333,20 @@ export function projectFromJson(value: unknown): Project {
   animation.nextKeyNumber = highest + 1;
   const { position, target, fov } = json.camera;
   const camera: CameraSettings = { position: [position[0], position[1], position[2]], target: [target[0], target[1], target[2]], fov };
-  return { model, animation, fps: json.fps, camera, reference: json.reference };
+  const project: Project = { model, animation, fps: json.fps, camera, reference: json.reference };
+  if (json.avatar) project.avatar = json.avatar;
+  return project;
 }
 
 /** Project file text → a new project. Throws a DocumentError naming what is wrong and where. */
-export function parseProject(text: string): Project {
+export function parseProject(text: string, options: { readonly model?: BodyModel } = {}): Project {
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (e) {
     throw new DocumentError("project", `not JSON (${(e as Error).message})`);
   }
-  return projectFromJson(value);
+  return projectFromJson(value, options);
 }
 
 function jointsJson(model: BodyModel, track: TrackName, angles: Float64Array): Record<string, { angles: number[] }> {
@@ -413,6 +423,7 @@ export function projectToJson(project: Project) {
     camera: project.camera,
     reference: project.reference,
     keys: allKeys(project.animation).map((k) => keyJson(project.model, k)),
+    ...(project.avatar ? { avatar: project.avatar } : {}),
   };
 }
 

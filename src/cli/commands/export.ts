@@ -16,7 +16,8 @@ import { readPose } from "../../formats/poseDocument.ts";
 import { parseProject, projectFromJson } from "../../formats/projectDocument.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import { RequestError } from "../requestError.ts";
-import { parseRequest, requirePresent } from "../requestFields.ts";
+import { modelContext } from "../modelContext.ts";
+import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
 const FORMATS = ["bvh", "glb", "vrma"] as const;
@@ -54,23 +55,25 @@ export const exportCommand: Command = {
   summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps", "avatar"],
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional() }, 'an export request { "project", "fps"? }', request);
-    const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document")), "project");
+    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional(), avatar: avatarField }, 'an export request { "project", "fps"?, "avatar"? }', request);
+    const on = req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model };
+    const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document"), on), "project");
     return { bvh: exportBvh(p.model, clipFromProject(p, req.fps)) };
   },
   async stream(input, options) {
     const format = options.format;
     if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got "${format ?? ""}"`);
     const fps = fpsOption(options.fps);
-    if (options.avatar !== undefined) return exportOntoAvatar(format as (typeof FORMATS)[number], input, options.avatar, fps, (fn) => readProject(fn, ""));
     const pose = poseInput(input);
+    if (options.avatar !== undefined) return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""));
     let model: BodyModel, clip: MotionClip;
+    const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     if (pose) {
-      const m = createBodyModel();
+      const m = avatarModel ?? createBodyModel();
       model = m;
       clip = singleFrameClip(readProject(() => readPose(m, pose, "pose"), ""), fps);
     } else {
-      const p = readProject(() => parseProject(input), "");
+      const p = readProject(() => parseProject(input, avatarModel ? { model: avatarModel } : {}), "");
       model = p.model;
       clip = clipFromProject(p, fps);
     }

@@ -62,6 +62,7 @@ export const importCommand: Command = {
     return { project: projectToJson(project), mapping: report.mapping, missing: report.missing, ignored: report.ignored, scale: report.scale };
   },
   async stream(input, options, bytes) {
+    if (options.avatar !== undefined) throw new RequestError("--avatar", "import makes a project on the default figure; sample or export it with --avatar");
     if (options.format === "vrma" || options.format === "glb") {
       if (options.scale !== undefined) throw new RequestError("--scale", `is for BVH files; a ${options.format} file is in metres`);
       const stature = positive(options.stature, "--stature", "a standing height in metres");
