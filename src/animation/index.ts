@@ -12,3 +12,4 @@ export * from "./faceExpressions.ts";
 export * from "./face.ts";
 export * from "./faceEvaluator.ts";
 export * from "./nonManualMarkers.ts";
+export * from "./retarget.ts";

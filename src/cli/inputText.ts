@@ -9,8 +9,8 @@ function asBuffer(chunk: unknown): Buffer {
   return typeof chunk === "string" ? Buffer.from(chunk) : (chunk as Buffer);
 }
 
-/** The stream's text (UTF-8), or null as soon as it holds more than `maxBytes`. */
-export async function readInput(stream: Readable, maxBytes: number): Promise<string | null> {
+/** The stream's bytes, or null as soon as it holds more than `maxBytes`. */
+export async function readInputBytes(stream: Readable, maxBytes: number): Promise<Buffer | null> {
   const chunks: Buffer[] = [];
   let size = 0;
   for await (const chunk of stream) {
@@ -22,7 +22,13 @@ export async function readInput(stream: Readable, maxBytes: number): Promise<str
     }
     chunks.push(b);
   }
-  return Buffer.concat(chunks).toString("utf8");
+  return Buffer.concat(chunks);
+}
+
+/** The stream's text (UTF-8), or null as soon as it holds more than `maxBytes`. */
+export async function readInput(stream: Readable, maxBytes: number): Promise<string | null> {
+  const bytes = await readInputBytes(stream, maxBytes);
+  return bytes === null ? null : bytes.toString("utf8");
 }
 
 /**

@@ -10,7 +10,7 @@
 import type { Readable, Writable } from "node:stream";
 import { FieldError } from "../core/fieldError.ts";
 import { INPUT_BOUNDS, assertJsonDepth, bytesText } from "../formats/inputBounds.ts";
-import { readInput, readLines } from "./inputText.ts";
+import { readInputBytes, readLines } from "./inputText.ts";
 import { type Command, commands } from "./commands/index.ts";
 import { assertFiniteJson } from "./finiteJson.ts";
 import { loadAvatarContext } from "./avatarContext.ts";
@@ -97,12 +97,23 @@ async function writeOutput(stream: Writable, out: string | Uint8Array | Iterable
   for (const chunk of out) await write(stream, chunk);
 }
 
+/** Stdin as bytes; over the size bound a FieldError, raised before it is read whole. */
+async function readRequestBytes(io: Io): Promise<Buffer> {
+  if (io.stdin.isTTY) return Buffer.alloc(0);
+  const bytes = await readInputBytes(io.stdin, INPUT_BOUNDS.inputBytes);
+  if (bytes === null) throw new FieldError("input", `larger than ${bytesText(INPUT_BOUNDS.inputBytes)}, the limit (see "Bounds on input" in docs/cli.md)`);
+  return bytes;
+}
+
+/** Bytes as text, BOM removed. */
+function textOf(bytes: Buffer): string {
+  const text = bytes.toString("utf8");
+  return text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
+}
+
 /** Stdin as text, BOM removed; over the size bound a FieldError, raised before it is read whole. */
 async function readRequestText(io: Io): Promise<string> {
-  if (io.stdin.isTTY) return "";
-  const text = await readInput(io.stdin, INPUT_BOUNDS.inputBytes);
-  if (text === null) throw new FieldError("input", `larger than ${bytesText(INPUT_BOUNDS.inputBytes)}, the limit (see "Bounds on input" in docs/cli.md)`);
-  return text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
+  return textOf(await readRequestBytes(io));
 }
 
 /** One line: a RequestError's message, or anything else as an internal error (a bug). */
@@ -200,7 +211,8 @@ export async function main(argvAll: readonly string[], io: Io): Promise<number> 
     }
     try {
       if (avatar !== undefined) await loadAvatarContext(avatar, "--avatar");
-      const out = await command.stream(await readRequestText(io), avatar === undefined ? options : { ...options, avatar });
+      const bytes = await readRequestBytes(io);
+      const out = await command.stream(textOf(bytes), avatar === undefined ? options : { ...options, avatar }, new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
       await writeOutput(io.stdout, out);
       return EXIT_OK;
     } catch (e) {

@@ -11,7 +11,8 @@ export interface Command {
   /**
    * The raw form, used when any of `options` is given: stdin's text → stdout's text or bytes
    * (a BVH file, a .glb) instead of JSON, or text chunks to write one after the other (a long
-   * BVH file, never held whole). Bad input throws a RequestError before the first chunk, as in `run`.
+   * BVH file, never held whole); `bytes` is stdin as it came, for binary input (.vrma, .glb).
+   * Bad input throws a RequestError before the first chunk, as in `run`.
    */
-  readonly stream?: (input: string, options: Readonly<Record<string, string>>) => Promise<string | Uint8Array | Iterable<string>>;
+  readonly stream?: (input: string, options: Readonly<Record<string, string>>, bytes?: Uint8Array) => Promise<string | Uint8Array | Iterable<string>>;
 }

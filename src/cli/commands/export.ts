@@ -1,5 +1,5 @@
 /**
- * `export --format bvh|glb`: a project on stdin → a BVH file (text) or a .glb (binary) on stdout,
+ * `export --format bvh|glb|vrma`: a project on stdin → a BVH file (text), a .glb or a VRM Animation (.vrma, binary) on stdout,
  * sampled at the project's frame rate (or `--fps`); a pose document on stdin → a one-frame file.
  * As a JSON request (no `--format`):
  * `{ "project", "fps"? }` → `{ "bvh": "<file text>" }`; glTF is binary, so only `--format glb`.
@@ -13,6 +13,7 @@ import type { Project } from "../../formats/projectDocument.ts";
 import { type FaceClip, faceClipFromSamples } from "../../formats/gltf/faceMorphs.ts";
 import { sampleFaceFrames } from "../../formats/sampleFace.ts";
 import { faceKeyCount } from "../../animation/index.ts";
+import { exportOntoAvatar } from "./avatarExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -23,7 +24,7 @@ import { modelContext } from "../modelContext.ts";
 import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
-const FORMATS = ["bvh", "glb"] as const;
+const FORMATS = ["bvh", "glb", "vrma"] as const;
 
 /** A pose document (it has `joints` or `root` and no `version`), or null for anything else. */
 function poseInput(text: string): unknown {
@@ -66,8 +67,8 @@ function fpsOption(text: string | undefined): number | undefined {
 }
 
 export const exportCommand: Command = {
-  summary: '--format bvh|glb [--fps n]: project (or pose) on stdin → BVH text / .glb bytes on stdout ({ "project" } → { "bvh" } as JSON)',
-  options: ["format", "fps"],
+  summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
+  options: ["format", "fps", "avatar"],
   run(request) {
     const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional(), avatar: avatarField }, 'an export request { "project", "fps"?, "avatar"? }', request);
     const on = req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model };
@@ -77,9 +78,10 @@ export const exportCommand: Command = {
   },
   async stream(input, options) {
     const format = options.format;
-    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh or glb, got ${quoteName(format ?? "")}`);
+    if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got ${quoteName(format ?? "")}`);
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
+    if (options.avatar !== undefined) return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""));
     let model: BodyModel, clip: MotionClip;
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     let face: FaceClip | undefined;
@@ -100,6 +102,10 @@ export const exportCommand: Command = {
       if (format === "glb" && faceKeyCount(p.face) > 0) face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
     }
     if (format === "bvh") return bvhChunks(model, clipFrames(clip));
+    if (format === "vrma") {
+      const { exportVrma } = await import("../../formats/vrma/vrmaExport.ts");
+      return new Uint8Array(await exportVrma(model, clip));
+    }
     // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
     const { exportGlb } = await import("../../formats/gltf/glbExport.ts");
     return new Uint8Array(await exportGlb(model, clip, face));

@@ -9,6 +9,7 @@
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
 import { FieldError, quoteName } from "../../core/fieldError.ts";
+import { importAnimationProject } from "../../formats/vrma/animationProject.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -39,8 +40,13 @@ function convert(text: string, stature: number | undefined, scale: number | unde
   }
 }
 
+/** A .vrma or .glb file → a project; a bad file or stature is a FieldError naming its field. */
+function importAnimationFile(format: "vrma" | "glb", bytes: Uint8Array, stature: number | undefined) {
+  return importAnimationProject(format, bytes, { stature });
+}
+
 export const importCommand: Command = {
-  summary: '--format bvh [--stature m] [--scale m] [--simplify on|off]: BVH on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
+  summary: '--format bvh|vrma|glb [--stature m] [--scale m] [--simplify on|off]: BVH / .vrma / glTF humanoid on stdin → project on stdout ({ "bvh" } → { "project", "mapping", … } as JSON)',
   options: ["format", "stature", "scale", "simplify"],
   run(request) {
     const req = parseRequest(
@@ -67,9 +73,14 @@ export const importCommand: Command = {
       },
     };
   },
-  async stream(input, options) {
-    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, got ${quoteName(options.format ?? "")}`);
+  async stream(input, options, bytes) {
     if (options.avatar !== undefined) throw new RequestError("--avatar", "import makes a project on the default figure; sample or export it with --avatar");
+    if (options.format === "vrma" || options.format === "glb") {
+      if (options.scale !== undefined) throw new RequestError("--scale", `is for BVH files; a ${options.format} file is in metres`);
+      const stature = positive(options.stature, "--stature", "a standing height in metres");
+      return serializeProject((await importAnimationFile(options.format, bytes ?? new TextEncoder().encode(input), stature)).project);
+    }
+    if (options.format !== "bvh") throw new RequestError("--format", `expected bvh, vrma or glb, got ${quoteName(options.format ?? "")}`);
     const stature = positive(options.stature, "--stature", "a standing height in metres");
     const scale = positive(options.scale, "--scale", "metres per unit of the file");
     const simplify = options.simplify ?? "on";

@@ -6,6 +6,7 @@ import { exportCommand } from "./export.ts";
 import { fkCommand } from "./fk.ts";
 import { importCommand } from "./import.ts";
 import { recoverCommand } from "./recover.ts";
+import { retargetCommand } from "./retarget.ts";
 import { sampleCommand } from "./sample.ts";
 import { simplifyCommand } from "./simplify.ts";
 import { skeletonCommand } from "./skeleton.ts";
@@ -22,4 +23,5 @@ export const commands: Readonly<Record<string, Command>> = {
   export: exportCommand,
   import: importCommand,
   simplify: simplifyCommand,
+  retarget: retargetCommand,
 };

@@ -1,0 +1,30 @@
+/**
+ * `export --format glb|bvh|vrma --avatar <file>`: the project retargeted onto the avatar's
+ * measured model (contacts kept, `retarget`'s report available from that command), then written
+ * onto the avatar: glb — its own mesh and skeleton with the motion on its bones; bvh — its bone
+ * names and rest pose; vrma — VRM Animation of the avatar's proportions (humanoid rotations are
+ * relative to the T-pose, so any VRM plays it).
+ */
+import { exportAvatarBvh, exportAvatarGlb } from "../../adapters/three/avatarAnimationExport.ts";
+import { clipFromProject } from "../../formats/bvh/projectClip.ts";
+import { parseProject } from "../../formats/projectDocument.ts";
+import { retargetProject } from "../../formats/retargetProject.ts";
+import { exportVrma } from "../../formats/vrma/vrmaExport.ts";
+import { singleFrameClip } from "../../formats/bvh/motionClip.ts";
+import { readPose } from "../../formats/poseDocument.ts";
+import { avatarContext } from "../avatarContext.ts";
+
+/**
+ * The project text `input` (or a pose document, `pose`) exported onto the avatar `main` has
+ * loaded from `avatarPath`, in `format`. `readProject` reports a bad project or pose.
+ */
+export async function exportOntoAvatar(format: "bvh" | "glb" | "vrma", input: string, pose: unknown, avatarPath: string, fps: number | undefined, readProject: <T>(fn: () => T) => T): Promise<string | Uint8Array> {
+  const file = avatarContext(avatarPath).file;
+  const model = file.avatar.model;
+  const clip = pose !== null
+    ? singleFrameClip(readProject(() => readPose(model, pose, "pose")), fps)
+    : clipFromProject(retargetProject(readProject(() => parseProject(input)), model).project, fps);
+  if (format === "bvh") return exportAvatarBvh(file, clip);
+  if (format === "glb") return new Uint8Array(await exportAvatarGlb(file, clip));
+  return new Uint8Array(await exportVrma(file.avatar.model, clip));
+}
