@@ -1,6 +1,6 @@
 // The app loads cleanly, draws the figure in every view, and labels every FK control.
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 import { figureCoverage } from "./support/figurePixels.ts";
 
 let app: OpenApp;
@@ -9,6 +9,8 @@ const page = () => app.page;
 beforeAll(async () => {
   app = await openApp();
 });
+
+beforeEach(() => reloadApp(app.page));
 
 afterAll(async () => {
   await app?.close();

@@ -1,7 +1,7 @@
 // Undo and redo step through a sequence of mixed edits and give back the exact poses.
 import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 
 let app: OpenApp;
 let page: Page;
@@ -10,6 +10,8 @@ beforeAll(async () => {
   app = await openApp();
   page = app.page;
 });
+
+beforeEach(() => reloadApp(page));
 
 afterAll(async () => {
   await app?.close();

@@ -1,18 +1,24 @@
 // The timeline in Chromium: keying an animation through the UI, playing it, undo/redo of timeline
 // edits, saving and opening project files, autosave recovery, bad files, and the Examples menu.
+// Every test starts from a freshly loaded app with empty storage and builds what it needs.
 import { readFileSync } from "node:fs";
+import path from "node:path";
 import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { type OpenApp, ROOT, openApp, reloadApp, settled } from "./support/app.ts";
 
 let app: OpenApp;
 let page: Page;
-/** The project file saved in the save/open test, reused by the bad-file test. */
-let saved = "";
+const FOOD = readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8");
 
 beforeAll(async () => {
   app = await openApp();
   page = app.page;
+});
+
+beforeEach(async () => {
+  await reloadApp(page);
+  app.errors.length = 0;
 });
 
 afterAll(async () => {
@@ -66,16 +72,27 @@ async function blur(): Promise<void> {
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 }
 
+/** Keys the whole body at 0, 0.5 s (elbow 120°) and 1 s (elbow 20°) through the UI: 15 keys. */
+async function threeKeys(): Promise<void> {
+  await key();
+  await scrubTo(0.5);
+  await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("120");
+  await key();
+  await scrubTo(1);
+  await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("20");
+  await key();
+  await blur();
+}
+
+async function openFile(name: string, text: string): Promise<void> {
+  await page.setInputFiles('input[aria-label="open project file"]', { name, mimeType: "application/json", buffer: Buffer.from(text) });
+  await page.waitForFunction(() => document.querySelector(".open-notice:not([hidden]), .file-message:not([hidden])") !== null);
+  await settled(page);
+}
+
 describe("timeline", () => {
   it("keys a three-key animation through the UI; playing it moves the figure", async () => {
-    await page.evaluate(() => localStorage.clear());
-    await key();
-    await scrubTo(0.5);
-    await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("120");
-    await key();
-    await scrubTo(1);
-    await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("20");
-    await key();
+    await threeKeys();
     const keys = await markers();
     expect(keys.length).toBe(15);
     expect([...new Set(keys.map((k) => k.time))].sort()).toEqual([0, 0.5, 1]);
@@ -93,7 +110,7 @@ describe("timeline", () => {
   });
 
   it("undoes and redoes timeline edits: key, delete, retime by dragging", async () => {
-    await blur();
+    await threeKeys();
     const before = await markers();
     await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
     await page.getByRole("button", { name: "Delete", exact: true }).click();
@@ -128,6 +145,7 @@ describe("timeline", () => {
   });
 
   it("sets a segment's interpolation from the bar, undoably", async () => {
+    await threeKeys();
     await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
     await page.getByRole("combobox", { name: "segment mode" }).selectOption("path");
     await settled(page);
@@ -140,6 +158,7 @@ describe("timeline", () => {
   });
 
   it("copies and pastes keys at the current time", async () => {
+    await threeKeys();
     const before = await markers();
     await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
     await page.getByRole("button", { name: "Copy", exact: true }).click();
@@ -156,21 +175,20 @@ describe("timeline", () => {
   });
 
   it("saves a file, offers the autosave back after a reload, and opens the saved file (picker and drop)", async () => {
+    await threeKeys();
     const keys = await markers();
     const [download] = await Promise.all([page.waitForEvent("download"), menu("File", "Save project")]);
-    saved = readFileSync((await download.path())!, "utf8");
+    const saved = readFileSync((await download.path())!, "utf8");
     expect(JSON.parse(saved).keys.length).toBe(15);
     await page.waitForTimeout(500); // the autosave writes 300 ms after a change
 
-    await page.reload();
-    await page.waitForFunction(() => window.__elbowroom !== undefined);
+    await reloadApp(page, undefined, { keepStorage: true });
     expect(await markers()).toEqual([]);
     await page.getByRole("alertdialog", { name: "Restore autosaved work" }).getByRole("button", { name: "Restore" }).click();
     await settled(page);
     expect(await markers()).toEqual(keys);
 
-    await page.reload();
-    await page.waitForFunction(() => window.__elbowroom !== undefined);
+    await reloadApp(page, undefined, { keepStorage: true });
     await page.getByRole("alertdialog", { name: "Restore autosaved work" }).getByRole("button", { name: "Discard" }).click();
     expect(await markers()).toEqual([]);
     const [chooser] = await Promise.all([page.waitForEvent("filechooser"), menu("File", "Open project…")]);
@@ -191,8 +209,10 @@ describe("timeline", () => {
   });
 
   it("a broken file shows what is wrong and where, and the work survives", async () => {
+    await openFile("food.json", FOOD);
     const keys = await markers();
-    const doc = JSON.parse(saved);
+    expect(keys.length).toBe(25);
+    const doc = JSON.parse(FOOD);
     const rightHand = doc.keys.findIndex((k: { part: string }) => k.part === "rightArm");
     doc.keys[rightHand].pose.joints.rightHand.angles[1] = "12";
     const cases: [string, string, RegExp][] = [

@@ -167,6 +167,13 @@ export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
   page.on("response", (r) => {
     if (r.status() >= 400) failedRequests.push(`${r.url()} ${r.status()}`);
   });
+  // `reloadApp` asks for empty storage through this flag: cleared before any app script runs, so
+  // an autosave timer of the page being left cannot leave work behind for the next test.
+  await page.addInitScript(() => {
+    if (sessionStorage.getItem("e2e.clear-storage") === null) return;
+    sessionStorage.removeItem("e2e.clear-storage");
+    localStorage.clear();
+  });
   const full = url + (options.path ?? "");
   await page.goto(full);
   if (!options.path) await appDrawn(page);
@@ -191,8 +198,13 @@ function appDrawn(page: Page): Promise<unknown> {
   return page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
 }
 
-/** A fresh app for each test: reload, wait for the first frame, optionally pick a camera view. */
-export async function reloadApp(page: Page, view?: "Front" | "Side" | "Top" | "Perspective"): Promise<void> {
+/**
+ * A fresh app for each test: empty browser storage (no autosave offer), reload, wait for the
+ * first frame, optionally pick a camera view. `keepStorage` reloads with the storage as it is
+ * (for the autosave tests).
+ */
+export async function reloadApp(page: Page, view?: "Front" | "Side" | "Top" | "Perspective", options: { keepStorage?: boolean } = {}): Promise<void> {
+  if (!options.keepStorage) await page.evaluate(() => sessionStorage.setItem("e2e.clear-storage", "1"));
   await page.reload();
   await appDrawn(page);
   if (view) await page.getByRole("button", { name: view, exact: true }).click();

@@ -1,7 +1,9 @@
 /**
  * Project files in the app: save (a download), open (file picker or a file dropped on the page),
- * and the Examples menu. Opening validates the whole file first; a bad file shows what is wrong
- * and where, and leaves the current work untouched.
+ * and the Examples menu. Opening checks the file's size before reading it and validates the whole
+ * file; a bad file shows what is wrong and where, and leaves the current work untouched. Opening
+ * over work that is not saved to a file asks first, and an open is one undo step (Ctrl+Z brings
+ * the work back).
  */
 import clothes from "../../../examples/signs/clothes.json";
 import father from "../../../examples/signs/father.json";
@@ -10,10 +12,13 @@ import idea from "../../../examples/signs/idea.json";
 import mother from "../../../examples/signs/mother.json";
 import thankYou from "../../../examples/signs/thank-you.json";
 import { type ProjectJson, projectFromJson, projectToJson, parseProject, serializeProject } from "../../formats/projectDocument.ts";
-import { type Pose, copyPose } from "../../core/pose.ts";
+import type { Pose } from "../../core/pose.ts";
 import type { App } from "../app.ts";
-import { cloneDocument } from "../state/appDocument.ts";
+import { askUser } from "../ui/confirmDialog.ts";
 import { button, el } from "../ui/dom.ts";
+import { reportError } from "../ui/statusBar.ts";
+import { openProjectEdit } from "./openProjectEdit.ts";
+import { UnsavedWork } from "./unsavedWork.ts";
 import type { Playback } from "./playback.ts";
 import type { TimelineState } from "./timelineState.ts";
 
@@ -26,8 +31,27 @@ export const EXAMPLES: readonly { readonly name: string; readonly json: unknown 
   { name: "THANK-YOU", json: thankYou },
 ];
 
+/** The largest project file the app reads (checked before reading): 64 MiB. */
+export const MAX_PROJECT_FILE_BYTES = 64 * 1024 * 1024;
+
+/** A size in MB (MiB) for messages. */
+export function megabytes(bytes: number): string {
+  const mb = bytes / (1024 * 1024);
+  return `${mb >= 10 ? Math.round(mb) : mb.toFixed(1)} MB`;
+}
+
+export interface OpenOptions {
+  /** The pose to show (an autosave restores its pose; files start from the first frame). */
+  readonly pose?: Pose;
+  /** True when what is opened comes from a file (so the work on screen is then saved). */
+  readonly fromFile?: boolean;
+}
+
 export class ProjectFiles {
+  /** Whether the work on screen is saved to a file (the question before an open). */
+  readonly unsaved: UnsavedWork;
   private readonly message = el("div", { class: "file-message", role: "alert", hidden: "" });
+  private readonly notice = el("div", { class: "open-notice", role: "status", hidden: "" });
   private readonly input = el("input", { type: "file", accept: ".json,application/json", "aria-label": "open project file", hidden: "" });
   private fileName = "project.elbowroom.json";
 
@@ -36,7 +60,8 @@ export class ProjectFiles {
     private readonly state: TimelineState,
     private readonly playback: Playback,
   ) {
-    app.layout.overlays.append(this.message);
+    this.unsaved = new UnsavedWork(app);
+    app.layout.overlays.append(this.message, this.notice);
     app.layout.root.append(this.input);
     const file = app.menuBar.menu("File");
     file.add("Save project", () => this.save());
@@ -56,7 +81,7 @@ export class ProjectFiles {
       void this.openFile(f);
     });
     const examples = app.menuBar.menu("Examples");
-    for (const ex of EXAMPLES) examples.add(ex.name, () => this.load(projectToJson(projectFromJson(ex.json)), `Open example ${ex.name}`));
+    for (const ex of EXAMPLES) examples.add(ex.name, () => void this.open(projectToJson(projectFromJson(ex.json)), `example ${ex.name}`, { fromFile: true }));
   }
 
   /** Saves the project with the main view's camera (a view setting: recorded, not an edit). */
@@ -70,38 +95,92 @@ export class ProjectFiles {
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    this.unsaved.markSaved();
   }
 
+  /** Opens a project file: the size is checked before reading; every failure shows a message. */
   async openFile(file: File): Promise<void> {
-    this.openText(await file.text(), file.name);
+    if (file.size > MAX_PROJECT_FILE_BYTES) {
+      this.show(`Could not open ${file.name}: the file is ${megabytes(file.size)}, more than the ${megabytes(MAX_PROJECT_FILE_BYTES)} a project file may have. Your work is unchanged.`);
+      return;
+    }
+    let text: string;
+    try {
+      text = await file.text();
+    } catch (e) {
+      this.show(`Could not read ${file.name}: ${(e as Error).message || (e as Error).name}. Your work is unchanged.`);
+      return;
+    }
+    await this.openText(text, file.name);
   }
 
   /** Opens project text; on any problem shows it and changes nothing. */
-  openText(text: string, name: string): void {
+  async openText(text: string, name: string): Promise<boolean> {
     let json: ProjectJson;
     try {
       json = projectToJson(parseProject(text));
     } catch (e) {
       this.show(`Could not open ${name}: ${(e as Error).message}. Your work is unchanged.`);
-      return;
+      return false;
     }
-    this.fileName = name;
-    this.load(json, `Open ${name}`);
+    const opened = await this.open(json, name, { fromFile: true });
+    if (opened) this.fileName = name;
+    return opened;
   }
 
   /**
-   * Replaces the document's project (and pose, if given); history starts again, as after opening
-   * any file. Then shows the first frame.
+   * Replaces the document's project (and pose, if given) as one undo step, after asking when the
+   * work on screen is not saved to a file. Then shows the first frame. Resolves false if the user
+   * cancels.
    */
-  load(json: ProjectJson, label: string, pose?: Pose): void {
-    const doc = cloneDocument(this.app.store.doc);
-    doc.project = json;
-    if (pose) copyPose(doc.pose, pose);
-    this.app.store.load(doc, label);
+  async open(json: ProjectJson, what: string, options: OpenOptions = {}): Promise<boolean> {
+    if (this.unsaved.dirty) {
+      const answer = await askUser(
+        this.app.layout.overlays,
+        "Unsaved work",
+        `Opening ${what} replaces the work on screen, which is not saved to a file. Undo (Ctrl+Z) brings it back.`,
+        [
+          { id: "save", label: "Save, then open" },
+          { id: "open", label: "Open" },
+        ],
+      );
+      if (answer === "cancel") return false;
+      if (answer === "save") this.save();
+    }
+    const { store } = this.app;
+    try {
+      store.openTransaction?.discard();
+      const tx = store.begin(`Open ${what}`);
+      tx.apply(openProjectEdit, { project: json, pose: options.pose });
+      tx.commit();
+    } catch (e) {
+      reportError(e);
+      return false;
+    }
+    if (options.fromFile) this.unsaved.markSaved();
     this.hide();
+    this.showNotice(`Opened ${what}.`);
     this.state.update({ time: 0, selection: [], playing: false });
     this.playback.show();
     this.showCamera(json.camera);
+    return true;
+  }
+
+  /** The older entry point, kept for callers: `open` (which asks first over unsaved work). */
+  load(json: ProjectJson, label: string, pose?: Pose): void {
+    void this.open(json, label.replace(/^Open /, ""), { pose });
+  }
+
+  private showNotice(text: string): void {
+    this.notice.replaceChildren(
+      el("span", { text }),
+      button("Undo", () => {
+        this.notice.hidden = true;
+        this.app.store.undo();
+      }),
+      button("Dismiss", () => (this.notice.hidden = true)),
+    );
+    this.notice.hidden = false;
   }
 
   private showCamera(settings: ProjectJson["camera"]): void {
