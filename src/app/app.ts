@@ -9,7 +9,7 @@ import { createAppDocument } from "./state/appDocument.ts";
 import { DocumentStore } from "./state/documentStore.ts";
 import { mirrorPose, resetDocument } from "./state/poseEdits.ts";
 import { Rig } from "./state/rig.ts";
-import { UiState } from "./state/uiState.ts";
+import { type CameraPreset, UiState } from "./state/uiState.ts";
 import { Figure } from "./scene/figure.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
@@ -21,7 +21,7 @@ import { createHelpOverlay } from "./ui/helpOverlay.ts";
 import { ArmIkPanel } from "./ui/ikPanel.ts";
 import { type AppLayout, createLayout } from "./ui/layout.ts";
 import { MenuBar } from "./ui/menuBar.ts";
-import { createShortcuts, isTyping } from "./ui/shortcuts.ts";
+import { type Shortcut, createShortcuts, isTyping } from "./ui/shortcuts.ts";
 import { createStatusBar, guarded, showHint } from "./ui/statusBar.ts";
 import { Toolbar } from "./ui/toolbar.ts";
 import { poseToJson } from "./state/poseJson.ts";
@@ -36,6 +36,8 @@ export interface App {
   readonly figure: Figure;
   readonly handles: IkHandles;
   readonly pointer: PointerTools;
+  /** The keyboard shortcuts (the key handler and the help overlay read this list): push to add. */
+  readonly shortcuts: Shortcut[];
   /** Call after changing anything the panels show outside a store edit. */
   requestSync(): void;
 }
@@ -73,7 +75,13 @@ export function createApp(host: HTMLElement): App {
     if (!pointer.dragging) store.redo();
   };
   const toggleHelp = () => ui.update({ helpOpen: !ui.value.helpOpen });
-  const toolbar = new Toolbar(store, ui, { undo, redo, help: toggleHelp });
+  /** Choosing the view already shown re-frames it (the camera may have been orbited away). */
+  const preset = (camera: CameraPreset) => {
+    const same = ui.value.camera === camera && ui.value.layout === "single";
+    ui.update({ camera, layout: "single" });
+    if (same) viewport.setPreset(camera);
+  };
+  const toolbar = new Toolbar(store, ui, { undo, redo, help: toggleHelp, preset });
   layout.header.append(toolbar.element);
 
   const ikPanels = [new ArmIkPanel(store, ui, "right"), new ArmIkPanel(store, ui, "left")];
@@ -89,7 +97,7 @@ export function createApp(host: HTMLElement): App {
       if (pointer.cancelDrag() || gizmo.cancel()) return;
       ui.update({ pickMode: "select", helpOpen: false });
     },
-    preset: (camera) => ui.update({ camera, layout: "single" }),
+    preset,
     split: () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }),
     mirror: () => guarded(() => store.apply(mirrorPose, {})),
     reset: () => guarded(() => store.apply(resetDocument, {})),
@@ -98,7 +106,8 @@ export function createApp(host: HTMLElement): App {
     switchArm: () => ui.update({ activeArm: ui.value.activeArm === "left" ? "right" : "left" }),
     help: toggleHelp,
   });
-  const helpOverlay = createHelpOverlay(shortcuts, () => ui.update({ helpOpen: false }));
+  const closeHelp = () => ui.update({ helpOpen: false });
+  const helpOverlay = createHelpOverlay(shortcuts, closeHelp);
   layout.overlays.append(helpOverlay);
   window.addEventListener("keydown", (e) => {
     if (e.key !== "Escape" && isTyping(e)) return;
@@ -145,7 +154,11 @@ export function createApp(host: HTMLElement): App {
       viewport.requestRender();
     }
     if (changed.has("gizmo")) gizmo.follow();
-    if (changed.has("helpOpen")) helpOverlay.hidden = !v.helpOpen;
+    if (changed.has("helpOpen")) {
+      // Rebuilt on opening: features mounted later add their shortcuts to the list.
+      if (v.helpOpen) helpOverlay.replaceChildren(...createHelpOverlay(shortcuts, closeHelp).childNodes);
+      helpOverlay.hidden = !v.helpOpen;
+    }
     if (changed.has("pickMode")) {
       showHint(status, hints[v.pickMode]);
       layout.viewportHost.dataset.pick = v.pickMode;
@@ -154,5 +167,5 @@ export function createApp(host: HTMLElement): App {
   showHint(status, hints.select);
   syncScene();
 
-  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, requestSync: syncScene };
+  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, shortcuts, requestSync: syncScene };
 }

@@ -61,10 +61,9 @@ export function createDevHook(app: App) {
      */
     hitAt: (x: number, y: number) => {
       viewport.refreshRect();
+      const tag = app.pointer.handleAt(x, y);
       viewport.rayAt(x, y);
-      const h = viewport.raycaster.intersectObjects(app.handles.pickables, false)[0];
       const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];
-      const tag = h ? (h.object.userData as { side: string; handle: string }) : null;
       return {
         handle: tag ? `${tag.side} ${tag.handle}` : null,
         joint: hit ? model.joints[hit.object.userData.joint as number].name : null,

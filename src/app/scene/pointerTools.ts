@@ -16,6 +16,13 @@ import type { HandleTag, IkHandles } from "./ikHandles.ts";
 import type { Viewport } from "./viewport.ts";
 
 const _hit = new THREE.Vector3();
+const _w = new THREE.Vector3();
+
+/** A target handle takes a press within this many pixels of its centre, however far the camera is. */
+export const HANDLE_PICK_PX = 12;
+const SIDES: readonly Side[] = ["right", "left"];
+const RIGHT_TARGET: HandleTag = Object.freeze({ handle: "target", side: "right" });
+const LEFT_TARGET: HandleTag = Object.freeze({ handle: "target", side: "left" });
 const _u = new THREE.Vector3();
 const _r = new THREE.Vector3();
 const _c = new THREE.Vector3();
@@ -81,25 +88,51 @@ export class PointerTools {
   private readonly onDown = (e: PointerEvent): void => {
     if (e.button !== 0 || this.tx) return;
     for (const b of this.blockers) if (b()) return;
+    const tag = this.handleAt(e.clientX, e.clientY);
     const cam = this.viewport.rayAt(e.clientX, e.clientY);
-    const ray = this.viewport.raycaster;
-    const handleHits = ray.intersectObjects(this.handles.pickables, false);
-    if (handleHits.length > 0) {
-      const tag = handleHits[0].object.userData as HandleTag;
+    if (tag) {
       this.startDrag(e, tag, cam);
       return;
     }
+    const ray = this.viewport.raycaster;
     const hits = ray.intersectObjects(this.figure.pickables, false);
     if (hits.length === 0) return;
     const joint = hits[0].object.userData.joint as number;
     this.click(joint, hits[0].point);
   };
 
+  /**
+   * The handle a press at a page point grabs: the nearest target within `HANDLE_PICK_PX` on
+   * screen, else an elbow ring under the ray. Sets the viewport's ray.
+   */
+  handleAt(clientX: number, clientY: number): HandleTag | null {
+    this.viewport.refreshRect();
+    const view = this.viewport.viewAt(clientX);
+    let best: HandleTag | null = null;
+    let bestDist = HANDLE_PICK_PX;
+    for (const side of SIDES) {
+      const t = this.store.rig.shownTarget[side];
+      const p = this.viewport.project(_w.set(t[0], t[1], t[2]), view);
+      const d = Math.hypot(p.x - clientX, p.y - clientY);
+      if (d <= bestDist) {
+        bestDist = d;
+        best = side === "left" ? LEFT_TARGET : RIGHT_TARGET;
+      }
+    }
+    if (best) return best;
+    this.viewport.rayAt(clientX, clientY);
+    const hit = this.viewport.raycaster.intersectObjects(this.handles.pickables, false)[0];
+    return hit ? (hit.object.userData as HandleTag) : null;
+  }
+
   private click(joint: number, point: THREE.Vector3): void {
     const { model, rig } = this.store;
     const mode = this.ui.value.pickMode;
-    this.ui.update({ selectedJoint: joint });
-    if (mode === "select") return;
+    // A click in a pick mode picks a point; it does not also select the joint under it.
+    if (mode === "select") {
+      this.ui.update({ selectedJoint: joint });
+      return;
+    }
     const q = rig.fk.worldRotation[joint], p = rig.fk.worldPosition[joint];
     _inv.set(q[0], q[1], q[2], q[3]).invert();
     const local = _r.set(point.x - p[0], point.y - p[1], point.z - p[2]).applyQuaternion(_inv);
@@ -191,10 +224,11 @@ export class PointerTools {
 
   /** The cursor tells what a press would do: grab a handle, or pick on the body. */
   private hover(e: PointerEvent): void {
+    const handle = this.handleAt(e.clientX, e.clientY) !== null;
     this.viewport.rayAt(e.clientX, e.clientY);
     const ray = this.viewport.raycaster;
     let cursor = "";
-    if (ray.intersectObjects(this.handles.pickables, false).length > 0) cursor = "grab";
+    if (handle) cursor = "grab";
     else if (this.ui.value.pickMode !== "select") cursor = "crosshair";
     else if (ray.intersectObjects(this.figure.pickables, false).length > 0) cursor = "pointer";
     const style = this.viewport.renderer.domElement.style;

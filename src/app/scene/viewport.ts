@@ -105,6 +105,11 @@ export class Viewport {
     return right ? this.splitCameras[1] : this.splitCameras[0];
   }
 
+  /** The view under a page x: 0 (the main view, or the split view's Front half) or 1 (its Side half). */
+  viewAt(clientX: number): number {
+    return this.layout === "split" && clientX - this.rect[0] >= this.rect[2] / 2 ? 1 : 0;
+  }
+
   /** Sets `this.raycaster` from a page point; returns the camera used. */
   rayAt(clientX: number, clientY: number): THREE.PerspectiveCamera {
     const cam = this.cameraAt(clientX, clientY, _ndc);

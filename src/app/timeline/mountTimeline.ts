@@ -10,6 +10,8 @@ import { ProjectFiles } from "./projectFiles.ts";
 import { ReferenceFootage } from "./referenceFootage.ts";
 import { TimelinePanel } from "./timelinePanel.ts";
 import { TimelineState } from "./timelineState.ts";
+import { addTimelineShortcuts } from "./timelineShortcuts.ts";
+import { followUndoTime } from "./undoTime.ts";
 import "./timeline.css";
 
 export interface Timeline {
@@ -30,5 +32,7 @@ export function mountTimeline(app: App): Timeline {
   showBottomPanel(app.layout);
   const files = new ProjectFiles(app, state, playback);
   const autosave = new Autosave(app, files);
+  followUndoTime(app, state, playback);
+  addTimelineShortcuts(app, state, playback, panel);
   return { state, playback, panel, files, autosave, footage };
 }

@@ -11,13 +11,14 @@ import type { TimelineState } from "./timelineState.ts";
 export class Playback {
   private lastClock = 0;
   private frame = 0;
+  private keepPose = false;
 
   constructor(
     private readonly app: App,
     private readonly state: TimelineState,
   ) {
     state.subscribe((changed) => {
-      if (changed.has("time")) this.show();
+      if (changed.has("time") && !this.keepPose) this.show();
       if (changed.has("playing")) {
         if (state.value.playing) this.start();
         else cancelAnimationFrame(this.frame);
@@ -39,6 +40,16 @@ export class Playback {
     evaluate(playable.project.animation, this.state.value.time, store.doc.pose, playable.evaluator);
     store.rig.evaluate(store.doc);
     this.app.requestSync();
+  }
+
+  /** Moves the playhead without writing the animation's pose (undo/redo bring their own). */
+  seekKeepingPose(time: number): void {
+    this.keepPose = true;
+    try {
+      this.state.update({ time });
+    } finally {
+      this.keepPose = false;
+    }
   }
 
   toggle(): void {

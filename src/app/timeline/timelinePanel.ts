@@ -52,10 +52,10 @@ export class TimelinePanel {
     extra: readonly HTMLElement[] = [],
   ) {
     const store = app.store;
-    this.playButton = button("Play", () => playback.toggle(), { "aria-label": "play" });
+    this.playButton = button("Play", () => playback.toggle(), { "aria-label": "play", class: "play-button", title: "Play / Pause (Space)" });
     const bar = el("div", { class: "timeline-bar" }, [
       this.part,
-      button("Key", () => guarded(() => store.apply(addKeyEdit, { part: this.part.value as BodyPart, time: state.value.time }))),
+      button("Key", () => this.keySelected(), { title: "Key the chosen part at the playhead (I or K)" }),
       button("Delete", () => this.deleteSelected()),
       button("Copy", () => this.copySelected()),
       button("Paste", () => this.paste()),
@@ -122,7 +122,8 @@ export class TimelinePanel {
     this.loopBox.checked = v.loop;
     if (document.activeElement !== this.fpsInput) this.fpsInput.value = String(fps);
     const frames = Math.round(this.playback.duration * fps);
-    this.clock.textContent = `${fixed(v.time, 2)} s · frame ${Math.round(v.time * fps)} / ${frames}`;
+    // "frame 6 / 0" read as nonsense: with no keys there is no end frame to show.
+    this.clock.textContent = `${fixed(v.time, 2)} s · frame ${Math.round(v.time * fps)}${keyCount > 0 ? ` / ${frames}` : " · no keys yet"}`;
     this.playhead.style.left = `calc(var(--label-width) + (100% - var(--label-width)) * ${v.time / this.span})`;
     this.element.dataset.keys = String(keyCount);
 
@@ -219,6 +220,11 @@ export class TimelinePanel {
     e.stopPropagation();
   }
 
+  /** Keys the part chosen in the bar at the playhead (the Key button, I and K). */
+  keySelected(): void {
+    guarded(() => this.app.store.apply(addKeyEdit, { part: this.part.value as BodyPart, time: this.state.value.time }));
+  }
+
   private deleteSelected(): void {
     const ids = this.state.value.selection;
     if (ids.length === 0) return;
@@ -238,5 +244,7 @@ export class TimelinePanel {
     const before = new Set(this.app.store.doc.project.keys.map((k) => k.id));
     guarded(() => this.app.store.apply(pasteKeysEdit, { keys: clipboard, time: snapToFrame(time, playableProject(this.app.store.doc.project).project.fps) }));
     this.state.update({ selection: this.app.store.doc.project.keys.map((k) => k.id).filter((id) => !before.has(id)) });
+    // The pasted key is at the playhead: show its pose, so what is on screen (and a Key after it) is the pasted pose.
+    this.playback.show();
   }
 }

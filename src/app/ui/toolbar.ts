@@ -23,11 +23,11 @@ export class Toolbar {
   constructor(
     private readonly store: DocumentStore,
     private readonly ui: UiState,
-    actions: { undo(): void; redo(): void; help(): void },
+    actions: { undo(): void; redo(): void; help(): void; preset?(camera: CameraPreset): void },
   ) {
     const views = el("div", { class: "group", role: "group", "aria-label": "Views" });
     for (const [preset, label] of VIEWS) {
-      const b = button(label, () => ui.update({ camera: preset, layout: "single" }), { "aria-pressed": "false" });
+      const b = button(label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false" });
       this.viewButtons.set(preset, b);
       views.append(b);
     }
