@@ -128,7 +128,7 @@ describe("issue 13 defects", () => {
     const loop = page.getByLabel("loop");
     const before = { play: (await play.boundingBox())!, loop: (await loop.boundingBox())! };
     await play.click();
-    await page.waitForFunction(() => document.querySelector(".play-button")?.textContent === "Pause");
+    await page.waitForFunction(() => document.querySelector('[aria-label="play"]')?.textContent === "Pause");
     const during = { play: (await play.boundingBox())!, loop: (await loop.boundingBox())! };
     await play.click();
     expect(during.play.width).toBe(before.play.width);
