@@ -218,4 +218,61 @@ describe("issue 13 defects", () => {
     expect(await rightElbow()).toBeCloseTo(90 * DEG, 9);
     expect(app.errors).toEqual([]);
   });
+
+  it("the rotate gizmo on the 1-DOF elbow shows one ring (about its flexion axis), not three", async () => {
+    // In the side view (from the figure's left), a point of the left forearm that no handle covers (the elbow ring's press area is around the elbow).
+    await page.getByRole("button", { name: "Side", exact: true }).click();
+    await settled(page);
+    const px = await page.evaluate(() => {
+      const h = window.__elbowroom!;
+      const j = h.joints();
+      for (const f of [0.5, 0.6, 0.7, 0.8]) {
+        const p = h.project(j.leftLowerArm.map((v, i) => v + f * (j.leftHand[i] - v)) as [number, number, number]);
+        const hit = h.hitAt(p.x, p.y);
+        if (hit.handle === null && hit.joint === "leftLowerArm") return p;
+      }
+      return null;
+    });
+    expect(px).not.toBeNull();
+    await page.mouse.click(px!.x, px!.y);
+    await page.getByRole("button", { name: "Rotate gizmo", exact: true }).click();
+    await settled(page);
+    expect(await page.evaluate(() => window.__elbowroom!.gizmoRings())).toEqual(["Y"]);
+    // A 3-DOF joint keeps all three rings (and the view ring).
+    const head = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.landmarks().forehead));
+    await page.mouse.click(head.x, head.y);
+    await settled(page);
+    expect(await page.evaluate(() => window.__elbowroom!.gizmoRings())).toEqual(["E", "X", "XYZE", "Y", "Z"]);
+  });
+
+  it("the split view labels its halves Front and Side and draws a divider between them", async () => {
+    const labels = page.locator(".view-label");
+    expect(await labels.first().isVisible()).toBe(false);
+    await blur();
+    await page.keyboard.press("v");
+    await settled(page);
+    const canvas = (await page.locator(".viewport-canvas").boundingBox())!;
+    const mid = canvas.x + canvas.width / 2;
+    const front = (await page.locator(".view-label", { hasText: "Front" }).boundingBox())!;
+    const side = (await page.locator(".view-label", { hasText: "Side" }).boundingBox())!;
+    const divider = (await page.locator(".view-divider").boundingBox())!;
+    expect(front.x + front.width).toBeLessThan(mid);
+    expect(side.x).toBeGreaterThan(mid);
+    expect(Math.abs(divider.x + divider.width / 2 - mid)).toBeLessThanOrEqual(1);
+    expect(divider.height).toBeCloseTo(canvas.height, 0);
+    await page.keyboard.press("v");
+    await settled(page);
+    expect(await labels.first().isVisible()).toBe(false);
+  });
+
+  it("the IK panel speaks plain words; the paper's terms are in the tooltips", async () => {
+    const panel = page.getByRole("complementary", { name: "IK" });
+    const text = (await panel.innerText()).replace(/spherical \(paper\)/g, "");
+    for (const word of ["Articulator", "Elevation ref.", "φs", "φa", "γ"]) expect(text).not.toContain(word);
+    const contact = panel.locator(".field-label", { hasText: "Contact point" }).first();
+    expect(await contact.getAttribute("title")).toContain("articulator");
+    expect(await panel.locator(".field-label", { hasText: "Swing from" }).first().getAttribute("title")).toContain("elevation reference");
+    expect(await panel.locator("dt", { hasText: "elbow bend" }).first().getAttribute("title")).toContain("γ");
+    expect(await panel.locator("dt", { hasText: "hand aim" }).first().getAttribute("title")).toContain("φs, θs");
+  });
 });

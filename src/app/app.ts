@@ -14,6 +14,7 @@ import { Figure } from "./scene/figure.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
 import { RotateGizmo } from "./scene/rotateGizmo.ts";
+import { SplitViewLabels } from "./scene/splitViewLabels.ts";
 import { Viewport } from "./scene/viewport.ts";
 import { FkPanel } from "./ui/fkPanel.ts";
 import { HandPanel } from "./ui/handPanel.ts";
@@ -36,6 +37,7 @@ export interface App {
   readonly figure: Figure;
   readonly handles: IkHandles;
   readonly pointer: PointerTools;
+  readonly gizmo: RotateGizmo;
   /** The keyboard shortcuts (the key handler and the help overlay read this list): push to add. */
   readonly shortcuts: Shortcut[];
   /** Call after changing anything the panels show outside a store edit. */
@@ -52,6 +54,7 @@ export function createApp(host: HTMLElement): App {
   layout.footer.append(status);
 
   const viewport = new Viewport(layout.viewportHost);
+  const splitLabels = new SplitViewLabels(layout.viewportHost);
   const figure = new Figure(model, {
     skin: new THREE.MeshStandardMaterial({ color: 0xd9a784, roughness: 0.65 }),
     selected: new THREE.MeshStandardMaterial({ color: 0xf0c27a, roughness: 0.5, emissive: 0x4a2a00 }),
@@ -145,6 +148,7 @@ export function createApp(host: HTMLElement): App {
     const v = ui.value;
     if (changed.has("camera") || changed.has("layout")) {
       viewport.setLayout(v.layout);
+      splitLabels.show(v.layout === "split");
       if (changed.has("camera")) viewport.setPreset(v.camera);
       viewport.requestRender();
     }
@@ -167,5 +171,5 @@ export function createApp(host: HTMLElement): App {
   showHint(status, hints.select);
   syncScene();
 
-  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, shortcuts, requestSync: syncScene };
+  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, gizmo, shortcuts, requestSync: syncScene };
 }

@@ -59,6 +59,8 @@ export function createDevHook(app: App) {
      * What a press at a page pixel would hit: a handle ("right target", "left elbow" …) if one is
      * there — handles take the press first — and the figure's joint and surface point, or nulls.
      */
+    /** The rotate gizmo's rings drawn at the last frame ([] when hidden). */
+    gizmoRings: () => app.gizmo.drawnRings,
     hitAt: (x: number, y: number) => {
       viewport.refreshRect();
       const tag = app.pointer.handleAt(x, y);

@@ -77,6 +77,7 @@ export class RotateGizmo {
       return;
     }
     if (this.tx) return; // mid-drag the gizmo leads and the joint follows
+    this.showRings(this.store.model.joints[j].dofs);
     const fk = this.store.rig.fk;
     const p = fk.worldPosition[j], q = fk.worldRotation[j];
     this.proxy.position.set(p[0], p[1], p[2]);
@@ -84,6 +85,30 @@ export class RotateGizmo {
     this.proxy.updateMatrixWorld();
     if (this.controls.object !== this.proxy) this.controls.attach(this.proxy);
     this.viewport.requestRender();
+  }
+
+  /**
+   * Rings only about the joint's own axes: a 1-DOF elbow shows one ring, not three. An axis of
+   * the joint's frame gets a ring when a DOF turns about it (within 1°); a joint whose axes
+   * are all oblique keeps the three rings (its angles are fitted to any rotation).
+   */
+  private showRings(dofs: readonly { readonly axis: ArrayLike<number> }[]): void {
+    const show = [false, false, false];
+    for (const d of dofs) for (let k = 0; k < 3; k++) if (Math.abs(d.axis[k]) > Math.cos(Math.PI / 180)) show[k] = true;
+    const any = show[0] || show[1] || show[2];
+    this.controls.showX = !any || show[0];
+    this.controls.showY = !any || show[1];
+    this.controls.showZ = !any || show[2];
+  }
+
+  /** The names of the rings drawn at the last frame ("X", "Y", "Z", "E" the view ring, "XYZE" the free ball). */
+  get drawnRings(): string[] {
+    const out = new Set<string>();
+    if (!this.controls.object) return [];
+    this.controls.getHelper().traverseVisible((o) => {
+      if ((o as THREE.Mesh).isMesh && ["X", "Y", "Z", "E", "XYZE"].includes(o.name)) out.add(o.name);
+    });
+    return [...out].sort();
   }
 
   private onRotate(): void {

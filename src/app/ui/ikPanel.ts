@@ -82,7 +82,7 @@ export class ArmIkPanel {
     const elevationPayload = { side, elevation: 0 };
     const elevation = new AngleControl(store, {
       label: `${side} elbow elevation`,
-      caption: "elevation",
+      caption: "elbow swing",
       min: -180,
       max: 180,
       step: 0.1,
@@ -95,8 +95,8 @@ export class ArmIkPanel {
     this.modeSelect.addEventListener("change", () => guarded(() => store.apply(setElevationMode, { side, mode: this.modeSelect.value as "swing" | "spherical" })));
 
     const hand = model.joints[model.jointIndex[side === "left" ? "leftHand" : "rightHand"]];
-    const ikWrist = el("fieldset", { class: "wrist ik-wrist" }, [el("legend", { text: "IK wrist — hand turns about the articulator" })]);
-    const fkWrist = el("fieldset", { class: "wrist fk-wrist" }, [el("legend", { text: "FK wrist — articulator moves with the hand" })]);
+    const ikWrist = el("fieldset", { class: "wrist ik-wrist" }, [el("legend", { text: "IK wrist — hand turns about the contact point", title: "The wrist angle changes and the arm re-solves so the articulator stays on the target (paper Fig. 6)" })]);
+    const fkWrist = el("fieldset", { class: "wrist fk-wrist" }, [el("legend", { text: "FK wrist — contact point moves with the hand", title: "Plain joint angles: the articulator moves with the hand (paper Fig. 7)" })]);
     WRIST_DOFS.forEach((name, i) => {
       const d = hand.dofs[i];
       const payload = { side, index: i as 0 | 1 | 2, value: 0 };
@@ -127,10 +127,10 @@ export class ArmIkPanel {
       el("div", { class: "field-label", text: "Target (m)" }),
       targetRow,
       this.status,
-      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Articulator" }), this.articulatorSelect, this.pickButton]),
-      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Snap target" }), this.snapSelect, this.snapButton]),
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Contact point", title: "The point of the hand that IK puts on the target (the paper's articulator)" }), this.articulatorSelect, this.pickButton]),
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Snap target", title: "Put the target on a body point: it follows that point when the body moves" }), this.snapSelect, this.snapButton]),
       elevation.row,
-      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Elevation ref." }), this.modeSelect]),
+      el("div", { class: "row" }, [el("span", { class: "field-label", text: "Swing from", title: "Where an elbow swing of 0° is (the elevation reference): swing = from the hanging arm, no jump anywhere; spherical = the paper's φa, θa" }), this.modeSelect]),
       ikWrist,
       fkWrist,
       el("h3", { text: "IK parameters (recovered)" }),
@@ -213,15 +213,15 @@ export class ArmIkPanel {
   private syncReadout(): void {
     const ik = this.store.rig.ik[this.side];
     const d = (r: number) => `${fixed(r * DEG, 2)}°`;
-    const rows: [string, string][] = [
-      ["elevation", d(ik.elevation)],
-      ["elbow γ", d(ik.elbow)],
-      ["wrist", `${d(ik.wrist[0])} ${d(ik.wrist[1])} ${d(ik.wrist[2])}`],
-      ["φs, θs", `${d(ik.phiS)} ${d(ik.thetaS)}`],
-      ["φa, θa", `${d(ik.phiA)} ${d(ik.thetaA)}`],
-      ["target", `${fixed(ik.target[0], 3)} ${fixed(ik.target[1], 3)} ${fixed(ik.target[2], 3)}`],
+    const rows: [string, string, string][] = [
+      ["elbow swing", d(ik.elevation), "elevation: the elbow's swing about the shoulder–target axis"],
+      ["elbow bend", d(ik.elbow), "elbow flexion γ"],
+      ["wrist", `${d(ik.wrist[0])} ${d(ik.wrist[1])} ${d(ik.wrist[2])}`, "forearm twist, wrist flexion, wrist deviation"],
+      ["hand aim", `${d(ik.phiS)} ${d(ik.thetaS)}`, "φs, θs: the angles that turn the bent arm's contact point onto its reference axis"],
+      ["target aim", `${d(ik.phiA)} ${d(ik.thetaA)}`, "φa, θa: the direction from the shoulder to the target, as spherical angles"],
+      ["target", `${fixed(ik.target[0], 3)} ${fixed(ik.target[1], 3)} ${fixed(ik.target[2], 3)}`, "the target in metres (x, y, z)"],
     ];
-    const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join("");
+    const html = rows.map(([k, v, t]) => `<dt title="${t}">${k}</dt><dd>${v}</dd>`).join("");
     if (this.readout.innerHTML !== html) this.readout.innerHTML = html;
   }
 }
