@@ -275,4 +275,46 @@ describe("issue 13 defects", () => {
     expect(await panel.locator("dt", { hasText: "elbow bend" }).first().getAttribute("title")).toContain("γ");
     expect(await panel.locator("dt", { hasText: "hand aim" }).first().getAttribute("title")).toContain("φs, θs");
   });
+
+  it("a target drag held to Z with the Z key changes only z (depth placed in one view); X holds it to x", async () => {
+    await page.getByRole("button", { name: "Perspective", exact: true }).click();
+    await settled(page);
+    const start = await page.evaluate(() => window.__elbowroom!.ik().right.target);
+    const c = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    await page.mouse.move(c.x + 5, c.y + 5, { steps: 2 });
+    await page.keyboard.press("z");
+    await page.mouse.move(c.x + 40, c.y + 60, { steps: 4 });
+    await page.mouse.up();
+    await settled(page);
+    const z = await page.evaluate(() => window.__elbowroom!.ik().right.target);
+    // The held coordinates come back from the arm's recovery: equal to 1e-12 m (measured ~1e-16).
+    expect(Math.abs(z[0] - start[0])).toBeLessThan(1e-12);
+    expect(Math.abs(z[1] - start[1])).toBeLessThan(1e-12);
+    expect(Math.abs(z[2] - start[2])).toBeGreaterThan(0.02);
+    expect(await page.evaluate(() => window.__elbowroom!.history().undoLabel)).toBe("Move IK target");
+
+    const c2 = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
+    await page.mouse.move(c2.x, c2.y);
+    await page.mouse.down();
+    await page.keyboard.press("x");
+    await page.mouse.move(c2.x - 50, c2.y - 30, { steps: 4 });
+    await page.mouse.up();
+    await settled(page);
+    const x = await page.evaluate(() => window.__elbowroom!.ik().right.target);
+    expect(Math.abs(x[1] - z[1])).toBeLessThan(1e-12);
+    expect(Math.abs(x[2] - z[2])).toBeLessThan(1e-12);
+    expect(Math.abs(x[0] - z[0])).toBeGreaterThan(0.02);
+
+    // Unconstrained, the same kind of drag moves the target in the view plane: more than one coordinate.
+    const c3 = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
+    await page.mouse.move(c3.x, c3.y);
+    await page.mouse.down();
+    await page.mouse.move(c3.x + 40, c3.y + 60, { steps: 4 });
+    await page.mouse.up();
+    await settled(page);
+    const free = await page.evaluate(() => window.__elbowroom!.ik().right.target);
+    expect([0, 1, 2].filter((k) => Math.abs(free[k] - x[k]) > 1e-3).length).toBeGreaterThan(1);
+  });
 });

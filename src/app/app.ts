@@ -109,6 +109,14 @@ export function createApp(host: HTMLElement): App {
     switchArm: () => ui.update({ activeArm: ui.value.activeArm === "left" ? "right" : "left" }),
     help: toggleHelp,
   });
+  for (const [axis, name] of ["X", "Y", "Z"].entries()) {
+    shortcuts.push({
+      keys: `${name} (dragging a target)`,
+      description: `Hold the target to the world ${name} axis (again: free); only ${name.toLowerCase()} changes`,
+      match: (e) => pointer.dragging && !e.ctrlKey && !e.metaKey && !e.altKey && e.key.toLowerCase() === name.toLowerCase(),
+      run: () => void pointer.constrain(axis as 0 | 1 | 2),
+    });
+  }
   const closeHelp = () => ui.update({ helpOpen: false });
   const helpOverlay = createHelpOverlay(shortcuts, closeHelp);
   layout.overlays.append(helpOverlay);

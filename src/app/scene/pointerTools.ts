@@ -54,6 +54,13 @@ export class PointerTools {
   private readonly targetPayload = { side: "right" as Side, target: vec3() };
   private readonly elevationPayload = { side: "right" as Side, elevation: 0 };
   private elbowStart = 0;
+  /** The axis a target drag is held to (0 x, 1 y, 2 z) or −1 (the view plane). */
+  private axis = -1;
+  private readonly dragStart = new THREE.Vector3();
+  private readonly pressRay = new THREE.Ray();
+  private axisStart = 0;
+  private lastX = 0;
+  private lastY = 0;
   private readonly elbowRadial0 = new THREE.Vector3();
   /** While any of these says true (e.g. the pointer is over the rotate gizmo), presses are left to others. */
   readonly blockers: (() => boolean)[] = [];
@@ -177,8 +184,41 @@ export class PointerTools {
       this.elbowStart = rig.ik[tag.side].elevation;
       this.radial(tag.side, info.planePoint, this.elbowRadial0);
     }
+    this.dragStart.set(t[0], t[1], t[2]);
+    this.pressRay.copy(this.viewport.raycaster.ray);
+    this.axis = -1;
+    this.lastX = e.clientX;
+    this.lastY = e.clientY;
     this.ui.update({ activeArm: tag.side });
     this.tx = this.store.begin(tag.handle === "target" ? setTarget.label : setElevation.label);
+  }
+
+  /** The axis the current target drag is held to (−1: none). */
+  get constraint(): number {
+    return this.axis;
+  }
+
+  /**
+   * X / Y / Z during a target drag: hold the target to that world axis through where it was
+   * picked up (again: free in the view plane), so depth is placed in any one view. Only that
+   * coordinate changes. Returns false when no target drag is in progress.
+   */
+  constrain(axis: 0 | 1 | 2): boolean {
+    if (!this.tx || this.lastDrag.kind !== "target") return false;
+    this.axis = this.axis === axis ? -1 : axis;
+    if (this.axis >= 0) this.axisStart = this.alongAxis(this.pressRay) ?? 0;
+    this.dragTo(this.lastX, this.lastY);
+    return true;
+  }
+
+  /** The parameter along the constraint axis (through the drag start) of the point nearest `ray`; null if they are parallel. */
+  private alongAxis(ray: THREE.Ray): number | null {
+    _u.set(0, 0, 0).setComponent(this.axis, 1);
+    const b = _u.dot(ray.direction);
+    const denom = 1 - b * b;
+    if (denom < 1e-6) return null;
+    _c.subVectors(this.dragStart, ray.origin);
+    return (b * ray.direction.dot(_c) - _u.dot(_c)) / denom;
   }
 
   /** The component of `point − axis` perpendicular to the shoulder–target axis (into `out`). */
@@ -197,9 +237,28 @@ export class PointerTools {
       return;
     }
     if (e.pointerId !== this.pointerId) return;
-    this.viewport.rayAt(e.clientX, e.clientY);
-    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
+    this.dragTo(e.clientX, e.clientY);
+  };
+
+  private dragTo(clientX: number, clientY: number): void {
+    if (!this.tx) return;
+    this.lastX = clientX;
+    this.lastY = clientY;
+    this.viewport.rayAt(clientX, clientY);
     const info = this.lastDrag;
+    if (info.kind === "target" && this.axis >= 0) {
+      const along = this.alongAxis(this.viewport.raycaster.ray);
+      if (along === null) return;
+      const p = this.targetPayload;
+      p.side = info.side;
+      p.target[0] = this.dragStart.x;
+      p.target[1] = this.dragStart.y;
+      p.target[2] = this.dragStart.z;
+      p.target[this.axis] += along - this.axisStart;
+      this.tx.apply(setTarget, p);
+      return;
+    }
+    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
     if (info.kind === "target") {
       _hit.add(info.grabOffset);
       const p = this.targetPayload;
@@ -220,7 +279,7 @@ export class PointerTools {
       p.elevation = this.elbowStart + (info.side === "right" ? -angle : angle);
       this.tx.apply(setElevation, p);
     }
-  };
+  }
 
   /** The cursor tells what a press would do: grab a handle, or pick on the body. */
   private hover(e: PointerEvent): void {
