@@ -60,12 +60,13 @@ export function createDevHook(app: App) {
      * What a press at a page pixel would hit: a handle ("right target", "left elbow" …) if one is
      * there — handles take the press first — and the figure's joint and surface point, or nulls.
      */
+    /** The rotate gizmo's rings drawn at the last frame ([] when hidden). */
+    gizmoRings: () => app.gizmo.drawnRings,
     hitAt: (x: number, y: number) => {
       viewport.refreshRect();
+      const tag = app.pointer.handleAt(x, y);
       viewport.rayAt(x, y);
-      const h = viewport.raycaster.intersectObjects(app.handles.pickables, false)[0];
       const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];
-      const tag = h ? (h.object.userData as { side: string; handle: string }) : null;
       return {
         handle: tag ? `${tag.side} ${tag.handle}` : null,
         joint: hit ? model.joints[hit.object.userData.joint as number].name : null,

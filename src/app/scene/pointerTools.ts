@@ -16,6 +16,13 @@ import type { HandleTag, IkHandles } from "./ikHandles.ts";
 import type { Viewport } from "./viewport.ts";
 
 const _hit = new THREE.Vector3();
+const _w = new THREE.Vector3();
+
+/** A target handle takes a press within this many pixels of its centre, however far the camera is. */
+export const HANDLE_PICK_PX = 12;
+const SIDES: readonly Side[] = ["right", "left"];
+const RIGHT_TARGET: HandleTag = Object.freeze({ handle: "target", side: "right" });
+const LEFT_TARGET: HandleTag = Object.freeze({ handle: "target", side: "left" });
 const _u = new THREE.Vector3();
 const _r = new THREE.Vector3();
 const _c = new THREE.Vector3();
@@ -47,6 +54,13 @@ export class PointerTools {
   private readonly targetPayload = { side: "right" as Side, target: vec3() };
   private readonly elevationPayload = { side: "right" as Side, elevation: 0 };
   private elbowStart = 0;
+  /** The axis a target drag is held to (0 x, 1 y, 2 z) or −1 (the view plane). */
+  private axis = -1;
+  private readonly dragStart = new THREE.Vector3();
+  private readonly pressRay = new THREE.Ray();
+  private axisStart = 0;
+  private lastX = 0;
+  private lastY = 0;
   private readonly elbowRadial0 = new THREE.Vector3();
   /** While any of these says true (e.g. the pointer is over the rotate gizmo), presses are left to others. */
   readonly blockers: (() => boolean)[] = [];
@@ -81,25 +95,51 @@ export class PointerTools {
   private readonly onDown = (e: PointerEvent): void => {
     if (e.button !== 0 || this.tx) return;
     for (const b of this.blockers) if (b()) return;
+    const tag = this.handleAt(e.clientX, e.clientY);
     const cam = this.viewport.rayAt(e.clientX, e.clientY);
-    const ray = this.viewport.raycaster;
-    const handleHits = ray.intersectObjects(this.handles.pickables, false);
-    if (handleHits.length > 0) {
-      const tag = handleHits[0].object.userData as HandleTag;
+    if (tag) {
       this.startDrag(e, tag, cam);
       return;
     }
+    const ray = this.viewport.raycaster;
     const hits = ray.intersectObjects(this.figure.pickables, false);
     if (hits.length === 0) return;
     const joint = hits[0].object.userData.joint as number;
     this.click(joint, hits[0].point);
   };
 
+  /**
+   * The handle a press at a page point grabs: the nearest target within `HANDLE_PICK_PX` on
+   * screen, else an elbow ring under the ray. Sets the viewport's ray.
+   */
+  handleAt(clientX: number, clientY: number): HandleTag | null {
+    this.viewport.refreshRect();
+    const view = this.viewport.viewAt(clientX);
+    let best: HandleTag | null = null;
+    let bestDist = HANDLE_PICK_PX;
+    for (const side of SIDES) {
+      const t = this.store.rig.shownTarget[side];
+      const p = this.viewport.project(_w.set(t[0], t[1], t[2]), view);
+      const d = Math.hypot(p.x - clientX, p.y - clientY);
+      if (d <= bestDist) {
+        bestDist = d;
+        best = side === "left" ? LEFT_TARGET : RIGHT_TARGET;
+      }
+    }
+    if (best) return best;
+    this.viewport.rayAt(clientX, clientY);
+    const hit = this.viewport.raycaster.intersectObjects(this.handles.pickables, false)[0];
+    return hit ? (hit.object.userData as HandleTag) : null;
+  }
+
   private click(joint: number, point: THREE.Vector3): void {
     const { model, rig } = this.store;
     const mode = this.ui.value.pickMode;
-    this.ui.update({ selectedJoint: joint });
-    if (mode === "select") return;
+    // A click in a pick mode picks a point; it does not also select the joint under it.
+    if (mode === "select") {
+      this.ui.update({ selectedJoint: joint });
+      return;
+    }
     const q = rig.fk.worldRotation[joint], p = rig.fk.worldPosition[joint];
     _inv.set(q[0], q[1], q[2], q[3]).invert();
     const local = _r.set(point.x - p[0], point.y - p[1], point.z - p[2]).applyQuaternion(_inv);
@@ -144,8 +184,41 @@ export class PointerTools {
       this.elbowStart = rig.ik[tag.side].elevation;
       this.radial(tag.side, info.planePoint, this.elbowRadial0);
     }
+    this.dragStart.set(t[0], t[1], t[2]);
+    this.pressRay.copy(this.viewport.raycaster.ray);
+    this.axis = -1;
+    this.lastX = e.clientX;
+    this.lastY = e.clientY;
     this.ui.update({ activeArm: tag.side });
     this.tx = this.store.begin(tag.handle === "target" ? setTarget.label : setElevation.label);
+  }
+
+  /** The axis the current target drag is held to (−1: none). */
+  get constraint(): number {
+    return this.axis;
+  }
+
+  /**
+   * X / Y / Z during a target drag: hold the target to that world axis through where it was
+   * picked up (again: free in the view plane), so depth is placed in any one view. Only that
+   * coordinate changes. Returns false when no target drag is in progress.
+   */
+  constrain(axis: 0 | 1 | 2): boolean {
+    if (!this.tx || this.lastDrag.kind !== "target") return false;
+    this.axis = this.axis === axis ? -1 : axis;
+    if (this.axis >= 0) this.axisStart = this.alongAxis(this.pressRay) ?? 0;
+    this.dragTo(this.lastX, this.lastY);
+    return true;
+  }
+
+  /** The parameter along the constraint axis (through the drag start) of the point nearest `ray`; null if they are parallel. */
+  private alongAxis(ray: THREE.Ray): number | null {
+    _u.set(0, 0, 0).setComponent(this.axis, 1);
+    const b = _u.dot(ray.direction);
+    const denom = 1 - b * b;
+    if (denom < 1e-6) return null;
+    _c.subVectors(this.dragStart, ray.origin);
+    return (b * ray.direction.dot(_c) - _u.dot(_c)) / denom;
   }
 
   /** The component of `point − axis` perpendicular to the shoulder–target axis (into `out`). */
@@ -164,9 +237,28 @@ export class PointerTools {
       return;
     }
     if (e.pointerId !== this.pointerId) return;
-    this.viewport.rayAt(e.clientX, e.clientY);
-    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
+    this.dragTo(e.clientX, e.clientY);
+  };
+
+  private dragTo(clientX: number, clientY: number): void {
+    if (!this.tx) return;
+    this.lastX = clientX;
+    this.lastY = clientY;
+    this.viewport.rayAt(clientX, clientY);
     const info = this.lastDrag;
+    if (info.kind === "target" && this.axis >= 0) {
+      const along = this.alongAxis(this.viewport.raycaster.ray);
+      if (along === null) return;
+      const p = this.targetPayload;
+      p.side = info.side;
+      p.target[0] = this.dragStart.x;
+      p.target[1] = this.dragStart.y;
+      p.target[2] = this.dragStart.z;
+      p.target[this.axis] += along - this.axisStart;
+      this.tx.apply(setTarget, p);
+      return;
+    }
+    if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) return;
     if (info.kind === "target") {
       _hit.add(info.grabOffset);
       const p = this.targetPayload;
@@ -187,14 +279,15 @@ export class PointerTools {
       p.elevation = this.elbowStart + (info.side === "right" ? -angle : angle);
       this.tx.apply(setElevation, p);
     }
-  };
+  }
 
   /** The cursor tells what a press would do: grab a handle, or pick on the body. */
   private hover(e: PointerEvent): void {
+    const handle = this.handleAt(e.clientX, e.clientY) !== null;
     this.viewport.rayAt(e.clientX, e.clientY);
     const ray = this.viewport.raycaster;
     let cursor = "";
-    if (ray.intersectObjects(this.handles.pickables, false).length > 0) cursor = "grab";
+    if (handle) cursor = "grab";
     else if (this.ui.value.pickMode !== "select") cursor = "crosshair";
     else if (ray.intersectObjects(this.figure.pickables, false).length > 0) cursor = "pointer";
     const style = this.viewport.renderer.domElement.style;

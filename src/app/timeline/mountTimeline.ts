@@ -12,6 +12,8 @@ import { TimelinePanel } from "./timelinePanel.ts";
 import { TimelineState } from "./timelineState.ts";
 import { FacePanel } from "./facePanel.ts";
 import { FaceView } from "./faceView.ts";
+import { addTimelineShortcuts } from "./timelineShortcuts.ts";
+import { followUndoTime } from "./undoTime.ts";
 import "./timeline.css";
 
 export interface Timeline {
@@ -35,5 +37,7 @@ export function mountTimeline(app: App): Timeline {
   showBottomPanel(app.layout);
   const files = new ProjectFiles(app, state, playback);
   const autosave = new Autosave(app, files);
+  followUndoTime(app, state, playback);
+  addTimelineShortcuts(app, state, playback, panel);
   return { state, playback, panel, files, autosave, footage, face };
 }
