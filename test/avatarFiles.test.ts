@@ -5,7 +5,7 @@
  * keep the meaning of angles and limits.
  */
 import fc from "fast-check";
-import { Vector3 } from "three";
+import { type Mesh, Quaternion, Triangle, Vector3 } from "three";
 import { beforeAll, describe, expect, it } from "vitest";
 import {
   type BodyModel,
@@ -177,20 +177,31 @@ describe.each(keys)("avatar %s", (key) => {
     }
   });
 
-  it("landmarks measured from the mesh lie on its surface: mouth, chin, nose, sternum, fingertips within 1 cm of a vertex", () => {
+  it("landmarks measured from the mesh lie on its drawn surface: face, torso and fingertips within 2 mm of a triangle", () => {
     const { file } = get();
     const model = file.avatar.model;
     const fk = forwardKinematics(model, file.avatar.restPose, createFkData(model));
-    const vertices = Object.values(file.skeleton.mesh ?? {}).flatMap((g) => Array.from(g!));
-    const nearest = (p: ArrayLike<number>) => {
+    const facing = new Quaternion(...file.facing);
+    const triangles: Triangle[] = [];
+    file.gltf.scene.updateMatrixWorld(true);
+    file.gltf.scene.traverse((o) => {
+      const mesh = o as Mesh;
+      if (!mesh.isMesh) return;
+      const index = mesh.geometry.index, count = index ? index.count : mesh.geometry.getAttribute("position").count;
+      const at = (i: number) => mesh.getVertexPosition(index ? index.getX(i) : i, new Vector3()).applyMatrix4(mesh.matrixWorld).applyQuaternion(facing);
+      for (let i = 0; i + 2 < count; i += 3) triangles.push(new Triangle(at(i), at(i + 1), at(i + 2)));
+    });
+    const toSurface = (p: ArrayLike<number>) => {
+      const q = new Vector3(p[0], p[1], p[2]), c = new Vector3();
       let best = Infinity;
-      for (let i = 0; i < vertices.length; i += 3) best = Math.min(best, Math.hypot(vertices[i] - p[0], vertices[i + 1] - p[1], vertices[i + 2] - p[2]));
+      for (const t of triangles) best = Math.min(best, t.closestPointToPoint(q, c).distanceTo(q));
       return best;
     };
-    for (const name of ["mouth", "chin", "nose", "forehead", "sternum", "navel", "rightIndexTip", "leftMiddleTip", "rightEye"]) {
+    const names = ["mouth", "chin", "nose", "forehead", "rightEye", "leftCheek", "sternum", "navel", "rightIndexTip", "leftMiddleTip", "rightThumbTip"];
+    // A rigid hand (no finger bones) has its four fingertips from the mesh; the thumb is the default's.
+    for (const name of names.filter((n) => !(key === "noFingers" && n === "rightThumbTip"))) {
       expect(file.avatar.measured, name).toContain(name);
-      const p = fk.landmarkPosition[model.landmarkIndex.get(name)!];
-      expect(nearest(p), name).toBeLessThan(0.01);
+      expect(toSurface(fk.landmarkPosition[model.landmarkIndex.get(name)!]), name).toBeLessThan(0.002);
     }
     // The face is in front of the head joint, the mouth below the nose below the eyes.
     const at = (n: string) => fk.landmarkPosition[model.landmarkIndex.get(n)!];

@@ -147,7 +147,15 @@ const MIN_VERTICES = 12;
  * World positions of the landmarks measured on the mesh (and of those given in `points` under a
  * landmark's name), given each joint's rest position `P` and anatomical frame `Q`.
  */
-export function measureLandmarks(model: BodyModel, P: readonly Vec3[], Q: readonly Quat[], has: readonly boolean[], mesh: Mesh, points: ReadonlyMap<string, ReadonlyVec3>): Map<string, Vec3> {
+export function measureLandmarks(
+  model: BodyModel,
+  P: readonly Vec3[],
+  Q: readonly Quat[],
+  has: readonly boolean[],
+  mesh: Mesh,
+  points: ReadonlyMap<string, ReadonlyVec3>,
+  surface: ArrayLike<number> | undefined,
+): Map<string, Vec3> {
   const out = new Map<string, Vec3>();
   const J = (name: BoneName) => model.jointIndex[name];
   const toWorld = (joint: number, local: ReadonlyVec3): Vec3 => add3(vec3(), P[joint], rotateVec3(vec3(), Q[joint], local));
@@ -167,7 +175,14 @@ export function measureLandmarks(model: BodyModel, P: readonly Vec3[], Q: readon
     // The chin: the front-most point of the lowest tenth of the head.
     const chinAt = frontmostPoint(head, cx, 0.15 * half, chinY, chinY + 0.12 * height);
     if (chinAt) put("chin", h, [cx, chinAt[1], chinAt[2]]);
-    const front = (x: number, y: number) => extreme(head, [x, y, 0], [0.12 * half, 0.05 * height, null], 2, 1);
+    // The front surface at (x, y) of the head's frame: where a ray from in front first meets a
+    // triangle, or (no triangles) the front-most vertex near there.
+    const forward = rotateVec3(vec3(), Q[h], [0, 0, 1]);
+    const front = (x: number, y: number) => {
+      const hit = surface ? frontOf(surface, toWorld(h, [x, y, max[2] + 1]), forward) : null;
+      if (hit) return rotateVec3Inverse(vec3(), Q[h], sub3(vec3(), hit, P[h]))[2];
+      return extreme(head, [x, y, 0], [0.12 * half, 0.05 * height, null], 2, 1);
+    };
     for (const name of ["mouth", "nose", "forehead"] as const) {
       const y = chinY + FACE[name] * height;
       put(name, h, [cx, y, front(cx, y)]);
@@ -198,7 +213,8 @@ export function measureLandmarks(model: BodyModel, P: readonly Vec3[], Q: readon
     const cx = 0.5 * (lx + rx), span = neck[1] - hips[1];
     const at = (name: string, fx: number, fy: number) => {
       const x = cx + fx * (rx - cx), y = hips[1] + fy * span;
-      const z = extreme(torso, [x, y, 0], [0.06 * Math.abs(rx - cx) + 0.01, 0.03 * span + 0.005, null], 2, 1);
+      const hit = surface ? frontOf(surface, vec3(x, y, 10), vec3(0, 0, 1)) : null;
+      const z = hit ? hit[2] : extreme(torso, [x, y, 0], [0.06 * Math.abs(rx - cx) + 0.01, 0.03 * span + 0.005, null], 2, 1);
       if (Number.isFinite(z)) out.set(name, vec3(x, y, z));
     };
     // Default figure: hips 0.53 H, neck 0.83 H; sternum 0.74 H, upper chest 0.76 H, navel 0.60 H.
@@ -265,4 +281,31 @@ function frontmostPoint(pts: Float64Array, cx: number, w: number, y0: number, y1
     if (best < 0 || pts[i + 2] > pts[best + 2]) best = i;
   }
   return best < 0 ? null : vec3(pts[best], pts[best + 1], pts[best + 2]);
+}
+
+/**
+ * Where a ray from `from` along −`forward` first meets a triangle of `surface` (flat, 9 numbers a
+ * triangle), or null (Möller–Trumbore, both faces).
+ */
+export function frontOf(surface: ArrayLike<number>, from: ReadonlyVec3, forward: ReadonlyVec3): Vec3 | null {
+  const dx = -forward[0], dy = -forward[1], dz = -forward[2];
+  let best = Infinity;
+  for (let i = 0; i + 8 < surface.length; i += 9) {
+    const ax = surface[i], ay = surface[i + 1], az = surface[i + 2];
+    const e1x = surface[i + 3] - ax, e1y = surface[i + 4] - ay, e1z = surface[i + 5] - az;
+    const e2x = surface[i + 6] - ax, e2y = surface[i + 7] - ay, e2z = surface[i + 8] - az;
+    const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+    const det = e1x * px + e1y * py + e1z * pz;
+    if (Math.abs(det) < 1e-18) continue;
+    const inv = 1 / det;
+    const tx = from[0] - ax, ty = from[1] - ay, tz = from[2] - az;
+    const u = (tx * px + ty * py + tz * pz) * inv;
+    if (u < 0 || u > 1) continue;
+    const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
+    const v = (dx * qx + dy * qy + dz * qz) * inv;
+    if (v < 0 || u + v > 1) continue;
+    const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+    if (t > 0 && t < best) best = t;
+  }
+  return best < Infinity ? vec3(from[0] + dx * best, from[1] + dy * best, from[2] + dz * best) : null;
 }

@@ -48,6 +48,8 @@ export interface AvatarSkeleton {
   readonly eyes?: { readonly left?: ReadonlyVec3; readonly right?: ReadonlyVec3 };
   /** Rest world positions of the mesh's vertices, flat xyz, grouped by the model bone that moves them most. */
   readonly mesh?: Partial<Record<BoneName, ArrayLike<number>>>;
+  /** The mesh's triangles at rest, flat (9 numbers a triangle): landmarks are put where rays meet them. */
+  readonly surface?: ArrayLike<number>;
   /** Points measured by the caller (a leaf bone's end, …), by landmark name; they win over the mesh. */
   readonly landmarks?: Readonly<Record<string, ReadonlyVec3>>;
   /** Standing height in metres (0.5 to 2.5); default: from the top of the head and the feet, else the hips. */
@@ -151,6 +153,9 @@ export function createAvatarModel(skeleton: AvatarSkeleton): AvatarModel {
     vertexCount += pts.length / 3;
   }
   if (vertexCount > MAX_AVATAR_VERTICES) throw new RangeError(`mesh: ${vertexCount} vertices, more than the ${MAX_AVATAR_VERTICES} an avatar may have`);
+  if (skeleton.surface && (skeleton.surface.length % 9 !== 0 || skeleton.surface.length / 9 > 2 * MAX_AVATAR_VERTICES)) {
+    throw new RangeError(`surface: expected at most ${2 * MAX_AVATAR_VERTICES} triangles of 9 numbers, got ${skeleton.surface.length} numbers`);
+  }
 
   // Points measured where the caller gives them, else from the mesh, in world: the tips decide directions.
   const points = new Map<string, ReadonlyVec3>();
@@ -267,7 +272,7 @@ export function createAvatarModel(skeleton: AvatarSkeleton): AvatarModel {
   }
 
   // Landmarks: measured ones in their joints' frames at rest; the rest the reference's.
-  const measured = measureLandmarks(ref, P, Q, has, skeleton.mesh ?? {}, points);
+  const measured = measureLandmarks(ref, P, Q, has, skeleton.mesh ?? {}, points, skeleton.surface);
   const landmarks: LandmarkSpec[] = ref.landmarks.map((l) => {
     const m = measured.get(l.name);
     if (!m) return { name: l.name, joint: ref.joints[l.joint].name, local: l.offset };

@@ -220,6 +220,7 @@ export function measureAvatar(scene: Object3D, bones: Partial<Record<BoneName, O
     return undefined;
   };
   const groups = new Map<BoneName, number[]>();
+  const triangles: number[] = [];
   let floor = Infinity;
   const v = new Vector3();
   for (const mesh of meshes) {
@@ -231,10 +232,14 @@ export function measureAvatar(scene: Object3D, bones: Partial<Record<BoneName, O
     const rigid = modelBoneOf(mesh);
     const jointBone = skinned ? skinned.skeleton.bones.map((b) => modelBoneOf(b)) : [];
     if (skinned) skinned.skeleton.update();
+    const at = new Float64Array(count * 3);
     for (let i = 0; i < count; i++) {
       mesh.getVertexPosition(i, v);
       v.applyMatrix4(mesh.matrixWorld);
       const p = turned(v);
+      at[3 * i] = p[0];
+      at[3 * i + 1] = p[1];
+      at[3 * i + 2] = p[2];
       floor = Math.min(floor, p[1]);
       let bone = rigid;
       if (skinIndex && skinWeight) {
@@ -253,8 +258,18 @@ export function measureAvatar(scene: Object3D, bones: Partial<Record<BoneName, O
       if (!g) groups.set(bone, (g = []));
       g.push(p[0], p[1], p[2]);
     }
+    // Triangles (mode TRIANGLES: what avatars use), for landmarks on the drawn surface.
+    const index = geometry.index;
+    const corners = index ? index.count : count;
+    if ((mesh as Mesh & { isPoints?: boolean }).isPoints || (mesh as Mesh & { isLine?: boolean }).isLine) continue;
+    for (let c = 0; c + 2 < corners; c += 3) {
+      for (let k = 0; k < 3; k++) {
+        const i = index ? index.getX(c + k) : c + k;
+        triangles.push(at[3 * i], at[3 * i + 1], at[3 * i + 2]);
+      }
+    }
   }
   const mesh: Partial<Record<BoneName, Float64Array>> = {};
   for (const [bone, pts] of groups) mesh[bone] = Float64Array.from(pts);
-  return { bones: positions, eyes, mesh, landmarks, ...(Number.isFinite(floor) ? { floor } : {}) };
+  return { bones: positions, eyes, mesh, landmarks, surface: Float64Array.from(triangles), ...(Number.isFinite(floor) ? { floor } : {}) };
 }
