@@ -43,7 +43,8 @@ describe.each(keys)("CLI on avatar %s", (key) => {
     const s = JSON.parse(skeleton.stdout) as { joints: { name: string; dofs: unknown[] }[]; landmarks: unknown[]; restPose: unknown; avatar: { missing: string[]; turnedToFaceZ: boolean } };
     expect(s.joints.map((j) => j.name)).toContain("leftUpperArm");
     expect(s.landmarks.length).toBe(createBodyModel().landmarks.length);
-    expect(s.avatar.turnedToFaceZ).toBe(AVATAR_FIXTURES[key].format === "vrm0");
+    const fixture: { format: string; facingMinusZ?: boolean } = AVATAR_FIXTURES[key];
+    expect(s.avatar.turnedToFaceZ).toBe(fixture.format === "vrm0" || fixture.facingMinusZ === true);
     const fk = await cli(["fk", "--avatar", paths[key]], JSON.stringify({ pose: s.restPose }));
     expect(fk.stderr).toBe("");
     const positions = (JSON.parse(fk.stdout) as { positions: Record<string, Vec> }).positions;
