@@ -130,7 +130,7 @@ function buildTorso(b: SkinBuilder, rest: RestFrame): void {
     return Array.from({ length: cols }, (_, c) => {
       const theta = (c / cols) * Math.PI * 2;
       const [x, z] = superellipse(theta, k.a, k.bf, k.bb, k.n);
-      const ws = smoothstep(0.06 * W, 0.12 * W, Math.abs(x)) * smoothstep(upper.y, upper.y + 0.05 * S, y);
+      const ws = smoothstep(0.09 * W, 0.15 * W, Math.abs(x)) * smoothstep(upper.y + 0.03 * S, upper.y + 0.08 * S, y);
       const bonesHere: [number, number][] = base.map(([i, w]) => [i, w * (1 - ws)]);
       if (ws > 0) bonesHere.push([x > 0 ? shoulders.left : shoulders.right, ws]);
       const neckline = neck.y - 0.012 * S + 0.012 * S * (1 - Math.cos(theta)) * 0.5;
