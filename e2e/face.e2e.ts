@@ -113,6 +113,26 @@ describe("face tracks in the app", () => {
     expect(app.errors).toEqual([]);
   });
 
+  it("retimes a face key by dragging its marker, undoably", async () => {
+    await reloadApp(page);
+    await scrubTo(0.5);
+    await keyExpression("mouthOpen", 1);
+    const marker = page.locator('.face-key-marker[data-track="face:mouthOpen"]');
+    expect(await marker.getAttribute("data-time")).toBe("0.5");
+    const box = (await marker.boundingBox())!;
+    const lane = (await page.locator('.face-lane[data-track="face:mouthOpen"]').boundingBox())!;
+    // The lanes span 2 s (as the body lanes): +0.5 s is a quarter of the lane.
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + lane.width / 4, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await settled(page);
+    expect(Number(await marker.getAttribute("data-time"))).toBeCloseTo(1, 1);
+    await page.keyboard.press("Control+z");
+    await settled(page);
+    expect(await marker.getAttribute("data-time")).toBe("0.5");
+  });
+
   it("keys a custom expression the figure lacks: a notice names it and the key is kept", async () => {
     await reloadApp(page);
     await keyExpression("Smirk", 1);

@@ -25,6 +25,7 @@ import {
   missingExpressions,
   missingExpressionsNotice,
   removeFaceKey,
+  retimeFaceKeys,
 } from "../src/animation/index.ts";
 
 const model = createBodyModel();
@@ -121,6 +122,19 @@ describe("expression tracks", () => {
     expect(face.expressions.map((t) => t.name)).toEqual(["cheekPuff", "My Custom Smirk", "happy"]);
     const frame = evaluateFace(face, 0.5, forwardKinematics(model, createPose(model), createFkData(model)), vec3(), createFaceEvaluator(model), createFaceFrame());
     expect(frame.weights).toEqual({ cheekPuff: 1, "My Custom Smirk": 0.5, happy: 1 });
+  });
+
+  it("retimes keys: passing each other keeps both, landing on a key replaces it, gaze keys too", () => {
+    const face = createFaceAnimation();
+    const a = keyExpression(face, { expression: "aa", time: 0.2, weight: 0.1 }).key;
+    const b = keyExpression(face, { expression: "aa", time: 0.4, weight: 0.9 }).key;
+    const g = keyGaze(face, { time: 0, target: createGazeTarget(model, { kind: "viewer" }) }).key;
+    retimeFaceKeys(face, [a.id, g.id], 0.3);
+    expect(findExpressionTrack(face, "aa")!.keys.map((k) => [k.id, k.time])).toEqual([[b.id, 0.4], [a.id, 0.5]]);
+    expect(face.gaze.map((k) => k.time)).toEqual([0.3]);
+    retimeFaceKeys(face, [a.id], -0.1);
+    expect(findExpressionTrack(face, "aa")!.keys.map((k) => [k.id, k.weight])).toEqual([[a.id, 0.1]]);
+    expect(() => retimeFaceKeys(face, [a.id], Number.NaN)).toThrow("delta: expected seconds");
   });
 
   it("keying the same moment replaces; removing the last key removes the track", () => {

@@ -10,7 +10,7 @@ import { type GazeTargetSpec, type MarkerName, figureExpressions, markerLabels, 
 import type { App } from "../app.ts";
 import { button, el, fixed } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
-import { applyMarkerEdit, deleteFaceKeysEdit, keyExpressionEdit, keyGazeEdit, markerNotices, setFaceInterpolationEdit, setMarkerMappingEdit } from "./faceEdits.ts";
+import { applyMarkerEdit, deleteFaceKeysEdit, keyExpressionEdit, keyGazeEdit, markerNotices, moveFaceKeysEdit, setFaceInterpolationEdit, setMarkerMappingEdit } from "./faceEdits.ts";
 import type { FaceView } from "./faceView.ts";
 import type { Playback } from "./playback.ts";
 import { playableProject } from "./playableProject.ts";
@@ -41,6 +41,7 @@ export class FacePanel {
   private readonly noticeLine = el("div", { class: "face-notice", role: "status" });
   private readonly lanes = el("div", { class: "face-lanes" });
   private selection: string[] = [];
+  private drag: { startX: number; ids: string[]; moved: boolean } | null = null;
   private shownProject: unknown = null;
 
   constructor(
@@ -81,6 +82,8 @@ export class FacePanel {
     this.marker.addEventListener("change", () => this.fillMapping());
     this.element = el("div", { class: "face-timeline", "aria-label": "Face tracks", tabindex: "0" }, [bar, this.mapping, this.noticeLine, this.lanes]);
     this.lanes.addEventListener("pointerdown", (e) => this.pointerDown(e));
+    this.lanes.addEventListener("pointermove", (e) => this.pointerMove(e));
+    this.lanes.addEventListener("pointerup", (e) => this.pointerUp(e));
     this.element.addEventListener("keydown", (e) => {
       if ((e.target as HTMLElement).matches("input, select, textarea")) return;
       if (e.key === "Delete" || e.key === "Backspace") {
@@ -176,16 +179,42 @@ export class FacePanel {
     const m = (e.target as HTMLElement).closest<HTMLElement>(".face-key-marker");
     if (m) {
       const id = m.dataset.keyId!;
-      this.selection = e.shiftKey ? (this.selection.includes(id) ? this.selection.filter((s) => s !== id) : [...this.selection, id]) : [id];
+      this.selection = e.shiftKey ? (this.selection.includes(id) ? this.selection.filter((s) => s !== id) : [...this.selection, id]) : this.selection.includes(id) ? this.selection : [id];
       this.shownProject = null;
       this.render();
       this.element.focus();
+      this.lanes.setPointerCapture(e.pointerId);
+      this.drag = { startX: e.clientX, ids: this.selection, moved: false };
       return;
     }
     const lane = (e.target as HTMLElement).closest<HTMLElement>(".face-lane");
     if (!lane) return;
     const r = lane.getBoundingClientRect();
     this.state.update({ time: Math.min(this.span, Math.max(0, ((e.clientX - r.left) / r.width) * this.span)) });
+  }
+
+  private pointerMove(e: PointerEvent): void {
+    if (!this.drag || !this.lanes.hasPointerCapture(e.pointerId)) return;
+    const dx = e.clientX - this.drag.startX;
+    if (Math.abs(dx) > 2) this.drag.moved = true;
+    if (!this.drag.moved) return;
+    for (const id of this.drag.ids) {
+      const m = this.lanes.querySelector<HTMLElement>(`.face-key-marker[data-key-id="${id}"]`);
+      if (m) m.style.transform = `translateX(${dx}px)`;
+    }
+  }
+
+  /** Drag a selected key to retime it (snapped to frames), undoably. */
+  private pointerUp(e: PointerEvent): void {
+    const drag = this.drag;
+    this.drag = null;
+    if (this.lanes.hasPointerCapture(e.pointerId)) this.lanes.releasePointerCapture(e.pointerId);
+    if (!drag || !drag.moved) return;
+    const lane = this.lanes.querySelector<HTMLElement>(".face-lane")!;
+    const delta = ((e.clientX - drag.startX) / lane.getBoundingClientRect().width) * this.span;
+    this.shownProject = null;
+    guarded(() => this.app.store.apply(moveFaceKeysEdit, { ids: drag.ids, delta }));
+    this.render();
   }
 
   private deleteSelected(): void {
