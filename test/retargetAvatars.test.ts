@@ -107,4 +107,22 @@ describe("retarget onto the test avatars", () => {
     expect(chest[0].action).toMatch(/rides rigidly on chest/);
     for (const m of chest) expect(vrm0.needsLook).toContain(m.key);
   });
+
+  it("CLOTHES on every avatar: each thumb brushes its own side of the chest (left thumb at +x, right at −x of the sternum, at every contact key)", () => {
+    for (const key of Object.keys(AVATAR_FIXTURES) as AvatarFixtureKey[]) {
+      const { project } = retargetProject(sign("clothes"), models.get(key)!);
+      const { model, animation } = project;
+      const ev = createEvaluator(model), pose = createPose(model), fk = createFkData(model);
+      const sternum = model.landmarkIndex.get("sternum")!;
+      for (const side of ["left", "right"] as const) {
+        const tip = model.landmarkIndex.get(`${side}ThumbTip`)!;
+        for (const k of animation.tracks[`${side}Arm`].keys.filter((x) => x.arm!.contact)) {
+          evaluate(animation, k.time, pose, ev);
+          forwardKinematics(model, pose, fk);
+          const dx = fk.landmarkPosition[tip][0] - fk.landmarkPosition[sternum][0];
+          expect(side === "left" ? dx : -dx, `${key} ${side} ${k.id}`).toBeGreaterThan(0.03);
+        }
+      }
+    }
+  });
 });

@@ -204,7 +204,7 @@ export function measureLandmarks(model: BodyModel, P: readonly Vec3[], Q: readon
     // Default figure: hips 0.53 H, neck 0.83 H; sternum 0.74 H, upper chest 0.76 H, navel 0.60 H.
     at("sternum", 0, 0.7);
     at("rightUpperChest", 0.45, 0.767);
-    at("leftUpperChest", -0.45 * (lx - cx) / (rx - cx), 0.767);
+    at("leftUpperChest", 0.45 * (lx - cx) / (rx - cx), 0.767);
     at("navel", 0, 0.233);
   }
 
