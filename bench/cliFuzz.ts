@@ -155,7 +155,7 @@ function caseOf(r: Rng): Run {
   if (command === "export" && roll < 0.4) {
     const format = r.chance(0.85) ? "bvh" : r.pick(["glb", "gltf", "", "bvh\n"]);
     const fps = r.chance(0.3) ? ["--fps", r.pick(["30", "0x10", "0", "241", "1e2", "", "-1", "29.97", "240"])] : [];
-    const p = (request as { project?: unknown }).project ?? request;
+    const p = (request as { project?: unknown } | null)?.project ?? request;
     return { args: ["export", "--format", format, ...fps], input: Buffer.from(textOf(r, p)), kind: format === "glb" ? "glb" : "bvh" };
   }
   if (command === "import" && roll < 0.5) {
