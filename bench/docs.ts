@@ -8,6 +8,7 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import type { Table } from "./harness.ts";
 import type { Results } from "./results.ts";
+import { writeDocFigures } from "./docFigures.ts";
 import { renderPlot } from "./svg.ts";
 import { markdownTable } from "./table.ts";
 
@@ -86,6 +87,8 @@ export function writeDocs(results: Results, docsDir: string): string[] {
   const md = path.join(docsDir, "benchmarks.md");
   writeFileSync(md, out.join("\n"));
   written.unshift(md);
+  // The figures other pages quote, from the same results (bench/docFigures.ts).
+  written.push(...writeDocFigures(results, path.dirname(docsDir)));
   return written;
 }
 
