@@ -4,15 +4,17 @@
  */
 import { copyPose, createPose, forwardKinematics, recoverArm, solveArm } from "../src/core/index.ts";
 import { bench } from "./harness.ts";
-import { armFixture, poseSampler, reachableTargets } from "./fixtures.ts";
+import { armFixture, countUnreachable, poseSampler, reachableTargets } from "./fixtures.ts";
 
 const N = 1024;
 const MASK = N - 1;
 
 for (const mode of ["swing", "spherical"] as const) {
   const f = armFixture("right", mode);
-  const targets = reachableTargets(f, N, 11);
+  // The solve holds the wrist at rest (f.ik.wrist stays 0), so the targets are made with it at rest.
+  const targets = reachableTargets(f, N, 11, f.ik.wrist);
   const elevations = Float64Array.from({ length: N }, (_, i) => -1 + (2 * i) / N);
+  const unreachable = countUnreachable(f, targets, `solveArm, ${mode}`, f.ik.wrist, (k) => elevations[(k * 7) & MASK]);
   bench(
     `solveArm, ${mode}`,
     (i) => {
@@ -23,7 +25,7 @@ for (const mode of ["swing", "spherical"] as const) {
       f.ik.elevation = elevations[(k * 7) & MASK];
       solveArm(f.model, f.chain, f.pose, f.data, f.ik);
     },
-    { group: "core", note: "one arm, index fingertip, random reachable target" },
+    { group: "core", note: `one arm, index fingertip, random reachable target (wrist at rest; ${unreachable} of ${N} unreachable)` },
   );
 }
 

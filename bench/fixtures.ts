@@ -9,6 +9,7 @@ import {
   type ElevationMode,
   type FkData,
   type Pose,
+  type ReadonlyVec3,
   type Side,
   createArmChain,
   createArmIk,
@@ -17,6 +18,7 @@ import {
   createFkData,
   createPose,
   forwardKinematics,
+  solveArm,
 } from "../src/core/index.ts";
 import { seededRandom } from "./harness.ts";
 
@@ -72,16 +74,54 @@ export function poseSampler(model: BodyModel, seed: number, side: Side = "right"
   };
 }
 
-/** `count` reachable index-fingertip targets: FK of random in-range arm poses (torso at rest). */
-export function reachableTargets(f: ArmFixture, count: number, seed: number): Float64Array {
+/**
+ * `count` index-fingertip targets reachable with the wrist at `wrist` (default: at rest) and the
+ * fingers at rest: FK of random in-range shoulder and elbow angles with the wrist set to `wrist`,
+ * torso at rest. A target made with another wrist than the one the solve uses may be out of reach
+ * (with random wrists and a solve at wrist 0, about 3 % are), so pass the wrist the solve uses.
+ */
+export function reachableTargets(f: ArmFixture, count: number, seed: number, wrist: ReadonlyVec3 = [0, 0, 0]): Float64Array {
   const sample = poseSampler(f.model, seed, f.side);
   const pose = createPose(f.model);
   const data = createFkData(f.model);
+  const wristOffset = f.model.joints[f.chain.wrist].dofOffset;
   const out = new Float64Array(count * 3);
   for (let i = 0; i < count; i++) {
     sample(pose, "arm");
+    pose.angles[wristOffset] = wrist[0];
+    pose.angles[wristOffset + 1] = wrist[1];
+    pose.angles[wristOffset + 2] = wrist[2];
     forwardKinematics(f.model, pose, data);
     out.set(data.landmarkPosition[f.tipLandmark], 3 * i);
   }
   return out;
+}
+
+/**
+ * How many of `targets` the plain solve reports `unreachable` for, solved once each on a fresh
+ * copy of `f`'s setup (same model, side, articulator, mode) with the wrist at `wrist` and the
+ * elevation `elevation(k)` — the check that a benchmark times the solve it means to time and not
+ * the clamp path. Writes a line to stderr when any is unreachable.
+ */
+export function countUnreachable(
+  f: ArmFixture,
+  targets: Float64Array,
+  name: string,
+  wrist: ReadonlyVec3 = [0, 0, 0],
+  elevation: (k: number) => number = () => 0,
+): number {
+  const g = armFixture(f.side, f.ik.mode, f.model);
+  g.ik.articulator = f.ik.articulator;
+  let unreachable = 0;
+  const count = targets.length / 3;
+  for (let k = 0; k < count; k++) {
+    g.ik.target[0] = targets[3 * k];
+    g.ik.target[1] = targets[3 * k + 1];
+    g.ik.target[2] = targets[3 * k + 2];
+    g.ik.wrist.set(wrist);
+    g.ik.elevation = elevation(k);
+    if (solveArm(g.model, g.chain, g.pose, g.data, g.ik).status === "unreachable") unreachable++;
+  }
+  if (unreachable > 0) process.stderr.write(`bench: ${name}: ${unreachable} of ${count} targets unreachable (the clamp path is timed for those)\n`);
+  return unreachable;
 }

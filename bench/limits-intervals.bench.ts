@@ -10,7 +10,7 @@ const N = 1024;
 const MASK = N - 1;
 const f = armFixture("right");
 const limitModel = createLimitModel(f.model);
-const targets = reachableTargets(f, N, 61);
+const targets = reachableTargets(f, N, 61, [0, 0, 0]); // both cases solve with the wrist at rest
 const elevations = Float64Array.from({ length: N }, (_, i) => -3 + (6 * i) / N);
 const out = createElevationIntervals();
 const clamp = { limits: "clamp", limitModel } as const;
