@@ -4,7 +4,7 @@
  */
 import { copyPose, createPose, forwardKinematics, recoverArm, solveArm } from "../src/core/index.ts";
 import { bench } from "./harness.ts";
-import { armFixture, countUnreachable, poseSampler, reachableTargets } from "./fixtures.ts";
+import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
 
 const N = 1024;
 const MASK = N - 1;
@@ -26,6 +26,32 @@ for (const mode of ["swing", "spherical"] as const) {
       solveArm(f.model, f.chain, f.pose, f.data, f.ik);
     },
     { group: "core", note: `one arm, index fingertip, random reachable target (wrist at rest; ${unreachable} of ${N} unreachable)` },
+  );
+}
+
+{
+  // Issue 17's `posed` set: random torso, collar, wrists and fingers, both arms, each request
+  // solved in its own pose (so FK's memoised torso and collar rotations change every call).
+  const right = armFixture("right");
+  const left = armFixture("left", "swing", right.model);
+  const r = posedRequests(right.model, N, 21);
+  bench(
+    "solveArm, swing, posed",
+    (i) => {
+      const k = i & MASK;
+      const f = r.sides[k] === "right" ? right : left;
+      copyPose(f.pose, r.poses[k]);
+      const t = f.ik.target, w = f.ik.wrist, o = 3 * k;
+      t[0] = r.targets[o];
+      t[1] = r.targets[o + 1];
+      t[2] = r.targets[o + 2];
+      w[0] = r.wrists[o];
+      w[1] = r.wrists[o + 1];
+      w[2] = r.wrists[o + 2];
+      f.ik.elevation = r.elevations[k];
+      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
+    },
+    { group: "core", note: "random torso, collar, wrists, fingers, both arms (includes a pose copy)" },
   );
 }
 

@@ -125,3 +125,51 @@ export function countUnreachable(
   if (unreachable > 0) process.stderr.write(`bench: ${name}: ${unreachable} of ${count} targets unreachable (the clamp path is timed for those)\n`);
   return unreachable;
 }
+
+/**
+ * Seeded solve requests with everything above and below the arm posed: each picks an arm at
+ * random, a random in-range full-body pose (torso, collar, both arms, wrists, fingers) and puts
+ * the target where that pose has the arm's index fingertip, with that pose's wrist — so every
+ * target is reachable. The pose the request is solved in (`poses[k]`) is that pose with the arm's
+ * shoulder and elbow from another random pose, so that the solve has work to do.
+ */
+export interface PosedRequests {
+  readonly count: number;
+  readonly sides: readonly Side[];
+  readonly poses: readonly Pose[];
+  /** x, y, z per request (world, metres). */
+  readonly targets: Float64Array;
+  /** twist, flexion, deviation per request (radians). */
+  readonly wrists: Float64Array;
+  readonly elevations: Float64Array;
+}
+
+export function posedRequests(model: BodyModel, count: number, seed: number): PosedRequests {
+  const sample = poseSampler(model, seed);
+  const random = seededRandom(seed + 1);
+  const data = createFkData(model);
+  const other = createPose(model);
+  const sides: Side[] = [];
+  const poses: Pose[] = [];
+  const targets = new Float64Array(3 * count);
+  const wrists = new Float64Array(3 * count);
+  const elevations = new Float64Array(count);
+  for (let k = 0; k < count; k++) {
+    const side: Side = random() < 0.5 ? "right" : "left";
+    const chain = createArmChain(model, side);
+    const pose = sample(createPose(model));
+    forwardKinematics(model, pose, data);
+    targets.set(data.landmarkPosition[model.landmarkIndex.get(`${side}IndexTip`)!], 3 * k);
+    const wrist = model.joints[chain.wrist].dofOffset;
+    wrists.set(pose.angles.subarray(wrist, wrist + 3), 3 * k);
+    sample(other);
+    for (const j of [chain.shoulder, chain.elbow]) {
+      const first = model.joints[j].dofOffset, end = first + model.joints[j].dofs.length;
+      pose.angles.set(other.angles.subarray(first, end), first);
+    }
+    elevations[k] = -1 + 2 * random();
+    sides.push(side);
+    poses.push(pose);
+  }
+  return { count, sides, poses, targets, wrists, elevations };
+}

@@ -1,0 +1,185 @@
+/**
+ * Issue 17: transcendental calls (sin, cos, atan2, acos, sqrt, …; see mathCounter.ts) per
+ * solveArm and per recoverArm, counted by an instrumented run — `Math`'s functions wrapped in
+ * counters for this report only. Two sets:
+ * - `bench`: the core.bench cases — right arm, torso, collar and fingers at rest, wrist at rest,
+ *   reachable targets (solve); random in-range poses of that arm alone (recover).
+ * - `posed`: random torso, collar, wrists and fingers, both arms (fixtures.posedRequests); the
+ *   solve and the recovery run in each request's own pose (a pose copy first, not counted).
+ * Each set is run once uninstrumented (so FK's memoised joint rotations are in steady state),
+ * then once counted; the table gives mean calls per call of the operation and the most in one call.
+ */
+import {
+  type ElevationMode,
+  type FkData,
+  type Pose,
+  copyPose,
+  createPose,
+  forwardKinematics,
+  recoverArm,
+  solveArm,
+} from "../src/core/index.ts";
+import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { type Cell, report } from "./harness.ts";
+import { type MathCounts, COUNTED_MATH, countMathCalls, totalCalls, zeroCounts } from "./mathCounter.ts";
+
+interface CountedCase {
+  readonly operation: string;
+  readonly set: "bench" | "posed";
+  readonly mode: ElevationMode | "—";
+  readonly calls: number;
+  /** One call of the operation on input k (uncounted setup such as a pose copy goes in `prepare`). */
+  readonly prepare: (k: number) => void;
+  readonly run: (k: number) => unknown;
+  /** Whether a call landed where it should (a solve reaching its target); counted into `failed`. */
+  readonly failed?: () => boolean;
+}
+
+function countCase(c: CountedCase): { mean: MathCounts; maxTotal: number; failed: number } {
+  for (let k = 0; k < c.calls; k++) {
+    c.prepare(k);
+    c.run(k);
+  }
+  const sum = zeroCounts();
+  let maxTotal = 0;
+  let failed = 0;
+  for (let k = 0; k < c.calls; k++) {
+    c.prepare(k);
+    const one = zeroCounts();
+    countMathCalls(one, () => c.run(k));
+    for (const name of COUNTED_MATH) sum[name] += one[name];
+    maxTotal = Math.max(maxTotal, totalCalls(one));
+    if (c.failed?.()) failed++;
+  }
+  const mean = zeroCounts();
+  for (const name of COUNTED_MATH) mean[name] = sum[name] / c.calls;
+  return { mean, maxTotal, failed };
+}
+
+function benchSolve(mode: ElevationMode, n: number): CountedCase {
+  const f = armFixture("right", mode);
+  const targets = reachableTargets(f, n, 11, f.ik.wrist);
+  const elevations = Float64Array.from({ length: n }, (_, i) => -1 + (2 * i) / n);
+  countUnreachable(f, targets, `transcendentals: solveArm, bench, ${mode}`, f.ik.wrist);
+  return {
+    operation: "solveArm",
+    set: "bench",
+    mode,
+    calls: n,
+    prepare: (k) => {
+      f.ik.target.set(targets.subarray(3 * k, 3 * k + 3));
+      f.ik.elevation = elevations[(k * 7) % n];
+    },
+    run: () => solveArm(f.model, f.chain, f.pose, f.data, f.ik),
+    failed: () => f.ik.status !== "ok",
+  };
+}
+
+function posedSolve(mode: ElevationMode, n: number): CountedCase {
+  const right = armFixture("right", mode);
+  const left = armFixture("left", mode, right.model);
+  const r = posedRequests(right.model, n, 21);
+  let f = right;
+  return {
+    operation: "solveArm",
+    set: "posed",
+    mode,
+    calls: n,
+    prepare: (k) => {
+      f = r.sides[k] === "right" ? right : left;
+      copyPose(f.pose, r.poses[k]);
+      f.ik.target.set(r.targets.subarray(3 * k, 3 * k + 3));
+      f.ik.wrist.set(r.wrists.subarray(3 * k, 3 * k + 3));
+      f.ik.elevation = r.elevations[k];
+    },
+    run: () => solveArm(f.model, f.chain, f.pose, f.data, f.ik),
+    failed: () => f.ik.status !== "ok",
+  };
+}
+
+function recoverCase(set: "bench" | "posed", mode: ElevationMode, n: number): CountedCase {
+  const right = armFixture("right", mode);
+  const left = armFixture("left", mode, right.model);
+  const sample = poseSampler(right.model, set === "bench" ? 12 : 22);
+  const poses: Pose[] = Array.from({ length: n }, () => sample(createPose(right.model), set === "bench" ? "arm" : "all"));
+  const sideOf = (k: number) => (set === "bench" || k % 2 === 0 ? right : left);
+  let f = right;
+  return {
+    operation: "recoverArm",
+    set,
+    mode,
+    calls: n,
+    prepare: (k) => {
+      f = sideOf(k);
+      copyPose(f.pose, poses[k]);
+    },
+    run: () => recoverArm(f.model, f.chain, f.pose, f.data, f.ik),
+  };
+}
+
+function fkCase(n: number): CountedCase {
+  const f = armFixture("right");
+  const sample = poseSampler(f.model, 23);
+  const poses = Array.from({ length: n }, () => sample(createPose(f.model)));
+  return {
+    operation: "forwardKinematics",
+    set: "posed",
+    mode: "—",
+    calls: n,
+    prepare: () => {},
+    run: (k) => forwardKinematics(f.model, poses[k], f.data as FkData),
+  };
+}
+
+report({
+  id: "core-transcendentals",
+  title: "Transcendental calls per solve and per recover (instrumented count)",
+  order: 20,
+  run: ({ quick }) => {
+    const n = quick ? 256 : 2048;
+    const cases: CountedCase[] = [
+      benchSolve("swing", n),
+      benchSolve("spherical", n),
+      posedSolve("swing", n),
+      posedSolve("spherical", n),
+      recoverCase("bench", "swing", n),
+      recoverCase("posed", "swing", n),
+      recoverCase("posed", "spherical", n),
+      fkCase(n),
+    ];
+    const results = cases.map((c) => ({ c, ...countCase(c) }));
+    // Only the functions some case calls get a column.
+    const used = COUNTED_MATH.filter((name) => results.some((r) => r.mean[name] > 0));
+    const fmt = (x: number): number => Number(x.toFixed(2));
+    const rows: Cell[][] = results.map(({ c, mean, maxTotal, failed }) => [
+      c.operation,
+      c.set,
+      c.mode,
+      c.calls,
+      ...used.map((name) => fmt(mean[name])),
+      fmt(totalCalls(mean)),
+      maxTotal,
+      c.failed ? failed : null,
+    ]);
+    const headline: Record<string, number> = {};
+    for (const { c, mean } of results) if (c.mode !== "spherical") headline[`${c.operation} ${c.set} calls`] = fmt(totalCalls(mean));
+    return {
+      tables: [
+        {
+          title: "Mean calls per call of the operation (Math functions counted; unlisted ones are never called)",
+          columns: ["operation", "set", "mode", "calls", ...used, "total", "max in one call", "not ok"],
+          rows,
+          notes: [
+            "bench: right arm, torso, collar, fingers and wrist at rest (the core.bench inputs); posed: random torso, collar, wrists and fingers, both arms.",
+            "Each set runs once uncounted first, so FK's memoised joint rotations are in steady state; pose copies are not counted.",
+          ],
+        },
+      ],
+      notes: [
+        "Math's transcendental functions and sqrt are wrapped in counters for this report only (bench/mathCounter.ts) and restored after; nothing is timed meanwhile.",
+        "The issue 17 aim is at most 15 per solve with the torso posed.",
+      ],
+      headline,
+    };
+  },
+});
