@@ -75,19 +75,21 @@ function benchSolve(mode: ElevationMode, n: number): CountedCase {
   };
 }
 
-function posedSolve(mode: ElevationMode, n: number): CountedCase {
+/** `fkFirst`: FK runs on the request's pose before the (counted) solve, so its memo is warm. */
+function posedSolve(mode: ElevationMode, n: number, fkFirst = false): CountedCase {
   const right = armFixture("right", mode);
   const left = armFixture("left", mode, right.model);
   const r = posedRequests(right.model, n, 21);
   let f = right;
   return {
-    operation: "solveArm",
+    operation: fkFirst ? "solveArm after FK" : "solveArm",
     set: "posed",
     mode,
     calls: n,
     prepare: (k) => {
       f = r.sides[k] === "right" ? right : left;
       copyPose(f.pose, r.poses[k]);
+      if (fkFirst) forwardKinematics(f.model, f.pose, f.data);
       f.ik.target.set(r.targets.subarray(3 * k, 3 * k + 3));
       f.ik.wrist.set(r.wrists.subarray(3 * k, 3 * k + 3));
       f.ik.elevation = r.elevations[k];
@@ -142,6 +144,7 @@ report({
       benchSolve("spherical", n),
       posedSolve("swing", n),
       posedSolve("spherical", n),
+      posedSolve("swing", n, true),
       recoverCase("bench", "swing", n),
       recoverCase("posed", "swing", n),
       recoverCase("posed", "spherical", n),
@@ -150,7 +153,8 @@ report({
     const results = cases.map((c) => ({ c, ...countCase(c) }));
     // Only the functions some case calls get a column.
     const used = COUNTED_MATH.filter((name) => results.some((r) => r.mean[name] > 0));
-    const fmt = (x: number): number => Number(x.toFixed(2));
+    // Two decimals, but a rare call (a fallback taken once in thousands) stays visible.
+    const fmt = (x: number): number => (x > 0 && x < 0.005 ? Number(x.toPrecision(2)) : Number(x.toFixed(2)));
     const rows: Cell[][] = results.map(({ c, mean, maxTotal, failed }) => [
       c.operation,
       c.set,
@@ -172,6 +176,7 @@ report({
           notes: [
             "bench: right arm, torso, collar, fingers and wrist at rest (the core.bench inputs); posed: random torso, collar, wrists and fingers, both arms.",
             "Each set runs once uncounted first, so FK's memoised joint rotations are in steady state; pose copies are not counted.",
+            "solveArm after FK: FK runs (uncounted) on the request's pose first, as in the app after an FK edit, so the torso, collar and finger rotations are memoised and only the arm's own trigonometry is left.",
           ],
         },
       ],
