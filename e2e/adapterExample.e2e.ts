@@ -59,4 +59,25 @@ describe("adapter example page", () => {
     expect(p.bones).toBeLessThan(1e-5);
     expect(app.errors).toEqual([]);
   });
+
+  it("after an FK change, typing one target axis leaves the other axes and the elevation exactly as recovered (no jump)", async () => {
+    await page.locator("#fk input[type=range]").nth(3).fill("12"); // rightShoulder elevation: the recovered target and elevation are not round
+    const recovered = await ikState();
+    const z = page.locator("#ik input[type=number]").nth(2);
+    await z.fill((recovered.target[2] + 0.01).toFixed(3));
+    await z.dispatchEvent("change");
+    const after = await ikState();
+    // Before the fix the page re-read x and y from their 3-decimal fields and the elevation from
+    // its 0.5° slider, so each typed edit moved the hand by 0.2–0.6 mm along the untouched axes.
+    expect(after.target[0]).toBe(recovered.target[0]);
+    expect(after.target[1]).toBe(recovered.target[1]);
+    expect(after.elevation).toBe(recovered.elevation);
+    const p = await probe();
+    expect(p.status).toBe("ok");
+    expect(p.target).toBeLessThan(1e-6);
+    expect(app.errors).toEqual([]);
+  });
 });
+
+const ikState = () =>
+  page.evaluate(() => (window as unknown as { __adapterExample: { ik(): { target: number[]; elevation: number } } }).__adapterExample.ik());

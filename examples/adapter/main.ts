@@ -143,24 +143,39 @@ const fkInputs = fkControls.map(([joint, dof]) => {
   return { input, out, index };
 });
 
-function solve(): void {
-  targetInputs.forEach((input, c) => {
-    const v = Number(input.value);
-    if (input.value !== "" && Number.isFinite(v)) ik.target[c] = v;
-  });
-  ik.elevation = (Number(elevation.value) * Math.PI) / 180;
+/**
+ * The text each target field was last given by `refresh`: a field still showing it was not
+ * edited, so its axis keeps the IK state's exact value, not the 3-decimal text (reading the
+ * rounded text back would move the hand by up to half a millimetre on every edit).
+ */
+const shownTarget = ["", "", ""];
+
+/** Solves after an edit: only what was edited is read from the controls, the rest from `ik`. */
+function solve(changed: "target" | "elevation"): void {
+  if (changed === "target") {
+    targetInputs.forEach((input, c) => {
+      const v = Number(input.value);
+      if (input.value !== shownTarget[c] && input.value !== "" && Number.isFinite(v)) ik.target[c] = v;
+    });
+  } else {
+    // The slider's own value, snapped to its 0.5° step, is read only when it is moved.
+    ik.elevation = (Number(elevation.value) * Math.PI) / 180;
+  }
   solveArm(model, chain, pose, fk, ik);
   status.textContent = ik.status === "ok" ? "" : `unreachable: ${(ik.distance * 100).toFixed(1)} cm short — the arm points at the target`;
   refresh(false);
 }
-for (const input of targetInputs) input.addEventListener("change", solve);
-elevation.addEventListener("input", solve);
+for (const input of targetInputs) input.addEventListener("change", () => solve("target"));
+elevation.addEventListener("input", () => solve("elevation"));
 
 /** Shows the pose on the character and the current values in the controls. */
 function refresh(writeTarget = true): void {
   adapter.setPose(pose);
   adapter.modelToCharacter(ik.target, marker.position);
-  if (writeTarget) targetInputs.forEach((input, c) => (input.value = ik.target[c].toFixed(3)));
+  targetInputs.forEach((input, c) => {
+    if (writeTarget) input.value = ik.target[c].toFixed(3);
+    shownTarget[c] = input.value;
+  });
   elevation.value = String((ik.elevation * 180) / Math.PI);
   elevationOut.value = `${((ik.elevation * 180) / Math.PI).toFixed(0)}°`;
   for (const f of fkInputs) {
@@ -192,4 +207,6 @@ const probe = new Vector3(), expected = new Vector3();
     return adapter.modelToCharacter(tip, probe).distanceTo(marker.position);
   },
   status: () => ik.status,
+  /** The IK state itself, unrounded. */
+  ik: () => ({ target: Array.from(ik.target), elevation: ik.elevation }),
 };
