@@ -2,9 +2,22 @@
  * Issue 16: the collision-free elevation intervals of one arm (target under 20 µs) — the arm's
  * upper arm and forearm against the torso, neck and head, with and without the joint limits —
  * cycling through 1024 seeded targets near the body (a face or chest landmark ± 20 cm) and 1024
- * reachable ones anywhere.
+ * reachable ones anywhere; and a playback frame with avoidance on both arms (target under 0.1 ms).
  */
-import { createElevationIntervals, createLimitModel, createPose, forwardKinematics } from "../src/core/index.ts";
+import { readFileSync } from "node:fs";
+import {
+  createArmChain,
+  createArmIk,
+  createArticulator,
+  createElevationIntervals,
+  createFkData,
+  createLimitModel,
+  createPose,
+  forwardKinematics,
+  solveArm,
+} from "../src/core/index.ts";
+import { type Animation, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { parseProject } from "../src/formats/projectDocument.ts";
 import { collisionModelOf, feasibleElevationOutside } from "../src/core/collision/index.ts";
 import { armFixture, reachableTargets } from "./fixtures.ts";
 import { bench, seededRandom } from "./harness.ts";
@@ -45,3 +58,46 @@ for (const [kind, targets] of [["near the body", nearBodyTargets(N, 165)], ["rea
     );
   }
 }
+
+// A playback frame with avoidance on both arms: CLOTHES (both arms in path mode, thumbs pinned to
+// the chest) and a clip whose right-arm path passes through the body, played in order at 1024
+// frames over the clip (so the continuity of the choice is exercised).
+function playbackCase(name: string, animation: Animation, note: string): void {
+  const evaluator = createEvaluator(animation.model, { collisions: "avoid", skinContacts: true });
+  const pose = createPose(animation.model);
+  const end = animationDuration(animation);
+  const times = Float64Array.from({ length: N }, (_, i) => (end * i) / (N - 1));
+  bench(name, (i) => evaluate(animation, times[i & MASK], pose, evaluator), { group: "collision", note });
+}
+
+function throughTheBody(): Animation {
+  const project = parseProject('{ "version": 1 }');
+  const { model } = project;
+  const animation = createAnimation(model);
+  const data = createFkData(model);
+  const pose = createPose(model);
+  const path = { mode: "path", curve: "line", ease: "inOut" } as const;
+  const targets = [
+    [-0.35, 1.0, 0.25],
+    [-0.4, 0.85, -0.2],
+    [-0.1, 1.3, 0.3],
+  ];
+  const elevations = [-0.3, -0.7, 0.2];
+  for (let k = 0; k < targets.length; k++) {
+    for (const side of ["left", "right"] as const) {
+      const chain = createArmChain(model, side);
+      const ik = createArmIk(side, createArticulator(model, side, `${side}IndexTip`));
+      const t = targets[k];
+      ik.target.set(side === "right" ? t : [-t[0], t[1], t[2]]);
+      ik.elevation = elevations[k];
+      solveArm(model, chain, pose, data, ik);
+    }
+    const arms = { left: { articulator: createArticulator(model, "left", "leftIndexTip") }, right: { articulator: createArticulator(model, "right", "rightIndexTip") } };
+    keyPose(animation, { part: "body", time: k * 0.5, pose, arms, interpolation: { leftArm: path, rightArm: path } });
+  }
+  return animation;
+}
+
+const clothes = parseProject(readFileSync(new URL("../examples/signs/clothes.json", import.meta.url), "utf8")).animation;
+playbackCase("evaluate with avoidance, CLOTHES", clothes, "both arms path mode, collision-free elevation and skin contacts every frame");
+playbackCase("evaluate with avoidance, paths through the body", throughTheBody(), "both arms path mode through the torso's sides and back, avoidance every frame");
