@@ -184,7 +184,9 @@ function refineZero(): void {
     let x = (a * gb - b * ga) / (gb - ga);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
     if (x <= a || x >= b) break;
-    const gx = clearanceAt(x);
+    _g[0] = x;
+    clearance();
+    const gx = _g[1];
     if (gx === 0) {
       a = b = x;
       break;
@@ -214,14 +216,26 @@ function isolateZeros(L: number, from: number, length: number): boolean {
   const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
   const step = length / pieces;
   const end = from + length;
-  const g0 = clearanceAt(from);
+  _g[0] = from;
+  clearance();
+  const g0 = _g[1];
   let top = 0;
   // The pieces are pushed right to left, so that the stack hands them out left to right.
-  let gRight = length >= TURN ? g0 : clearanceAt(end); // on the whole circle g(π) = g(−π)
+  let gRight = g0; // on the whole circle g(π) = g(−π)
+  if (length < TURN) {
+    _g[0] = end;
+    clearance();
+    gRight = _g[1];
+  }
   for (let piece = pieces - 1; piece >= 0; piece--) {
     const a = from + piece * step;
     const b = piece === pieces - 1 ? end : a + step;
-    const ga = piece === 0 ? g0 : clearanceAt(a);
+    let ga = g0;
+    if (piece > 0) {
+      _g[0] = a;
+      clearance();
+      ga = _g[1];
+    }
     _stack[top++] = a;
     _stack[top++] = ga;
     _stack[top++] = b;
@@ -250,7 +264,9 @@ function isolateZeros(L: number, from: number, length: number): boolean {
     }
     if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
     const m = 0.5 * (a + b);
-    const gm = clearanceAt(m);
+    _g[0] = m;
+    clearance();
+    const gm = _g[1];
     _stack[top++] = m;
     _stack[top++] = gm;
     _stack[top++] = b;
