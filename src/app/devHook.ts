@@ -7,6 +7,7 @@ import * as THREE from "three";
 import type { Side } from "../core/boneNames.ts";
 import type { App } from "./app.ts";
 import { poseToJson } from "./state/poseJson.ts";
+import { penetrations } from "../core/collision/penetrations.ts";
 
 type V3 = [number, number, number];
 const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
@@ -25,6 +26,8 @@ export function createDevHook(app: App) {
     joints: () => Object.fromEntries(model.joints.map((j) => [j.name, v3(rig.fk.worldPosition[j.index])])),
     landmarks: () => Object.fromEntries(model.landmarks.map((l) => [l.name, v3(rig.fk.landmarkPosition[l.index])])),
     articulators: () => perSide((s) => v3(rig.articulatorPosition[s])),
+    /** The penetration report of the pose as shown (`penetrations`, depth in mm). */
+    penetrations: () => penetrations(model, store.doc.pose, rig.fk),
     settings: () => structuredClone(store.doc.arms),
     /** The articulator each arm uses: joint name and offset in that joint's frame. */
     articulatorRefs: () => perSide((s) => ({ joint: model.joints[rig.ik[s].articulator.joint].name, offset: v3(rig.ik[s].articulator.offset), landmark: rig.ik[s].articulator.landmark ?? null })),

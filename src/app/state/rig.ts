@@ -8,7 +8,7 @@
 import { type ArmChain, createArmChain } from "../../core/armChain.ts";
 import { type ArmIk, type ArmStatus, createArmIk } from "../../core/armIk.ts";
 import { recoverArm } from "../../core/armRecovery.ts";
-import { type LimitMode, solveArmWithLimits } from "../../core/limits/limitedSolve.ts";
+import { type CollisionMode, type LimitMode, solveArmWithLimits } from "../../core/limits/limitedSolve.ts";
 import { type Articulator, createArticulator } from "../../core/articulator.ts";
 import { type BodyModel, isInHand } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
@@ -32,6 +32,8 @@ export class Rig {
   readonly reach: Record<Side, { status: ArmStatus; distance: number }>;
   /** Joint limits for IK solves and FK shoulder sliders: "clamp" keeps the arms within them (UI setting, not undone). */
   limits: LimitMode = "off";
+  /** "avoid": IK solves keep the upper arms and forearms outside the torso, neck and head (UI setting, not undone). */
+  collisions: CollisionMode = "ignore";
   private readonly held: Record<Side, boolean> = { left: false, right: false };
   private readonly cache = new WeakMap<ArticulatorRef, Articulator>();
   private readonly scratch = vec3();
@@ -51,7 +53,7 @@ export class Rig {
   /** Solves `side` onto `ik.target` as it stands and keeps the request for display until the next settle ends. */
   solve(doc: AppDocument, side: Side): void {
     const ik = this.ik[side];
-    solveArmWithLimits(this.model, this.chains[side], doc.pose, this.fk, ik, { limits: this.limits });
+    solveArmWithLimits(this.model, this.chains[side], doc.pose, this.fk, ik, { limits: this.limits, collisions: this.collisions });
     this.shownTarget[side].set(ik.target);
     this.reach[side].status = ik.status;
     this.reach[side].distance = ik.distance;

@@ -6,6 +6,7 @@
 import { handLandmarkNames } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
 import { createElevationIntervals, feasibleElevation } from "../../core/limits/feasibleElevation.ts";
+import { feasibleElevationOutside } from "../../core/collision/collisionFreeElevation.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
 import { bindTarget, setArticulator, setElevation, setElevationMode, setIkWrist, setTarget } from "../state/ikEdits.ts";
 import type { UiState } from "../state/uiState.ts";
@@ -36,6 +37,9 @@ export class ArmIkPanel {
   /** Under the elevation slider: its feasible stretches (joint limits) bright, the rest grey. */
   private readonly feasibleBar: HTMLElement;
   private readonly feasible = createElevationIntervals();
+  /** Under it: the stretches where the upper arm or forearm would enter the body, red. */
+  private readonly outsideBar: HTMLElement;
+  private readonly outside = createElevationIntervals();
 
   constructor(
     private readonly store: DocumentStore,
@@ -119,6 +123,8 @@ export class ArmIkPanel {
     this.controls.push(elevation);
     this.feasibleBar = el("div", { class: "feasible-bar", role: "img", "aria-label": `${side} feasible elevations` });
     elevation.row.append(this.feasibleBar);
+    this.outsideBar = el("div", { class: "feasible-bar outside-bar", role: "img", "aria-label": `${side} elevations outside the body` });
+    elevation.row.append(this.outsideBar);
 
     this.readout = el("dl", { class: "readout", "aria-label": `${side} IK parameters` });
 
@@ -186,6 +192,7 @@ export class ArmIkPanel {
     if (this.modeSelect.value !== settings.mode) this.modeSelect.value = settings.mode;
     for (const c of this.controls) c.sync();
     this.syncFeasible();
+    this.syncOutside();
     this.syncReadout();
   }
 
@@ -207,6 +214,27 @@ export class ArmIkPanel {
     if (this.feasibleBar.title !== title) {
       this.feasibleBar.title = title;
       this.feasibleBar.dataset.intervals = JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG]));
+    }
+  }
+
+  /** The exact elevations at which the arm stays outside the body (`feasibleElevationOutside`); the excluded stretches red. */
+  private syncOutside(): void {
+    const rig = this.store.rig;
+    const set = feasibleElevationOutside(this.store.model, rig.chains[this.side], this.store.doc.pose, rig.fk, rig.ik[this.side], this.outside, { limits: false });
+    const pct = (r: number) => fixed(((r * DEG + 180) / 360) * 100, 2);
+    const stops: string[] = [];
+    const text: string[] = [];
+    for (let i = 0; i < set.count; i++) {
+      const a = pct(set.from[i]), b = pct(set.to[i]);
+      stops.push(`var(--inside) ${a}%`, `var(--ok) ${a}%`, `var(--ok) ${b}%`, `var(--inside) ${b}%`);
+      text.push(`${fixed(set.from[i] * DEG, 1)}…${fixed(set.to[i] * DEG, 1)}°`);
+    }
+    const background = stops.length ? `linear-gradient(to right, var(--inside) 0%, ${stops.join(", ")}, var(--inside) 100%)` : "var(--inside)";
+    if (this.outsideBar.style.background !== background) this.outsideBar.style.background = background;
+    const title = text.length ? `outside the body: ${text.join(", ")}` : "every elevation puts the arm into the body";
+    if (this.outsideBar.title !== title) {
+      this.outsideBar.title = title;
+      this.outsideBar.dataset.intervals = JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG]));
     }
   }
 

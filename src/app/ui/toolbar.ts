@@ -19,6 +19,7 @@ export class Toolbar {
   private readonly redoButton: HTMLButtonElement;
   private readonly gizmoButton: HTMLButtonElement;
   private readonly limitsButton: HTMLButtonElement;
+  private readonly avoidButton: HTMLButtonElement;
 
   constructor(
     private readonly store: DocumentStore,
@@ -54,10 +55,18 @@ export class Toolbar {
       },
       { "aria-pressed": "false", title: "Keep IK solves and FK shoulder sliders within the anatomical joint limits" },
     );
+    this.avoidButton = button(
+      "Avoid the body",
+      () => {
+        store.rig.collisions = store.rig.collisions === "avoid" ? "ignore" : "avoid";
+        this.sync();
+      },
+      { "aria-pressed": "false", title: "Keep the upper arms and forearms outside the torso, neck and head in IK solves" },
+    );
     this.element = el("div", { class: "toolbar", role: "toolbar", "aria-label": "Tools" }, [
       views,
       edits,
-      el("div", { class: "group" }, [this.limitsButton, this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
+      el("div", { class: "group" }, [this.limitsButton, this.avoidButton, this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
     ]);
     ui.subscribe(() => this.sync());
     this.sync();
@@ -71,6 +80,7 @@ export class Toolbar {
     }
     this.gizmoButton.setAttribute("aria-pressed", String(v.gizmo));
     this.limitsButton.setAttribute("aria-pressed", String(this.store.rig.limits === "clamp"));
+    this.avoidButton.setAttribute("aria-pressed", String(this.store.rig.collisions === "avoid"));
     this.undoButton.disabled = !this.store.canUndo;
     this.redoButton.disabled = !this.store.canRedo;
     this.undoButton.title = this.store.undoLabel ? `Undo ${this.store.undoLabel} (Ctrl+Z)` : "Nothing to undo";
