@@ -35,11 +35,37 @@ export function capsuleDepth(collision: CollisionModel, placement: CapsulePlacem
   return collision.capsules[i].radius + collision.capsules[j].radius - Math.sqrt(segmentResult[0]);
 }
 
-/** Every checked pair deeper than `PENETRATION_TOLERANCE`, from placed capsules. Allocation-free. */
+let _bounds = new Float64Array(0);
+
+/** Each capsule's bounding sphere (centre, radius) into `_bounds`: a pair whose spheres are apart cannot touch. */
+function boundCapsules(collision: CollisionModel, placement: CapsulePlacement): void {
+  const n = collision.capsules.length;
+  if (_bounds.length < 4 * n) _bounds = new Float64Array(4 * n);
+  const e = placement.ends;
+  for (let i = 0; i < n; i++) {
+    const o = 6 * i;
+    const dx = e[o + 3] - e[o], dy = e[o + 4] - e[o + 1], dz = e[o + 5] - e[o + 2];
+    _bounds[4 * i] = e[o] + 0.5 * dx;
+    _bounds[4 * i + 1] = e[o + 1] + 0.5 * dy;
+    _bounds[4 * i + 2] = e[o + 2] + 0.5 * dz;
+    _bounds[4 * i + 3] = 0.5 * Math.sqrt(dx * dx + dy * dy + dz * dz) + collision.capsules[i].radius;
+  }
+}
+
+function spheresApart(i: number, j: number): boolean {
+  const b = _bounds;
+  const dx = b[4 * i] - b[4 * j], dy = b[4 * i + 1] - b[4 * j + 1], dz = b[4 * i + 2] - b[4 * j + 2];
+  const r = b[4 * i + 3] + b[4 * j + 3];
+  return dx * dx + dy * dy + dz * dz > r * r;
+}
+
+/** Every checked pair deeper than `PENETRATION_TOLERANCE`, from placed capsules. Allocation-free after the first call. */
 export function findPenetrations(collision: CollisionModel, placement: CapsulePlacement, out: PenetrationList): PenetrationList {
   const pairs = collision.pairs;
   out.count = 0;
+  boundCapsules(collision, placement);
   for (let k = 0; k < pairs.length; k += 2) {
+    if (spheresApart(pairs[k], pairs[k + 1])) continue;
     const depth = capsuleDepth(collision, placement, pairs[k], pairs[k + 1]);
     if (depth > PENETRATION_TOLERANCE) {
       out.first[out.count] = pairs[k];
