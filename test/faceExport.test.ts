@@ -57,7 +57,7 @@ describe("face export", () => {
     expect(r.frames[9].expressions.mouthOpen).toBeCloseTo(0.7, 12);
     expect(r.frames[12].gaze.left.yaw).toBeCloseTo(sampleFace(p, 1.2).gaze.left.yaw, 12);
     const plain = commands.sample.run({ project: { version: 1 } }) as { frames: object[] };
-    expect(Object.keys(plain.frames[0])).toEqual(["time", "positions", "landmarks"]);
+    expect(Object.keys(plain.frames[0])).toEqual(["time", "positions", "landmarks", "penetrations"]);
   });
 
   it("glb: three's GLTFLoader reads back the face's morph targets by name and plays their weights (float32, 1e-6)", async () => {

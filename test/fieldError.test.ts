@@ -93,7 +93,7 @@ describe("messages", () => {
       ["export", { project: {}, fps: 2.5 }, /^fps: expected a whole number/],
       ["import", { bvh: 5 }, /^bvh: expected a string, got 5$/],
       ["import", { bvh: "", scale: "1" }, /^scale: expected a number/],
-      ["sample", { project: { version: 2 } }, /^project.version: /],
+      ["sample", { project: { version: 3 } }, /^project.version: /],
     ];
     for (const [name, request, pattern] of cases) {
       const e = thrown(() => commands[name].run(request));

@@ -91,7 +91,7 @@ describe("face morph targets", () => {
 
   it("every target but neutral moves the face by at least 2 mm somewhere; neutral moves nothing", () => {
     for (const name of faceMorphNames) {
-      const a = geom.morphAttributes.position![figure.face.morphTargetDictionary![name]];
+      const a = geom.morphAttributes.position![figure.face.morphTargetDictionary![name]]!;
       let max = 0;
       for (let i = 0; i < a.count; i++) max = Math.max(max, Math.hypot(a.getX(i), a.getY(i), a.getZ(i)));
       if (name === "neutral") expect(max, name).toBe(0);

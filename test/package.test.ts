@@ -49,7 +49,7 @@ describe("the npm package", () => {
     expect(files).toContain("bin/elbowroom.mjs");
     expect(files.filter((f) => f.startsWith("src/") || f.startsWith("dist/app") || f.startsWith("test/"))).toEqual([]);
     const pkg = JSON.parse(readFileSync(path.join(ROOT, "package.json"), "utf8"));
-    expect(Object.keys(pkg.peerDependencies).sort()).toEqual(["@pixiv/three-vrm", "three"]);
+    expect(Object.keys(pkg.peerDependencies).sort()).toEqual(["@pixiv/three-vrm", "@pixiv/three-vrm-animation", "three"]);
     expect(pkg.dependencies.three).toBeUndefined();
     expect(pkg.devDependencies.three).toBeDefined();
   });

@@ -7,7 +7,7 @@ import { describe, expect, it } from "vitest";
 import { readFileSync } from "node:fs";
 import { boneNames, createBodyModel, createFkData, forwardKinematics, maxAngleDifference, distance3 } from "../src/core/index.ts";
 import { exportVrma } from "../src/formats/vrma/vrmaExport.ts";
-import { importGltfAnimation, importVrma } from "../src/formats/vrma/animationImport.ts";
+import { importGltfAnimation, importVrma } from "../src/adapters/three/animationImport.ts";
 import { exportGlb } from "../src/formats/gltf/glbExport.ts";
 import { clipFromProject, projectFromClip } from "../src/formats/bvh/projectClip.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";

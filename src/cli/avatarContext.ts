@@ -8,7 +8,7 @@
 import { readFile, stat } from "node:fs/promises";
 import { resolve } from "node:path";
 import { createArmChain, createFkData } from "../core/index.ts";
-import { type AvatarFile, AvatarError, MAX_AVATAR_BYTES, readAvatar } from "../formats/avatar/index.ts";
+import type { AvatarFile } from "../formats/avatar/index.ts";
 import type { ModelContext } from "./modelContext.ts";
 import { RequestError } from "./requestError.ts";
 
@@ -26,6 +26,8 @@ export async function loadAvatarContext(path: string, field = "avatar"): Promise
   const have = loaded.get(key);
   if (have) return have;
   if (path.length === 0 || path.length > 4096) throw new RequestError(field, "expected the path of a .vrm, .glb or .gltf file");
+  // Reading avatars needs three.js (a peer dependency of the package): loaded only when asked for.
+  const { AvatarError, MAX_AVATAR_BYTES, readAvatar } = await import("../formats/avatar/index.ts");
   let bytes: Uint8Array;
   try {
     const info = await stat(key);

@@ -13,7 +13,6 @@ import type { Project } from "../../formats/projectDocument.ts";
 import { type FaceClip, faceClipFromSamples } from "../../formats/gltf/faceMorphs.ts";
 import { sampleFaceFrames } from "../../formats/sampleFace.ts";
 import { faceKeyCount } from "../../animation/index.ts";
-import { exportOntoAvatar } from "./avatarExport.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -81,7 +80,11 @@ export const exportCommand: Command = {
     if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got ${quoteName(format ?? "")}`);
     const fps = fpsOption(options.fps);
     const pose = poseInput(input);
-    if (options.avatar !== undefined) return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""));
+    if (options.avatar !== undefined) {
+      // On an avatar's own skeleton: three.js is needed (a peer dependency), loaded only then.
+      const { exportOntoAvatar } = await import("./avatarExport.ts");
+      return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""));
+    }
     let model: BodyModel, clip: MotionClip;
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     let face: FaceClip | undefined;

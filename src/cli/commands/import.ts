@@ -9,7 +9,6 @@
 import { z } from "zod";
 import { importBvhProject } from "../../formats/bvh/projectClip.ts";
 import { FieldError, quoteName } from "../../core/fieldError.ts";
-import { importAnimationProject } from "../../formats/vrma/animationProject.ts";
 import { projectToJson, serializeProject } from "../../formats/projectDocument.ts";
 import { RequestError } from "../requestError.ts";
 import { parseRequest, requirePresent } from "../requestFields.ts";
@@ -41,7 +40,9 @@ function convert(text: string, stature: number | undefined, scale: number | unde
 }
 
 /** A .vrma or .glb file → a project; a bad file or stature is a FieldError naming its field. */
-function importAnimationFile(format: "vrma" | "glb", bytes: Uint8Array, stature: number | undefined) {
+async function importAnimationFile(format: "vrma" | "glb", bytes: Uint8Array, stature: number | undefined) {
+  // Reading glTF needs three.js (a peer dependency of the package): loaded only when asked for.
+  const { importAnimationProject } = await import("../../adapters/three/animationProject.ts");
   return importAnimationProject(format, bytes, { stature });
 }
 

@@ -18,9 +18,9 @@ import { AnimationMixer, type KeyframeTrack, type Object3D } from "three";
 import { type GLTF, GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { VRMAnimationLoaderPlugin, type VRMAnimation } from "@pixiv/three-vrm-animation";
 import { type BodyModel, type Pose, createPose, isBoneName, jointAngles, quat } from "../../core/index.ts";
-import { HumanoidPoseAdapter } from "../../adapters/three/humanoidPoseAdapter.ts";
-import { DocumentError } from "../documentError.ts";
-import type { MotionClip } from "../bvh/motionClip.ts";
+import { HumanoidPoseAdapter } from "./humanoidPoseAdapter.ts";
+import { DocumentError } from "../../formats/documentError.ts";
+import type { MotionClip } from "../../formats/bvh/motionClip.ts";
 
 /** Longest motion imported: 10 minutes at 60 fps. */
 export const MAX_IMPORT_FRAMES = 36_000;

@@ -4,8 +4,8 @@
  * import does.
  */
 import { createBodyModel } from "../../core/index.ts";
-import { projectFromClip } from "../bvh/projectClip.ts";
-import type { Project } from "../projectDocument.ts";
+import { projectFromClip } from "../../formats/bvh/projectClip.ts";
+import type { Project } from "../../formats/projectDocument.ts";
 import { type AnimationImportOptions, type AnimationImportResult, importGltfAnimation, importVrma } from "./animationImport.ts";
 
 export async function importAnimationProject(
