@@ -94,8 +94,14 @@ describe("BVH import writes what the readers accept", () => {
     // units make the estimated scale 3e299 m per unit.
     const km = [{ name: "Hips", parent: -1, offset: [0, 0, 0], channels: CHANNELS.slice() }, { name: "Spine", parent: 0, offset: [0, 1e5, 0], channels: CHANNELS.slice(3) }];
     expect(() => importBvhProject(bvhText(km, 1 / 30, [[1e5, 1e5, 0, 0, 0, 0, 0, 0, 0]]), { scale: 1 })).toThrow(/^scale: 1 m per unit puts the root at 1\.00e\+5 m in frame 1, beyond ±9990 m$/);
-    const tiny = [{ name: "Hips", parent: -1, offset: [0, 0, 0], channels: CHANNELS.slice() }, { name: "Spine", parent: 0, offset: [0, 1e-300, 0], channels: CHANNELS.slice(3) }];
-    expect(() => importBvhProject(bvhText(tiny, 1 / 30, [[1, 1, 0, 0, 0, 0, 0, 0, 0]]))).toThrow(/^line 19: the root at .* in frame 1 \(at .* m per unit\), beyond ±9990 m$/);
+    // (A trunk up to the head: the structural mapping places a lone spine joint only by the shoulders.)
+    const tiny = [
+      { name: "Hips", parent: -1, offset: [0, 0, 0], channels: CHANNELS.slice() },
+      { name: "Spine", parent: 0, offset: [0, 1e-300, 0], channels: CHANNELS.slice(3) },
+      { name: "Neck", parent: 1, offset: [0, 1e-300, 0], channels: CHANNELS.slice(3) },
+      { name: "Head", parent: 2, offset: [0, 1e-300, 0], channels: CHANNELS.slice(3) },
+    ];
+    expect(() => importBvhProject(bvhText(tiny, 1 / 30, [[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]]))).toThrow(/^line 29: the root at .* in frame 1 \(at .* m per unit\), beyond ±9990 m$/);
   });
 
   it("any BVH that import accepts gives a project that the project reader, export and sample accept (seed 1414)", () => {
