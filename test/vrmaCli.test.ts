@@ -6,6 +6,9 @@ import { describe, expect, it } from "vitest";
 import { maxAngleDifference } from "../src/core/index.ts";
 import { clipFromProject } from "../src/formats/bvh/projectClip.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
+import { sampleFace } from "../src/formats/sampleFace.ts";
+import { type VRMAnimation, VRMAnimationLoaderPlugin } from "@pixiv/three-vrm-animation";
+import { type GLTF, GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const bin = path.join(root, "bin", "elbowroom.mjs");
@@ -43,5 +46,33 @@ describe("elbowroom export --format vrma, import --format vrma|glb", () => {
     expect(s.stderr).toMatch(/^--scale: is for BVH files/);
     const f = cli(["export", "--format", "fbx"], "{}");
     expect(f.stderr).toMatch(/^--format: expected bvh, glb or vrma, got "fbx"/);
+  });
+
+  it("a project's face keys become the .vrma's expression channels, read back by three-vrm-animation at every frame (1e-6)", async () => {
+    const text = readFileSync(path.join(root, "examples/signs/yes-no-question.json"), "utf8");
+    const project = parseProject(text);
+    const file = cli(["export", "--format", "vrma"], text);
+    expect(file.code, file.stderr).toBe(0);
+    const loader = new GLTFLoader();
+    loader.register((parser) => new VRMAnimationLoaderPlugin(parser));
+    const bytes = file.stdout.buffer.slice(file.stdout.byteOffset, file.stdout.byteOffset + file.stdout.byteLength);
+    const gltf = await new Promise<GLTF>((resolve, reject) => loader.parse(bytes, "", resolve, reject));
+    const anim = (gltf.userData.vrmAnimations as VRMAnimation[])[0];
+    const frames = clipFromProject(project).frames.length;
+    const names = Object.keys(sampleFace(project, 0).expressions);
+    expect(names).toContain("browRaise");
+    let worst = 0, moved = 0;
+    for (const name of names) {
+      const track = anim.expressionTracks.custom.get(name) ?? anim.expressionTracks.preset.get(name as never);
+      expect(track, name).toBeDefined();
+      expect(track!.values.length).toBe(frames);
+      for (let i = 0; i < frames; i++) {
+        const want = sampleFace(project, i / project.fps).expressions[name];
+        worst = Math.max(worst, Math.abs(track!.values[i] - want));
+        moved = Math.max(moved, want);
+      }
+    }
+    expect(moved).toBeGreaterThan(0.5); // the brows really rise in this example
+    expect(worst).toBeLessThan(1e-6);
   });
 });

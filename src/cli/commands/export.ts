@@ -10,8 +10,8 @@ import { clipFromProject, projectFrames } from "../../formats/bvh/projectClip.ts
 import { frameCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import type { Project } from "../../formats/projectDocument.ts";
-import { type FaceClip, faceClipFromSamples } from "../../formats/gltf/faceMorphs.ts";
-import { sampleFaceFrames } from "../../formats/sampleFace.ts";
+import type { FaceClip } from "../../formats/gltf/faceMorphs.ts";
+import { createFaceSampler, sampleFaceFrames } from "../../formats/sampleFace.ts";
 import { faceKeyCount } from "../../animation/index.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
@@ -65,6 +65,16 @@ function fpsOption(text: string | undefined): number | undefined {
   return fps;
 }
 
+/** The face's expression weights at each of the clip's frames, for VRMA's expression channels. */
+function expressionWeights(project: Project, clip: MotionClip): Record<string, Float64Array> {
+  const sample = createFaceSampler(project);
+  const out: Record<string, Float64Array> = {};
+  clip.frames.forEach((_, i) => {
+    for (const [name, weight] of Object.entries(sample(i / clip.fps).expressions)) (out[name] ??= new Float64Array(clip.frames.length))[i] = weight;
+  });
+  return out;
+}
+
 export const exportCommand: Command = {
   summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps", "avatar"],
@@ -88,6 +98,7 @@ export const exportCommand: Command = {
     let model: BodyModel, clip: MotionClip;
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     let face: FaceClip | undefined;
+    let expressions: Record<string, Float64Array> | undefined;
     if (pose) {
       const m = avatarModel ?? createBodyModel();
       model = m;
@@ -102,12 +113,16 @@ export const exportCommand: Command = {
       checkedFrames(p, fps, INPUT_BOUNDS.wholeExportFrames, "--fps");
       model = p.model;
       clip = clipFromProject(p, fps);
-      if (format === "glb" && faceKeyCount(p.face) > 0) face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
+      if (format === "glb" && faceKeyCount(p.face) > 0) {
+        const { faceClipFromSamples } = await import("../../formats/gltf/faceMorphs.ts"); // three.js, loaded only for glb
+        face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
+      }
+      if (format === "vrma" && faceKeyCount(p.face) > 0) expressions = expressionWeights(p, clip);
     }
     if (format === "bvh") return bvhChunks(model, clipFrames(clip));
     if (format === "vrma") {
       const { exportVrma } = await import("../../formats/vrma/vrmaExport.ts");
-      return new Uint8Array(await exportVrma(model, clip));
+      return new Uint8Array(await exportVrma(model, clip, expressions ? { expressions } : {}));
     }
     // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
     const { exportGlb } = await import("../../formats/gltf/glbExport.ts");
