@@ -74,7 +74,7 @@ function armTrackDofCount(model: BodyModel): number {
 
 export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}): AnimationEvaluator {
   if (options.collisions !== undefined && options.collisions !== "ignore" && options.collisions !== "avoid") {
-    throw new RangeError(`collisions: expected "ignore" or "avoid", got ${JSON.stringify(options.collisions)}`);
+    throw new FieldError(`collisions`, `expected "ignore" or "avoid", got ${JSON.stringify(options.collisions)}`);
   }
   const armDofs = armTrackDofCount(model);
   const ik = (side: Side) => createArmIk(side, createArticulator(model, side, `${side}MiddleTip`));

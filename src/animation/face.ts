@@ -15,6 +15,7 @@ import { type Articulator, createArticulator } from "../core/articulator.ts";
 import { type Vec3, vec3 } from "../core/math/vec3.ts";
 import { MAX_EXPRESSION_TRACKS, MAX_FACE_KEYS, checkExpressionName } from "./faceExpressions.ts";
 import { type Easing, easings } from "./interpolation.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export const faceInterpolationModes = ["blend", "hold"] as const;
 export type FaceInterpolationMode = (typeof faceInterpolationModes)[number];
@@ -84,7 +85,7 @@ export function createFaceAnimation(): FaceAnimation {
 
 /** Resolves a gaze target against the model; throws a RangeError naming `field`. */
 export function createGazeTarget(model: BodyModel, spec: GazeTargetSpec, field = "target"): GazeTarget {
-  if (spec === null || typeof spec !== "object") throw new TypeError(`${field}: expected a gaze target { "kind", … }`);
+  if (spec === null || typeof spec !== "object") throw new FieldError(`${field}`, `expected a gaze target { "kind", … }`);
   switch (spec.kind) {
     case "ahead":
     case "viewer":
@@ -92,22 +93,22 @@ export function createGazeTarget(model: BodyModel, spec: GazeTargetSpec, field =
     case "point": {
       const p = spec.point;
       if (!p || p.length !== 3 || ![0, 1, 2].every((i) => Number.isFinite(p[i]) && Math.abs(p[i]) <= 1000)) {
-        throw new RangeError(`${field}.point: expected [x, y, z], three finite numbers within ±1000 m`);
+        throw new FieldError(`${field}.point`, `expected [x, y, z], three finite numbers within ±1000 m`);
       }
       return { kind: "point", point: vec3(p[0], p[1], p[2]) };
     }
     case "landmark": {
       const index = model.landmarkIndex.get(spec.landmark);
-      if (index === undefined) throw new RangeError(`${field}.landmark: unknown landmark "${String(spec.landmark)}"`);
+      if (index === undefined) throw new FieldError(`${field}.landmark`, `unknown landmark "${String(spec.landmark)}"`);
       return { kind: "landmark", landmark: spec.landmark, index };
     }
     case "articulator": {
-      if (spec.side !== "left" && spec.side !== "right") throw new RangeError(`${field}.side: expected "left" or "right", got ${JSON.stringify(spec.side)}`);
+      if (spec.side !== "left" && spec.side !== "right") throw new FieldError(`${field}.side`, `expected "left" or "right", got ${JSON.stringify(spec.side)}`);
       const articulator = createArticulator(model, spec.side, spec.articulator ?? `${spec.side}IndexTip`, `${field}.articulator`);
       return { kind: "articulator", side: spec.side, articulator };
     }
     default:
-      throw new RangeError(`${field}.kind: expected one of ${gazeTargetKinds.join(", ")}, got ${JSON.stringify((spec as { kind?: unknown }).kind)}`);
+      throw new FieldError(`${field}.kind`, `expected one of ${gazeTargetKinds.join(", ")}, got ${JSON.stringify((spec as { kind?: unknown }).kind)}`);
   }
 }
 
@@ -126,22 +127,22 @@ export function gazeTargetSpec(target: GazeTarget): GazeTargetSpec {
 }
 
 function checkTime(time: number, field: string): void {
-  if (!Number.isFinite(time) || time < 0 || time > 3600) throw new RangeError(`${field}: expected seconds from 0 to 3600, got ${String(time)}`);
+  if (!Number.isFinite(time) || time < 0 || time > 3600) throw new FieldError(`${field}`, `expected seconds from 0 to 3600, got ${String(time)}`);
 }
 
 function checkWeight(weight: number, field: string): void {
-  if (!Number.isFinite(weight) || weight < 0 || weight > 1) throw new RangeError(`${field}: expected a weight from 0 to 1, got ${String(weight)}`);
+  if (!Number.isFinite(weight) || weight < 0 || weight > 1) throw new FieldError(`${field}`, `expected a weight from 0 to 1, got ${String(weight)}`);
 }
 
 function checkInterpolation(i: Partial<FaceInterpolation> | undefined, field: string): FaceInterpolation {
   const out = defaultFaceInterpolation();
   if (!i) return out;
   if (i.mode !== undefined) {
-    if (!(faceInterpolationModes as readonly string[]).includes(i.mode)) throw new RangeError(`${field}.mode: expected one of ${faceInterpolationModes.join(", ")}`);
+    if (!(faceInterpolationModes as readonly string[]).includes(i.mode)) throw new FieldError(`${field}.mode`, `expected one of ${faceInterpolationModes.join(", ")}`);
     out.mode = i.mode;
   }
   if (i.ease !== undefined) {
-    if (!(easings as readonly string[]).includes(i.ease)) throw new RangeError(`${field}.ease: expected one of ${easings.join(", ")}`);
+    if (!(easings as readonly string[]).includes(i.ease)) throw new FieldError(`${field}.ease`, `expected one of ${easings.join(", ")}`);
     out.ease = i.ease;
   }
   return out;
@@ -196,12 +197,12 @@ export function keyExpression(face: FaceAnimation, options: ExpressionKeyOptions
   const interpolation = checkInterpolation(options.interpolation, "interpolation");
   let track = findExpressionTrack(face, name);
   if (!track) {
-    if (face.expressions.length >= MAX_EXPRESSION_TRACKS) throw new RangeError(`expression: at most ${MAX_EXPRESSION_TRACKS} expression tracks`);
+    if (face.expressions.length >= MAX_EXPRESSION_TRACKS) throw new FieldError(`expression`, `at most ${MAX_EXPRESSION_TRACKS} expression tracks`);
     track = { name, keys: [] };
     face.expressions.push(track);
   }
-  if (track.keys.length >= MAX_FACE_KEYS) throw new RangeError(`expression: at most ${MAX_FACE_KEYS} keys on the "${name}" track`);
-  if (options.id !== undefined && findFaceKey(face, options.id)) throw new RangeError(`id: face key "${options.id}" already exists`);
+  if (track.keys.length >= MAX_FACE_KEYS) throw new FieldError(`expression`, `at most ${MAX_FACE_KEYS} keys on the "${name}" track`);
+  if (options.id !== undefined && findFaceKey(face, options.id)) throw new FieldError(`id`, `face key "${options.id}" already exists`);
   const key: ExpressionKey = { id: options.id ?? newFaceKeyId(face), time: options.time, weight: options.weight, interpolation };
   return { key, replaced: insertSorted(track.keys, key) };
 }
@@ -216,8 +217,8 @@ export interface GazeKeyOptions {
 export function keyGaze(face: FaceAnimation, options: GazeKeyOptions): { key: GazeKey; replaced?: GazeKey } {
   checkTime(options.time, "time");
   const interpolation = checkInterpolation(options.interpolation, "interpolation");
-  if (face.gaze.length >= MAX_FACE_KEYS) throw new RangeError(`gaze: at most ${MAX_FACE_KEYS} gaze keys`);
-  if (options.id !== undefined && findFaceKey(face, options.id)) throw new RangeError(`id: face key "${options.id}" already exists`);
+  if (face.gaze.length >= MAX_FACE_KEYS) throw new FieldError(`gaze`, `at most ${MAX_FACE_KEYS} gaze keys`);
+  if (options.id !== undefined && findFaceKey(face, options.id)) throw new FieldError(`id`, `face key "${options.id}" already exists`);
   const key: GazeKey = { id: options.id ?? newFaceKeyId(face), time: options.time, target: options.target, interpolation };
   return { key, replaced: insertSorted(face.gaze, key) };
 }
@@ -242,7 +243,7 @@ export function removeFaceKey(face: FaceAnimation, id: string): ExpressionKey | 
  * track do not replace each other; one landing on another key's time replaces it). Times clip at 0.
  */
 export function retimeFaceKeys(face: FaceAnimation, ids: readonly string[], delta: number, snap: (time: number) => number = (t) => t): void {
-  if (!Number.isFinite(delta)) throw new RangeError(`delta: expected seconds, got ${String(delta)}`);
+  if (!Number.isFinite(delta)) throw new FieldError(`delta`, `expected seconds, got ${String(delta)}`);
   const moved: { key: ExpressionKey | GazeKey; track: string | null }[] = [];
   for (const id of ids) {
     const track = face.expressions.find((t) => t.keys.some((k) => k.id === id));

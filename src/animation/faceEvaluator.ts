@@ -17,6 +17,7 @@ import { rotateVec3 } from "../core/math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "../core/math/vec3.ts";
 import type { ExpressionKey, FaceAnimation, FaceInterpolation, GazeTarget } from "./face.ts";
 import { easeInPlace } from "./interpolation.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 /** Eyeball radius on a 1.75 m adult: the eye turns about a centre this far behind the eye landmark. */
 const EYEBALL_RADIUS = 0.012;
@@ -59,9 +60,9 @@ export function createFaceEvaluator(model: BodyModel, range: EyeRange = DEFAULT_
   const head = model.jointIndex.head;
   const offset = (side: Side): Vec3 => {
     const index = model.landmarkIndex.get(`${side}Eye`);
-    if (index === undefined) throw new RangeError(`model: no ${side}Eye landmark`);
+    if (index === undefined) throw new FieldError(`model`, `no ${side}Eye landmark`);
     const l = model.landmarks[index];
-    if (l.joint !== head) throw new RangeError(`model: the ${side}Eye landmark is not on the head`);
+    if (l.joint !== head) throw new FieldError(`model`, `the ${side}Eye landmark is not on the head`);
     return vec3(l.offset[0], l.offset[1], l.offset[2] - EYEBALL_RADIUS * (model.stature / 1.75));
   };
   return {

@@ -4,6 +4,7 @@
  * The default figure's own morph targets — the presets plus the non-manual shapes of ASL grammar
  * (brows, eyes, mouth morphemes) — are listed in `figureFaceShapes`.
  */
+import { FieldError } from "../core/fieldError.ts";
 export const vrmExpressionPresets = [
   "happy", "angry", "sad", "relaxed", "surprised",
   "aa", "ih", "ou", "ee", "oh",
@@ -47,6 +48,6 @@ export function expressionNameProblem(name: unknown): string | null {
 
 export function checkExpressionName(name: unknown, field = "expression"): string {
   const problem = expressionNameProblem(name);
-  if (problem) throw new RangeError(`${field}: ${problem}`);
+  if (problem) throw new FieldError(`${field}`, `${problem}`);
   return name as string;
 }

@@ -14,6 +14,7 @@ import { createEvaluator, evaluate } from "./evaluator.ts";
 import { type FaceAnimation, keyExpression } from "./face.ts";
 import { checkExpressionName, figureFaceShapes } from "./faceExpressions.ts";
 import { keyPose } from "./keyPose.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export const markerNames = ["yesNoQuestion", "whQuestion", "negation", "affirmation", "mm", "cha", "oo", "th", "puffedCheeks"] as const;
 export type MarkerName = (typeof markerNames)[number];
@@ -95,29 +96,29 @@ export function defaultMarkerMappings(available: Iterable<string>): MarkerMappin
 
 function checkTriple(v: unknown, field: string, limit: number): [number, number, number] {
   if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === "number" && Number.isFinite(x) && Math.abs(x) <= limit)) {
-    throw new RangeError(`${field}: expected [flexion, lateralBend, twist], three finite degrees within ±${limit}`);
+    throw new FieldError(`${field}`, `expected [flexion, lateralBend, twist], three finite degrees within ±${limit}`);
   }
   return [v[0], v[1], v[2]];
 }
 
 /** Checks a mapping given by a user (bounded: at most 16 expressions). Throws a RangeError naming the field. */
 export function checkMarkerMapping(m: MarkerMapping, field: string): MarkerMapping {
-  if (m === null || typeof m !== "object") throw new TypeError(`${field}: expected { "expressions", "head", "motion" }`);
+  if (m === null || typeof m !== "object") throw new FieldError(`${field}`, `expected { "expressions", "head", "motion" }`);
   const names = Object.keys(m.expressions ?? {});
-  if (names.length > 16) throw new RangeError(`${field}.expressions: at most 16 expressions, got ${names.length}`);
+  if (names.length > 16) throw new FieldError(`${field}.expressions`, `at most 16 expressions, got ${names.length}`);
   for (const n of names) {
     checkExpressionName(n, `${field}.expressions`);
     const w = m.expressions[n];
-    if (typeof w !== "number" || !Number.isFinite(w) || w < 0 || w > 1) throw new RangeError(`${field}.expressions.${n}: expected a weight from 0 to 1, got ${String(w)}`);
+    if (typeof w !== "number" || !Number.isFinite(w) || w < 0 || w > 1) throw new FieldError(`${field}.expressions.${n}`, `expected a weight from 0 to 1, got ${String(w)}`);
   }
   if (m.head) {
     checkTriple(m.head.neck, `${field}.head.neck`, 45);
     checkTriple(m.head.head, `${field}.head.head`, 45);
   }
   if (m.motion) {
-    if (m.motion.kind !== "nod" && m.motion.kind !== "shake") throw new RangeError(`${field}.motion.kind: expected "nod" or "shake"`);
-    if (!Number.isFinite(m.motion.amplitude) || m.motion.amplitude <= 0 || m.motion.amplitude > 40) throw new RangeError(`${field}.motion.amplitude: expected more than 0 and at most 40 degrees`);
-    if (!Number.isInteger(m.motion.cycles) || m.motion.cycles < 1 || m.motion.cycles > 10) throw new RangeError(`${field}.motion.cycles: expected 1 to 10 swings`);
+    if (m.motion.kind !== "nod" && m.motion.kind !== "shake") throw new FieldError(`${field}.motion.kind`, `expected "nod" or "shake"`);
+    if (!Number.isFinite(m.motion.amplitude) || m.motion.amplitude <= 0 || m.motion.amplitude > 40) throw new FieldError(`${field}.motion.amplitude`, `expected more than 0 and at most 40 degrees`);
+    if (!Number.isInteger(m.motion.cycles) || m.motion.cycles < 1 || m.motion.cycles > 10) throw new FieldError(`${field}.motion.cycles`, `expected 1 to 10 swings`);
   }
   return m;
 }
@@ -152,10 +153,10 @@ const DEG = Math.PI / 180;
 export function applyMarker(animation: Animation, face: FaceAnimation, options: ApplyMarkerOptions): AppliedMarker {
   const { marker, start, end } = options;
   const ramp = options.ramp ?? 0.15;
-  if (!(markerNames as readonly string[]).includes(marker)) throw new RangeError(`marker: expected one of ${markerNames.join(", ")}`);
-  if (!Number.isFinite(start) || start < 0) throw new RangeError(`start: expected seconds ≥ 0, got ${String(start)}`);
-  if (!Number.isFinite(end) || end <= start || end > 3600) throw new RangeError(`end: expected seconds after start (${start}) and at most 3600, got ${String(end)}`);
-  if (!Number.isFinite(ramp) || ramp < 0 || ramp > 2) throw new RangeError(`ramp: expected 0 to 2 seconds, got ${String(ramp)}`);
+  if (!(markerNames as readonly string[]).includes(marker)) throw new FieldError(`marker`, `expected one of ${markerNames.join(", ")}`);
+  if (!Number.isFinite(start) || start < 0) throw new FieldError(`start`, `expected seconds ≥ 0, got ${String(start)}`);
+  if (!Number.isFinite(end) || end <= start || end > 3600) throw new FieldError(`end`, `expected seconds after start (${start}) and at most 3600, got ${String(end)}`);
+  if (!Number.isFinite(ramp) || ramp < 0 || ramp > 2) throw new FieldError(`ramp`, `expected 0 to 2 seconds, got ${String(ramp)}`);
   const mapping = checkMarkerMapping(options.mapping, `markers.${marker}`);
   const notices: string[] = [];
   const have = options.available ? new Set(options.available) : null;

@@ -47,6 +47,7 @@ import { type ArmKeyIk, type Key, createArmKeyIk, createKey } from "./key.ts";
 import { copyInterpolation } from "./interpolation.ts";
 import { type TrackName, sideOfTrack, trackJoints, trackNames } from "./track.ts";
 import { sameContact } from "./contact.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 /** A goal error above this needs a look, mm. */
 export const RETARGET_TOLERANCE_MM = 1;
@@ -342,7 +343,7 @@ function worse(after: readonly Violation[], before: readonly Violation[]): boole
 /** The animation carried onto `target` and re-solved there, with the report. `source` is unchanged. */
 export function retargetAnimation(source: Animation, target: BodyModel, options: RetargetOptions = {}): RetargetResult {
   const fps = options.fps ?? 30;
-  if (!Number.isFinite(fps) || fps <= 0 || fps > 1000) throw new RangeError(`fps: expected frames per second above 0 and up to 1000, got ${String(fps)}`);
+  if (!Number.isFinite(fps) || fps <= 0 || fps > 1000) throw new FieldError(`fps`, `expected frames per second above 0 and up to 1000, got ${String(fps)}`);
   const src = source.model;
   const missing: RetargetMissing[] = [];
   const map = dofMap(src, target, missing);

@@ -30,6 +30,7 @@ import { type Interpolation, copyInterpolation } from "./interpolation.ts";
 import type { Key } from "./key.ts";
 import { frameCount } from "./sampleAnimation.ts";
 import { type TrackName, isArmTrack } from "./track.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface SimplifyTolerance {
   /** Largest fingertip displacement from the reference, metres (default 0.0005). */
@@ -67,10 +68,10 @@ function candidates(key: Key): Interpolation[] {
 /** Reduces the keys of `animation` in place; see the file comment. */
 export function simplifyKeys(animation: Animation, fps: number, tolerance: Partial<SimplifyTolerance> = {}): SimplifyResult {
   const tol = { ...defaultSimplifyTolerance, ...tolerance };
-  if (!(tol.fingertipMetres >= 0) || !Number.isFinite(tol.fingertipMetres)) throw new RangeError(`tolerance.fingertipMetres: expected metres ≥ 0, got ${String(tol.fingertipMetres)}`);
-  if (!(tol.jointRadians >= 0) || !Number.isFinite(tol.jointRadians)) throw new RangeError(`tolerance.jointRadians: expected radians ≥ 0, got ${String(tol.jointRadians)}`);
+  if (!(tol.fingertipMetres >= 0) || !Number.isFinite(tol.fingertipMetres)) throw new FieldError(`tolerance.fingertipMetres`, `expected metres ≥ 0, got ${String(tol.fingertipMetres)}`);
+  if (!(tol.jointRadians >= 0) || !Number.isFinite(tol.jointRadians)) throw new FieldError(`tolerance.jointRadians`, `expected radians ≥ 0, got ${String(tol.jointRadians)}`);
   const count = frameCount(animation, fps);
-  if (count > SIMPLIFY_MAX_FRAMES) throw new RangeError(`frames: expected at most ${SIMPLIFY_MAX_FRAMES} frames to simplify, got ${count}`);
+  if (count > SIMPLIFY_MAX_FRAMES) throw new FieldError(`frames`, `expected at most ${SIMPLIFY_MAX_FRAMES} frames to simplify, got ${count}`);
   const model = animation.model;
   const check = createChecker(model, animation, fps, count);
   const tracks = {} as Record<TrackName, { before: number; after: number }>;

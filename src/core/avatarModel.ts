@@ -39,6 +39,7 @@ import { measureLandmarks, measureTips } from "./avatarLandmarks.ts";
 import { type Quat, axisAngleQuat, multiplyConjQuat, multiplyQuat, quat, rotateVec3, rotateVec3Inverse, swingQuat } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, cross3, distance3, dot3, length3, normalize3, scale3, sub3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
+import { FieldError } from "./fieldError.ts";
 
 /** What the core needs of an avatar, in one frame: metres, Y up, facing +Z, the avatar's left +X. */
 export interface AvatarSkeleton {
@@ -87,10 +88,10 @@ export const MAX_AVATAR_VERTICES = 2_000_000;
 
 function finitePoint(p: unknown, field: string): ReadonlyVec3 {
   const a = p as ArrayLike<number> | null;
-  if (!a || typeof a !== "object" || a.length !== 3) throw new TypeError(`${field}: expected [x, y, z] in metres`);
+  if (!a || typeof a !== "object" || a.length !== 3) throw new FieldError(`${field}`, `expected [x, y, z] in metres`);
   for (let c = 0; c < 3; c++) {
-    if (typeof a[c] !== "number" || !Number.isFinite(a[c])) throw new TypeError(`${field}: expected finite numbers, got ${String(a[c])}`);
-    if (Math.abs(a[c]) > MAX_AVATAR_EXTENT) throw new RangeError(`${field}: ${a[c]} m is beyond ${MAX_AVATAR_EXTENT} m from the origin (wrong units?)`);
+    if (typeof a[c] !== "number" || !Number.isFinite(a[c])) throw new FieldError(`${field}`, `expected finite numbers, got ${String(a[c])}`);
+    if (Math.abs(a[c]) > MAX_AVATAR_EXTENT) throw new FieldError(`${field}`, `${a[c]} m is beyond ${MAX_AVATAR_EXTENT} m from the origin (wrong units?)`);
   }
   return a as ReadonlyVec3;
 }
@@ -130,31 +131,31 @@ function acrossPairs(name: BoneName): [string, string][] {
 /** Builds the model of an avatar and the pose of its rest; throws a one-line error naming what is wrong. */
 export function createAvatarModel(skeleton: AvatarSkeleton): AvatarModel {
   if (!skeleton || typeof skeleton !== "object" || !skeleton.bones || typeof skeleton.bones !== "object") {
-    throw new TypeError("bones: expected the rest positions of the avatar's humanoid bones by VRM name");
+    throw new FieldError("bones", "expected the rest positions of the avatar's humanoid bones by VRM name");
   }
   const missingRequired = REQUIRED_AVATAR_BONES.filter((b) => skeleton.bones[b] === undefined);
-  if (missingRequired.length > 0) throw new RangeError(`bones: not a humanoid — missing ${missingRequired.join(", ")}`);
+  if (missingRequired.length > 0) throw new FieldError(`bones`, `not a humanoid — missing ${missingRequired.join(", ")}`);
   const given = new Map<BoneName, ReadonlyVec3>();
   for (const [name, p] of Object.entries(skeleton.bones)) {
     if (p === undefined) continue;
-    if (!boneNames.includes(name as BoneName)) throw new RangeError(`bones.${name}: not a humanoid bone of the model`);
+    if (!boneNames.includes(name as BoneName)) throw new FieldError(`bones.${name}`, `not a humanoid bone of the model`);
     given.set(name as BoneName, finitePoint(p, `bones.${name}`));
   }
   for (const [a, b] of [["UpperArm", "LowerArm"], ["LowerArm", "Hand"]] as const) {
     for (const side of ["left", "right"] as const) {
       const d = distance3(given.get(`${side}${a}`)!, given.get(`${side}${b}`)!);
-      if (!(d > MIN_SEGMENT)) throw new RangeError(`bones.${side}${b}: lies on ${side}${a} (${d} m apart): the arm has no length`);
+      if (!(d > MIN_SEGMENT)) throw new FieldError(`bones.${side}${b}`, `lies on ${side}${a} (${d} m apart): the arm has no length`);
     }
   }
   let vertexCount = 0;
   for (const [name, pts] of Object.entries(skeleton.mesh ?? {})) {
     if (!pts) continue;
-    if (pts.length % 3 !== 0) throw new TypeError(`mesh.${name}: expected flat xyz triples`);
+    if (pts.length % 3 !== 0) throw new FieldError(`mesh.${name}`, `expected flat xyz triples`);
     vertexCount += pts.length / 3;
   }
-  if (vertexCount > MAX_AVATAR_VERTICES) throw new RangeError(`mesh: ${vertexCount} vertices, more than the ${MAX_AVATAR_VERTICES} an avatar may have`);
+  if (vertexCount > MAX_AVATAR_VERTICES) throw new FieldError(`mesh`, `${vertexCount} vertices, more than the ${MAX_AVATAR_VERTICES} an avatar may have`);
   if (skeleton.surface && (skeleton.surface.length % 9 !== 0 || skeleton.surface.length / 9 > 2 * MAX_AVATAR_VERTICES)) {
-    throw new RangeError(`surface: expected at most ${2 * MAX_AVATAR_VERTICES} triangles of 9 numbers, got ${skeleton.surface.length} numbers`);
+    throw new FieldError(`surface`, `expected at most ${2 * MAX_AVATAR_VERTICES} triangles of 9 numbers, got ${skeleton.surface.length} numbers`);
   }
 
   // Points measured where the caller gives them, else from the mesh, in world: the tips decide directions.
@@ -172,7 +173,7 @@ export function createAvatarModel(skeleton: AvatarSkeleton): AvatarModel {
     stature = top ? top[1] - floor : (hips[1] - floor) / 0.53;
   }
   if (!Number.isFinite(stature) || stature < 0.5 || stature > 2.5) {
-    throw new RangeError(`stature: the avatar is ${Number.isFinite(stature) ? stature.toFixed(3) : String(stature)} m tall; expected 0.5 to 2.5 m (wrong units or not standing?)`);
+    throw new FieldError(`stature`, `the avatar is ${Number.isFinite(stature) ? stature.toFixed(3) : String(stature)} m tall; expected 0.5 to 2.5 m (wrong units or not standing?)`);
   }
 
   // The anatomical reference: the default figure of the same height (DOFs, axes, ranges, neutral directions).
@@ -337,13 +338,13 @@ export function avatarMeasurements(model: BodyModel, missing: readonly BoneName[
 
 /** Rebuilds an avatar's model from recorded measurements; throws naming a missing or bad entry. */
 export function modelFromAvatarMeasurements(m: AvatarMeasurements): BodyModel {
-  if (!Number.isFinite(m.stature) || m.stature < 0.5 || m.stature > 2.5) throw new RangeError(`stature: expected metres between 0.5 and 2.5, got ${String(m.stature)}`);
+  if (!Number.isFinite(m.stature) || m.stature < 0.5 || m.stature > 2.5) throw new FieldError(`stature`, `expected metres between 0.5 and 2.5, got ${String(m.stature)}`);
   const ref = createBodyModel({ stature: m.stature });
   const missing = new Set(m.missing);
-  for (const name of missing) if (!boneNames.includes(name as BoneName)) throw new RangeError(`missing: "${name}" is not a bone of the model`);
+  for (const name of missing) if (!boneNames.includes(name as BoneName)) throw new FieldError(`missing`, `"${name}" is not a bone of the model`);
   const joints: JointSpec[] = ref.joints.map((joint) => {
     const o = m.offsets[joint.name];
-    if (!o) throw new RangeError(`offsets.${joint.name}: missing`);
+    if (!o) throw new FieldError(`offsets.${joint.name}`, `missing`);
     const offset = finitePoint(Array.from(o), `offsets.${joint.name}`);
     return {
       name: joint.name,
@@ -355,7 +356,7 @@ export function modelFromAvatarMeasurements(m: AvatarMeasurements): BodyModel {
   });
   const landmarks: LandmarkSpec[] = ref.landmarks.map((l) => {
     const o = m.landmarks[l.name];
-    if (!o) throw new RangeError(`landmarks.${l.name}: missing`);
+    if (!o) throw new FieldError(`landmarks.${l.name}`, `missing`);
     return { name: l.name, joint: ref.joints[l.joint].name, local: finitePoint(Array.from(o), `landmarks.${l.name}`) };
   });
   return buildBodyModel({ stature: m.stature, joints, landmarks, lengths: m.lengths, mirror: false });

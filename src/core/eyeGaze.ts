@@ -9,6 +9,7 @@ import { hypot2 } from "./math/hypot.ts";
 import { type ReadonlyQuat, rotateVec3, rotateVec3Inverse } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, sub3 } from "./math/vec3.ts";
 import type { Side } from "./boneNames.ts";
+import { FieldError } from "./fieldError.ts";
 
 /** How far an eye turns from straight ahead, radians (all ≥ 0). */
 export interface EyeRange {
@@ -42,7 +43,7 @@ export function createEyeAngles(): EyeAngles {
 export function checkEyeRange(range: EyeRange, field = "range"): EyeRange {
   for (const k of ["outer", "inner", "up", "down"] as const) {
     const v = range[k];
-    if (!Number.isFinite(v) || v < 0 || v > 90 * DEG) throw new RangeError(`${field}.${k}: expected 0 to 90 degrees, got ${String(v / DEG)}`);
+    if (!Number.isFinite(v) || v < 0 || v > 90 * DEG) throw new FieldError(`${field}.${k}`, `expected 0 to 90 degrees, got ${String(v / DEG)}`);
   }
   return range;
 }

@@ -18,6 +18,7 @@
 import type { BodyModel, JointDef, LandmarkDef } from "./bodyModel.ts";
 import { isInHand } from "./bodyModel.ts";
 import { vec3 } from "./math/vec3.ts";
+import { FieldError } from "./fieldError.ts";
 
 export interface Proportions {
   readonly torso?: number;
@@ -38,7 +39,7 @@ function factor(p: Proportions, name: (typeof proportionNames)[number]): number 
   const v = p[name];
   if (v === undefined) return 1;
   if (typeof v !== "number" || !Number.isFinite(v) || v < PROPORTION_RANGE[0] || v > PROPORTION_RANGE[1]) {
-    throw new RangeError(`proportions.${name}: expected a factor from ${PROPORTION_RANGE[0]} to ${PROPORTION_RANGE[1]}, got ${String(v)}`);
+    throw new FieldError(`proportions.${name}`, `expected a factor from ${PROPORTION_RANGE[0]} to ${PROPORTION_RANGE[1]}, got ${String(v)}`);
   }
   return v;
 }
@@ -80,9 +81,9 @@ function landmarkScale(model: BodyModel, l: LandmarkDef, p: Proportions): [numbe
  * Joints, DOFs, limits and names are shared with `model`; offsets and landmarks are new.
  */
 export function proportionedModel(model: BodyModel, proportions: Proportions): BodyModel {
-  if (proportions === null || typeof proportions !== "object") throw new TypeError("proportions: expected an object of segment factors");
+  if (proportions === null || typeof proportions !== "object") throw new FieldError("proportions", "expected an object of segment factors");
   for (const key of Object.keys(proportions)) {
-    if (!(proportionNames as readonly string[]).includes(key)) throw new RangeError(`proportions: unknown segment "${key}" (known: ${proportionNames.join(", ")})`);
+    if (!(proportionNames as readonly string[]).includes(key)) throw new FieldError(`proportions`, `unknown segment "${key}" (known: ${proportionNames.join(", ")})`);
   }
   for (const name of proportionNames) factor(proportions, name);
   const joints: JointDef[] = model.joints.map((j) => {

@@ -15,6 +15,7 @@ import { createFkData, createPose, forwardKinematics } from "../core/index.ts";
 import { createEvaluator, createFaceEvaluator, createFaceFrame, evaluate, evaluateFace } from "../animation/index.ts";
 import type { Project } from "./projectDocument.ts";
 import { projectDuration } from "./sampleProject.ts";
+import { FieldError } from "../core/fieldError.ts";
 
 export interface EyeSample {
   /** Degrees. */
@@ -42,7 +43,7 @@ export function createFaceSampler(project: Project): FaceSampler {
   const frame = createFaceFrame();
   const viewer = Float64Array.from(project.camera.position);
   return (time) => {
-    if (!Number.isFinite(time) || time < 0) throw new RangeError(`time: expected seconds ≥ 0, got ${String(time)}`);
+    if (!Number.isFinite(time) || time < 0) throw new FieldError(`time`, `expected seconds ≥ 0, got ${String(time)}`);
     evaluate(project.animation, time, pose, ev);
     forwardKinematics(model, pose, fk);
     evaluateFace(project.face, time, fk, viewer, fev, frame);
@@ -71,7 +72,7 @@ export function sampleFace(project: Project, time: number): FaceSample {
 
 /** The face at every frame from 0 to the project's last key, at `fps` (default the project's). */
 export function sampleFaceFrames(project: Project, fps: number = project.fps): FaceSample[] {
-  if (!Number.isFinite(fps) || fps <= 0 || fps > 240) throw new RangeError(`fps: expected 1 to 240 frames per second, got ${String(fps)}`);
+  if (!Number.isFinite(fps) || fps <= 0 || fps > 240) throw new FieldError(`fps`, `expected 1 to 240 frames per second, got ${String(fps)}`);
   const count = Math.ceil(projectDuration(project) * fps - 1e-9) + 1;
   const sample = createFaceSampler(project);
   return Array.from({ length: count }, (_, i) => sample(i / fps));

@@ -21,6 +21,7 @@ import { type BodyModel, type Pose, createPose, isBoneName, jointAngles, quat } 
 import { HumanoidPoseAdapter } from "./humanoidPoseAdapter.ts";
 import { DocumentError } from "../../formats/documentError.ts";
 import type { MotionClip } from "../../formats/bvh/motionClip.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 /** Longest motion imported: 10 minutes at 60 fps. */
 export const MAX_IMPORT_FRAMES = 36_000;
@@ -71,7 +72,7 @@ function rateOf(times: ArrayLike<number>, fallback: number): number {
 }
 
 function frameTimes(duration: number, fps: number, what: string): number[] {
-  if (!Number.isFinite(fps) || fps <= 0 || fps > 240) throw new RangeError(`fps: expected 1 to 240 frames per second, got ${String(fps)}`);
+  if (!Number.isFinite(fps) || fps <= 0 || fps > 240) throw new FieldError(`fps`, `expected 1 to 240 frames per second, got ${String(fps)}`);
   const count = Math.round(duration * fps) + 1;
   if (!(count >= 1) || count > MAX_IMPORT_FRAMES) throw new DocumentError(what, `the animation has ${count} frames at ${fps} fps, above the limit of ${MAX_IMPORT_FRAMES}`);
   return Array.from({ length: count }, (_, i) => Math.min(duration, i / fps));

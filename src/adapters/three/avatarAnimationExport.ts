@@ -23,6 +23,7 @@ import { formatFixed, zxyDegrees } from "../../formats/bvh/bvhExport.ts";
 import { type MotionClip, assertClip } from "../../formats/bvh/motionClip.ts";
 import { installFileReaderShim } from "../../formats/gltf/nodeShims.ts";
 import { createAvatarPoseAdapter } from "./avatarPoseAdapter.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 type AvatarInput = Pick<AvatarFile, "gltf" | "bones" | "facing" | "avatar" | "name">;
 
@@ -101,9 +102,9 @@ function bvhName(name: string): string {
 /** The clip on the avatar's bones as BVH text with the avatar's names and rest pose. */
 export function exportAvatarBvh(file: AvatarInput, clip: MotionClip, options: AvatarBvhOptions = {}): string {
   const unit = options.unit ?? "cm";
-  if (unit !== "m" && unit !== "cm") throw new RangeError(`unit: expected "m" or "cm", got ${JSON.stringify(unit)}`);
+  if (unit !== "m" && unit !== "cm") throw new FieldError(`unit`, `expected "m" or "cm", got ${JSON.stringify(unit)}`);
   const digits = options.precision ?? 6;
-  if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new RangeError(`precision: expected a whole number from 1 to 12, got ${String(digits)}`);
+  if (!Number.isInteger(digits) || digits < 1 || digits > 12) throw new FieldError(`precision`, `expected a whole number from 1 to 12, got ${String(digits)}`);
   const scale = unit === "cm" ? 100 : 1;
   const model = file.avatar.model;
   const bones = presentBones(file);

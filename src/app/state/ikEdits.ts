@@ -8,9 +8,10 @@ import type { ReadonlyVec3 } from "../../core/math/vec3.ts";
 import { type ArticulatorRef, FREE_TARGET, type TargetBinding } from "./appDocument.ts";
 import { movedByArm } from "./armMembership.ts";
 import { defineEdit } from "./editRegistry.ts";
+import { FieldError, assertFiniteNumber, assertFiniteVec3, quoteName } from "../../core/fieldError.ts";
 
 function checkSide(side: Side): void {
-  if (side !== "left" && side !== "right") throw new RangeError(`side: expected "left" or "right", got ${String(side)}`);
+  if (side !== "left" && side !== "right") throw new FieldError("side", `expected "left" or "right", got ${String(side)}`);
 }
 
 export interface SetTargetPayload {
@@ -26,7 +27,7 @@ export const setTarget = defineEdit<SetTargetPayload>({
   apply({ doc, rig }, p) {
     checkSide(p.side);
     const t = p.target;
-    if (!Number.isFinite(t[0]) || !Number.isFinite(t[1]) || !Number.isFinite(t[2])) throw new TypeError("target: expected three finite numbers (metres)");
+    assertFiniteVec3(t, "target", "three finite numbers (metres)");
     if (doc.arms[p.side].binding.kind !== "free") doc.arms[p.side].binding = FREE_TARGET;
     rig.ik[p.side].target[0] = t[0];
     rig.ik[p.side].target[1] = t[1];
@@ -41,7 +42,7 @@ export const setElevation = defineEdit<{ side: Side; elevation: number }>({
   label: "Elbow elevation",
   apply({ doc, rig }, p) {
     checkSide(p.side);
-    if (!Number.isFinite(p.elevation)) throw new TypeError("elevation: expected a finite angle in radians");
+    assertFiniteNumber(p.elevation, "elevation", "a finite angle in radians");
     rig.ik[p.side].elevation = p.elevation;
     rig.solve(doc, p.side);
   },
@@ -53,8 +54,8 @@ export const setIkWrist = defineEdit<{ side: Side; index: 0 | 1 | 2; value: numb
   label: "IK wrist",
   apply({ model, doc, rig }, p) {
     checkSide(p.side);
-    if (p.index !== 0 && p.index !== 1 && p.index !== 2) throw new RangeError(`index: expected 0 (twist), 1 (flexion) or 2 (deviation), got ${String(p.index)}`);
-    if (!Number.isFinite(p.value)) throw new TypeError("value: expected a finite angle in radians");
+    if (p.index !== 0 && p.index !== 1 && p.index !== 2) throw new FieldError("index", `expected 0 (twist), 1 (flexion) or 2 (deviation), got ${String(p.index)}`);
+    assertFiniteNumber(p.value, "value", "a finite angle in radians");
     const d = model.joints[rig.chains[p.side].wrist].dofs[p.index];
     rig.ik[p.side].wrist[p.index] = Math.min(d.max, Math.max(d.min, p.value));
     rig.solve(doc, p.side);
@@ -80,12 +81,12 @@ export const bindTarget = defineEdit<{ side: Side; binding: TargetBinding }>({
     checkSide(p.side);
     const j = rig.bindingJoint(p.binding);
     if (p.binding.kind !== "free") {
-      if (j < 0) throw new RangeError(`binding: unknown landmark "${p.binding.kind === "landmark" ? p.binding.name : ""}"`);
-      if (movedByArm(model, p.side, j)) throw new RangeError(`binding: a point on the ${p.side} arm itself would move with its own solve`);
+      if (j < 0) throw new FieldError("binding", `unknown landmark ${quoteName(p.binding.kind === "landmark" ? p.binding.name : "")}`);
+      if (movedByArm(model, p.side, j)) throw new FieldError("binding", `a point on the ${p.side} arm itself would move with its own solve`);
       const other: Side = p.side === "left" ? "right" : "left";
       const otherJoint = rig.bindingJoint(doc.arms[other].binding);
       if (movedByArm(model, other, j) && otherJoint >= 0 && movedByArm(model, p.side, otherJoint)) {
-        throw new RangeError(`binding: the ${other} target already follows the ${p.side} arm; two hands cannot follow each other`);
+        throw new FieldError("binding", `the ${other} target already follows the ${p.side} arm; two hands cannot follow each other`);
       }
     }
     doc.arms[p.side].binding = p.binding.kind === "free" ? FREE_TARGET : p.binding;
@@ -97,7 +98,7 @@ export const setElevationMode = defineEdit<{ side: Side; mode: ElevationMode }>(
   label: "Elevation reference",
   apply({ doc }, p) {
     checkSide(p.side);
-    if (p.mode !== "swing" && p.mode !== "spherical") throw new RangeError(`mode: expected "swing" or "spherical", got ${String(p.mode)}`);
+    if (p.mode !== "swing" && p.mode !== "spherical") throw new FieldError("mode", `expected "swing" or "spherical", got ${String(p.mode)}`);
     doc.arms[p.side].mode = p.mode;
   },
 });

@@ -8,6 +8,7 @@ import { type AppDocument, type ArmSettings, type ArticulatorRef, FREE_TARGET, t
 import { movedByArm, solvedByArm } from "./armMembership.ts";
 import { defaultPose } from "./defaultPose.ts";
 import { defineEdit } from "./editRegistry.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 /** Which joint owns angle `dof`. */
 export function jointOfDof(model: BodyModel, dof: number): number {
@@ -41,8 +42,8 @@ export const setAngle = defineEdit<SetAnglePayload>({
   name: "fk.setAngle",
   label: "Set joint angle",
   apply({ model, doc }, p) {
-    if (!Number.isInteger(p.dof) || p.dof < 0 || p.dof >= model.dofCount) throw new RangeError(`dof: expected an index below ${model.dofCount}, got ${p.dof}`);
-    if (!Number.isFinite(p.value)) throw new TypeError("value: expected a finite angle in radians");
+    if (!Number.isInteger(p.dof) || p.dof < 0 || p.dof >= model.dofCount) throw new FieldError(`dof`, `expected an index below ${model.dofCount}, got ${p.dof}`);
+    if (!Number.isFinite(p.value)) throw new FieldError("value", "expected a finite angle in radians");
     doc.pose.angles[p.dof] = clampDof(model, p.dof, p.value);
     releaseIfSolved(model, doc, jointOfDof(model, p.dof));
   },
@@ -63,7 +64,7 @@ export const setFingerCurl = defineEdit<{ side: Side; finger: "Thumb" | "Index" 
   name: "fk.fingerCurl",
   label: "Curl finger",
   apply({ model, doc }, p) {
-    if (!Number.isFinite(p.curl)) throw new TypeError("curl: expected a number from 0 to 1");
+    if (!Number.isFinite(p.curl)) throw new FieldError("curl", "expected a number from 0 to 1");
     const c = Math.min(1, Math.max(0, p.curl));
     const a = doc.pose.angles;
     const deg = Math.PI / 180;
@@ -120,7 +121,7 @@ export const copyArm = defineEdit<{ from: Side }>({
   name: "fk.copyArm",
   label: "Copy arm to the other side",
   apply({ model, doc }, p) {
-    if (p.from !== "left" && p.from !== "right") throw new RangeError(`from: expected "left" or "right", got ${String(p.from)}`);
+    if (p.from !== "left" && p.from !== "right") throw new FieldError(`from`, `expected "left" or "right", got ${String(p.from)}`);
     const to: Side = p.from === "left" ? "right" : "left";
     const collar = model.jointIndex[p.from === "left" ? "leftShoulder" : "rightShoulder"];
     const a = doc.pose.angles;
@@ -157,11 +158,11 @@ export const setJointAngles = defineEdit<SetJointAnglesPayload>({
   label: "Rotate joint",
   apply({ model, doc }, p) {
     const j = model.joints[p.joint];
-    if (!j) throw new RangeError(`joint: expected a joint index below ${model.joints.length}, got ${p.joint}`);
-    if (p.values.length !== j.dofs.length) throw new RangeError(`values: ${j.name} has ${j.dofs.length} angles, got ${p.values.length}`);
+    if (!j) throw new FieldError(`joint`, `expected a joint index below ${model.joints.length}, got ${p.joint}`);
+    if (p.values.length !== j.dofs.length) throw new FieldError(`values`, `${j.name} has ${j.dofs.length} angles, got ${p.values.length}`);
     for (let k = 0; k < j.dofs.length; k++) {
       const v = p.values[k];
-      if (!Number.isFinite(v)) throw new TypeError(`values[${k}]: expected a finite angle in radians`);
+      if (!Number.isFinite(v)) throw new FieldError(`values[${k}]`, `expected a finite angle in radians`);
       doc.pose.angles[j.dofOffset + k] = Math.min(j.dofs[k].max, Math.max(j.dofs[k].min, v));
     }
     releaseIfSolved(model, doc, p.joint);

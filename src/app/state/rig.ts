@@ -16,6 +16,7 @@ import { type FkData, createFkData, forwardKinematics } from "../../core/forward
 import { rotateVec3 } from "../../core/math/quat.ts";
 import { type Vec3, add3, vec3 } from "../../core/math/vec3.ts";
 import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export class Rig {
   readonly fk: FkData;
@@ -74,7 +75,7 @@ export class Rig {
     if (binding.kind === "free") return false;
     if (binding.kind === "landmark") {
       const i = this.model.landmarkIndex.get(binding.name);
-      if (i === undefined) throw new RangeError(`binding.name: unknown landmark "${binding.name}"`);
+      if (i === undefined) throw new FieldError(`binding.name`, `unknown landmark "${binding.name}"`);
       out.set(this.fk.landmarkPosition[i]);
       return true;
     }

@@ -22,6 +22,7 @@ import {
 import { type Project, type ReferenceClip, projectFromJson, projectToJson } from "../../formats/projectDocument.ts";
 import type { ArmSettings } from "../state/appDocument.ts";
 import { type EditContext, defineEdit } from "../state/editRegistry.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 function editProject(ctx: EditContext, change: (project: Project) => void): void {
   const project = projectFromJson(ctx.doc.project);
@@ -123,7 +124,7 @@ export const setFpsEdit = defineEdit<{ fps: number }>({
   name: "timeline.setFps",
   label: "Set frame rate",
   apply(ctx, { fps }) {
-    if (!Number.isInteger(fps) || fps < 1 || fps > 240) throw new RangeError(`fps: expected a whole number from 1 to 240, got ${fps}`);
+    if (!Number.isInteger(fps) || fps < 1 || fps > 240) throw new FieldError(`fps`, `expected a whole number from 1 to 240, got ${fps}`);
     editProject(ctx, (project) => {
       project.fps = fps;
     });

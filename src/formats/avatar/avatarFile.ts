@@ -24,6 +24,7 @@ import { type VRM, VRMLoaderPlugin } from "@pixiv/three-vrm";
 import { type AvatarModel, type AvatarSkeleton, type BoneName, MAX_AVATAR_VERTICES, REQUIRED_AVATAR_BONES, boneNames, createAvatarModel } from "../../core/index.ts";
 import { sha256Hex } from "../avatarRecord.ts";
 import { findHumanoidBones } from "./avatarBoneNames.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export type AvatarFormat = "vrm1" | "vrm0" | "gltf";
 
@@ -171,7 +172,7 @@ export function measureAvatar(scene: Object3D, bones: Partial<Record<BoneName, O
     byNode.set(node, name);
   }
   const up = new Vector3(...positions.head!).sub(new Vector3(...positions.hips!));
-  if (!(up.y > 0.5 * up.length())) throw new RangeError(`bones.head: not above the hips in the file's rest (the avatar is not upright)`);
+  if (!(up.y > 0.5 * up.length())) throw new FieldError(`bones.head`, `not above the hips in the file's rest (the avatar is not upright)`);
 
   // Ends of leaf bones: the top of the head and fingertips.
   const landmarks: Record<string, [number, number, number]> = {};
@@ -211,7 +212,7 @@ export function measureAvatar(scene: Object3D, bones: Partial<Record<BoneName, O
       vertexCount += m.geometry.getAttribute("position").count;
     }
   });
-  if (vertexCount > MAX_AVATAR_VERTICES) throw new RangeError(`mesh: ${vertexCount} vertices, more than the ${MAX_AVATAR_VERTICES} an avatar may have`);
+  if (vertexCount > MAX_AVATAR_VERTICES) throw new FieldError(`mesh`, `${vertexCount} vertices, more than the ${MAX_AVATAR_VERTICES} an avatar may have`);
   const modelBoneOf = (node: Object3D | null): BoneName | undefined => {
     for (let n = node; n; n = n.parent) {
       const b = byNode.get(n);

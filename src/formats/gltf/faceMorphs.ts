@@ -10,6 +10,7 @@
 import { BoxGeometry, Float32BufferAttribute, Mesh, MeshStandardMaterial, NumberKeyframeTrack, type Bone } from "three";
 import type { BodyModel } from "../../core/index.ts";
 import type { FaceSample } from "../sampleFace.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 /** Expression weights per frame: `weights[f * names.length + e]`. */
 export interface FaceClip {
@@ -60,7 +61,7 @@ export function addFaceMesh(model: BodyModel, bones: readonly Bone[], names: rea
 export function faceWeightTrack(face: FaceClip): NumberKeyframeTrack {
   const n = face.names.length;
   const frames = n === 0 ? 0 : face.weights.length / n;
-  if (!Number.isInteger(frames)) throw new RangeError(`face.weights: expected frames × ${n} values, got ${face.weights.length}`);
+  if (!Number.isInteger(frames)) throw new FieldError(`face.weights`, `expected frames × ${n} values, got ${face.weights.length}`);
   const times = Float32Array.from({ length: frames }, (_, i) => i / face.fps);
   return new NumberKeyframeTrack(`${FACE_MESH_NAME}.morphTargetInfluences`, times, face.weights);
 }

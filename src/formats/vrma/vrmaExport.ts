@@ -18,6 +18,7 @@ import type { BodyModel } from "../../core/index.ts";
 import type { MotionClip } from "../bvh/motionClip.ts";
 import { animationClip } from "../gltf/figureScene.ts";
 import { installFileReaderShim } from "../gltf/nodeShims.ts";
+import { FieldError } from "../../core/fieldError.ts";
 
 export const VRMA_EXTENSION = "VRMC_vrm_animation";
 
@@ -36,11 +37,11 @@ const NAME = /^[A-Za-z][A-Za-z0-9_]{0,63}$/;
 
 function checkExpressions(expressions: Readonly<Record<string, ArrayLike<number>>>, frames: number): void {
   for (const [name, weights] of Object.entries(expressions)) {
-    if (!NAME.test(name)) throw new RangeError(`expressions: expected a name of letters, digits and _ (up to 64), got ${JSON.stringify(name)}`);
-    if (weights.length !== frames) throw new RangeError(`expressions.${name}: expected ${frames} weights (one per frame), got ${weights.length}`);
+    if (!NAME.test(name)) throw new FieldError(`expressions`, `expected a name of letters, digits and _ (up to 64), got ${JSON.stringify(name)}`);
+    if (weights.length !== frames) throw new FieldError(`expressions.${name}`, `expected ${frames} weights (one per frame), got ${weights.length}`);
     for (let i = 0; i < weights.length; i++) {
       const w = weights[i];
-      if (!Number.isFinite(w) || w < 0 || w > 1) throw new RangeError(`expressions.${name}[${i}]: expected a weight from 0 to 1, got ${String(w)}`);
+      if (!Number.isFinite(w) || w < 0 || w > 1) throw new FieldError(`expressions.${name}[${i}]`, `expected a weight from 0 to 1, got ${String(w)}`);
     }
   }
 }
