@@ -7,6 +7,7 @@ import type { BodyModel } from "../core/bodyModel.ts";
 import type { Key } from "./key.ts";
 import { type TrackName, trackDofs, trackNames } from "./track.ts";
 import { FieldError, quoteName } from "../core/fieldError.ts";
+import { insertByTime } from "./keyTimes.ts";
 
 export interface Track {
   readonly name: TrackName;
@@ -70,13 +71,7 @@ export function insertKey(animation: Animation, key: Key): Key | undefined {
     throw new FieldError(`key ${key.id}`, `expected ${track.dofs.length} angles for ${key.track}, got ${key.angles.length}`);
   }
   if (findKey(animation, key.id)) throw new FieldError(`key ${key.id}`, "id already used");
-  const keys = track.keys;
-  const same = keys.findIndex((k) => k.time === key.time);
-  if (same >= 0) return keys.splice(same, 1, key)[0];
-  let i = keys.length;
-  while (i > 0 && keys[i - 1].time > key.time) i--;
-  keys.splice(i, 0, key);
-  return undefined;
+  return insertByTime(track.keys, key);
 }
 
 /** Removes the key with `id`; returns it, or undefined if there is none. */

@@ -29,6 +29,8 @@ import type { Key } from "./key.ts";
 import { catmullRomPoint, linePoint } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
 import { FieldError } from "../core/fieldError.ts";
+import { keyIndexAt } from "./keyTimes.ts";
+export { keyIndexAt };
 
 /** How an arm was placed at the last evaluated frame: by its angles, or by a solve and its result. */
 export type ArmFrameStatus = "fk" | ArmStatus;
@@ -95,19 +97,6 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 } },
     time: 0,
   };
-}
-
-/** Index of the last key at or before `time`, −1 if the first key is later. Keys are sorted. */
-export function keyIndexAt(keys: readonly Key[], time: number): number {
-  let lo = 0, hi = keys.length - 1, found = -1;
-  while (lo <= hi) {
-    const mid = (lo + hi) >> 1;
-    if (keys[mid].time <= time) {
-      found = mid;
-      lo = mid + 1;
-    } else hi = mid - 1;
-  }
-  return found;
 }
 
 /** (1 − s)·a + s·b: exactly a at s = 0 and exactly b at s = 1. */

@@ -16,6 +16,7 @@ import { type Vec3, vec3 } from "../core/math/vec3.ts";
 import { MAX_EXPRESSION_TRACKS, MAX_FACE_KEYS, checkExpressionName } from "./faceExpressions.ts";
 import { type Easing, easings } from "./interpolation.ts";
 import { FieldError } from "../core/fieldError.ts";
+import { insertByTime } from "./keyTimes.ts";
 
 export const faceInterpolationModes = ["blend", "hold"] as const;
 export type FaceInterpolationMode = (typeof faceInterpolationModes)[number];
@@ -168,15 +169,6 @@ export function findFaceKey(face: FaceAnimation, id: string): ExpressionKey | Ga
   return face.gaze.find((k) => k.id === id);
 }
 
-function insertSorted<K extends { time: number }>(keys: K[], key: K): K | undefined {
-  const same = keys.findIndex((k) => k.time === key.time);
-  if (same >= 0) return keys.splice(same, 1, key)[0];
-  let i = keys.length;
-  while (i > 0 && keys[i - 1].time > key.time) i--;
-  keys.splice(i, 0, key);
-  return undefined;
-}
-
 export interface ExpressionKeyOptions {
   readonly expression: string;
   readonly time: number;
@@ -204,7 +196,7 @@ export function keyExpression(face: FaceAnimation, options: ExpressionKeyOptions
   if (track.keys.length >= MAX_FACE_KEYS) throw new FieldError(`expression`, `at most ${MAX_FACE_KEYS} keys on the "${name}" track`);
   if (options.id !== undefined && findFaceKey(face, options.id)) throw new FieldError(`id`, `face key "${options.id}" already exists`);
   const key: ExpressionKey = { id: options.id ?? newFaceKeyId(face), time: options.time, weight: options.weight, interpolation };
-  return { key, replaced: insertSorted(track.keys, key) };
+  return { key, replaced: insertByTime(track.keys, key) };
 }
 
 export interface GazeKeyOptions {
@@ -220,7 +212,7 @@ export function keyGaze(face: FaceAnimation, options: GazeKeyOptions): { key: Ga
   if (face.gaze.length >= MAX_FACE_KEYS) throw new FieldError(`gaze`, `at most ${MAX_FACE_KEYS} gaze keys`);
   if (options.id !== undefined && findFaceKey(face, options.id)) throw new FieldError(`id`, `face key "${options.id}" already exists`);
   const key: GazeKey = { id: options.id ?? newFaceKeyId(face), time: options.time, target: options.target, interpolation };
-  return { key, replaced: insertSorted(face.gaze, key) };
+  return { key, replaced: insertByTime(face.gaze, key) };
 }
 
 /** Removes a face key by id (an expression track left without keys is removed too). */
@@ -253,14 +245,14 @@ export function retimeFaceKeys(face: FaceAnimation, ids: readonly string[], delt
   for (const { key, track } of moved) {
     const time = snap(Math.max(0, key.time + delta));
     checkTime(time, "time");
-    if (track === null) insertSorted(face.gaze, { ...(key as GazeKey), time });
+    if (track === null) insertByTime(face.gaze, { ...(key as GazeKey), time });
     else {
       let t = findExpressionTrack(face, track);
       if (!t) {
         t = { name: track, keys: [] };
         face.expressions.push(t);
       }
-      insertSorted(t.keys, { ...(key as ExpressionKey), time });
+      insertByTime(t.keys, { ...(key as ExpressionKey), time });
     }
   }
 }

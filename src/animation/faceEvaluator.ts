@@ -18,6 +18,7 @@ import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "../core/math/ve
 import type { ExpressionKey, FaceAnimation, FaceInterpolation, GazeTarget } from "./face.ts";
 import { easeInPlace } from "./interpolation.ts";
 import { FieldError } from "../core/fieldError.ts";
+import { keyIndexAt } from "./keyTimes.ts";
 
 /** Eyeball radius on a 1.75 m adult: the eye turns about a centre this far behind the eye landmark. */
 const EYEBALL_RADIUS = 0.012;
@@ -79,19 +80,6 @@ export function createFaceEvaluator(model: BodyModel, range: EyeRange = DEFAULT_
   };
 }
 
-/** Index of the last key at or before `time`, −1 if the first key is later. */
-function indexAt(keys: readonly { time: number }[], time: number): number {
-  let lo = 0, hi = keys.length - 1, found = -1;
-  while (lo <= hi) {
-    const mid = (lo + hi) >> 1;
-    if (keys[mid].time <= time) {
-      found = mid;
-      lo = mid + 1;
-    } else hi = mid - 1;
-  }
-  return found;
-}
-
 /** Segment parameter at `time` from key a to key b, eased by a's settings, in `u[0]`. */
 function segmentParameter(u: Float64Array, a: { time: number; interpolation: FaceInterpolation }, bTime: number, time: number): void {
   u[0] = (time - a.time) / (bTime - a.time);
@@ -105,7 +93,7 @@ const SIDES = ["left", "right"] as const;
 /** The weight of an expression track at `time`. */
 export function expressionWeightAt(keys: readonly ExpressionKey[], time: number): number {
   if (keys.length === 0) return 0;
-  const i = indexAt(keys, time);
+  const i = keyIndexAt(keys, time);
   if (i < 0) return keys[0].weight;
   const a = keys[i];
   if (i === keys.length - 1 || a.interpolation.mode === "hold") return a.weight;
@@ -167,7 +155,7 @@ function gazeAt(face: FaceAnimation, time: number, fk: FkData, viewer: ReadonlyV
     gazeTargetPoint(ev, fk, AHEAD, viewer, gaze.target);
     return;
   }
-  let i = indexAt(keys, time);
+  let i = keyIndexAt(keys, time);
   if (i < 0) i = 0;
   const a = keys[i];
   gazeTargetPoint(ev, fk, a.target, viewer, ev.pointA);
