@@ -25,12 +25,6 @@ export async function readInputBytes(stream: Readable, maxBytes: number): Promis
   return Buffer.concat(chunks);
 }
 
-/** The stream's text (UTF-8), or null as soon as it holds more than `maxBytes`. */
-export async function readInput(stream: Readable, maxBytes: number): Promise<string | null> {
-  const bytes = await readInputBytes(stream, maxBytes);
-  return bytes === null ? null : bytes.toString("utf8");
-}
-
 /**
  * The stream's lines (UTF-8). A line ends at LF; a CR just before it is dropped (CRLF), any other
  * CR is part of the line — so a bare CR inside a request neither splits it nor shifts the line

@@ -48,7 +48,12 @@ export function usage(): string {
 
 /** Parses one request text and runs it; the response as one line of JSON. */
 export function respond(command: Command, text: string): string {
-  const response = command.run(parseRequestText(text));
+  return runRequest(command, parseRequestText(text));
+}
+
+/** Runs a parsed request; the response as one line of JSON, checked to hold only finite numbers. */
+function runRequest(command: Command, request: unknown): string {
+  const response = command.run(request);
   assertFiniteJson(response);
   return JSON.stringify(response);
 }
@@ -64,9 +69,7 @@ export async function respondOnAvatar(command: Command, text: string, avatar: st
   }
   const named = request !== null && typeof request === "object" ? (request as { avatar?: unknown }).avatar : undefined;
   if (typeof named === "string") await loadAvatarContext(named);
-  const response = command.run(request);
-  assertFiniteJson(response);
-  return JSON.stringify(response);
+  return runRequest(command, request);
 }
 
 function parseRequestText(text: string): unknown {
