@@ -7,7 +7,7 @@
 import { z } from "zod";
 import { bvhChunks, clipFrames, exportBvh } from "../../formats/bvh/bvhExport.ts";
 import { clipFromProject, projectFrames } from "../../formats/bvh/projectClip.ts";
-import { frameCount } from "../../animation/index.ts";
+import { projectFrameCount } from "../../formats/sampleProject.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import type { Project } from "../../formats/projectDocument.ts";
 import type { FaceClip } from "../../formats/gltf/faceMorphs.ts";
@@ -52,7 +52,7 @@ export function readProject<T>(fn: () => T, prefix: string): T {
  */
 function checkedFrames(project: Project, fps: number | undefined, limit: number, fpsField: string): number {
   const rate = fps ?? project.fps;
-  const count = frameCount(project.animation, rate);
+  const count = projectFrameCount(project, rate);
   assertFrameCount(count, limit, fps === undefined ? "project" : fpsField, `the export (${(count - 1) / rate} s at ${rate} fps)`);
   return count;
 }

@@ -7,8 +7,8 @@ import { z } from "zod";
 import { createFkData, forwardKinematics } from "../../core/index.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { projectFromJson } from "../../formats/projectDocument.ts";
-import { sampleProject } from "../../formats/sampleProject.ts";
-import { frameCount, faceKeyCount } from "../../animation/index.ts";
+import { projectFrameCount, sampleProject } from "../../formats/sampleProject.ts";
+import { faceKeyCount } from "../../animation/index.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import { createFaceSampler } from "../../formats/sampleFace.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
@@ -37,7 +37,7 @@ export const sampleCommand: Command = {
       throw e;
     }
     const rate = req.fps ?? project.fps;
-    const count = frameCount(project.animation, rate);
+    const count = projectFrameCount(project, rate);
     assertFrameCount(count, INPUT_BOUNDS.sampleFrames, req.fps === undefined ? "project" : "fps", `the sampling (${(count - 1) / rate} s at ${rate} fps)`);
     const fk = createFkData(project.model);
     const face = faceKeyCount(project.face) > 0 ? createFaceSampler(project) : null;

@@ -5,13 +5,13 @@
  * their IK parameters by recovery from the frame's pose (`keyPose` runs core `recoverArm`), so an
  * animator can change an imported arm's elevation or move its hand path and the rest stays put.
  */
-import { type SimplifyResult, type SimplifyTolerance, createEvaluator, evaluate, frameCount, keyPose, simplifyKeys } from "../../animation/index.ts";
+import { type SimplifyResult, type SimplifyTolerance, createEvaluator, evaluate, keyPose, simplifyKeys } from "../../animation/index.ts";
 import { createBodyModel, createPose, resetPose } from "../../core/index.ts";
 import type { FrameSource } from "./bvhExport.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { MAX_COORDINATE } from "../jsonValues.ts";
 import { type Project, createProject, projectFromJson, projectToJson } from "../projectDocument.ts";
-import { sampleProject } from "../sampleProject.ts";
+import { projectFrameCount, sampleProject } from "../sampleProject.ts";
 import { type BvhImportOptions, type BvhImportResult, importBvh } from "./bvhImport.ts";
 import { type BvhDocument, parseBvh } from "./bvhParse.ts";
 import type { MotionClip } from "./motionClip.ts";
@@ -21,7 +21,7 @@ import type { MotionClip } from "./motionClip.ts";
  * frame i is the animation at i / fps, as `sampleProject` gives it.
  */
 export function projectFrames(project: Project, fps: number = project.fps): FrameSource {
-  const count = frameCount(project.animation, fps);
+  const count = projectFrameCount(project, fps);
   const evaluator = createEvaluator(project.model);
   const pose = createPose(project.model);
   // Each frame starts from rest, as each of sampleProject's fresh poses does (the arm solve keeps
