@@ -12,6 +12,8 @@ import { Rig } from "./state/rig.ts";
 import { type CameraPreset, UiState } from "./state/uiState.ts";
 import { closeUpPlacement, isCloseUp } from "./scene/closeUps.ts";
 import { Figure } from "./scene/figure.ts";
+import { FigureSlot } from "./scene/figureSlot.ts";
+import { AvatarSession } from "./state/avatarSession.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
 import { RotateGizmo } from "./scene/rotateGizmo.ts";
@@ -29,13 +31,19 @@ import { Toolbar } from "./ui/toolbar.ts";
 import { poseToJson } from "./state/poseJson.ts";
 
 export interface App {
+  /** The default figure's model (the body shown is `store.model`: it follows the project's avatar). */
   readonly model: BodyModel;
   readonly store: DocumentStore;
   readonly ui: UiState;
   readonly layout: AppLayout;
   readonly menuBar: MenuBar;
   readonly viewport: Viewport;
+  /** The default figure built at start (the body shown is `figureSlot.shown`). */
   readonly figure: Figure;
+  /** The body in the viewport: the default figure or the user's avatar (scene/figureSlot.ts). */
+  readonly figureSlot: FigureSlot;
+  /** Which body the document is shown on, and the avatar files opened (state/avatarSession.ts). */
+  readonly avatars: AvatarSession;
   readonly handles: IkHandles;
   readonly pointer: PointerTools;
   readonly gizmo: RotateGizmo;
@@ -47,7 +55,9 @@ export interface App {
 
 export function createApp(host: HTMLElement): App {
   const model = createBodyModel();
+  const avatars = new AvatarSession(model);
   const rig = new Rig(model);
+  rig.modelOf = avatars.modelOf;
   const store = new DocumentStore(model, rig, createAppDocument(model));
   const ui = new UiState();
   const layout = createLayout(host);
@@ -56,20 +66,22 @@ export function createApp(host: HTMLElement): App {
 
   const viewport = new Viewport(layout.viewportHost);
   const splitLabels = new SplitViewLabels(layout.viewportHost);
-  const figure = new Figure(model, {
+  const materials = {
     skin: new THREE.MeshStandardMaterial({ color: 0xd9a784, roughness: 0.65 }),
     selected: new THREE.MeshStandardMaterial({ color: 0xf0c27a, roughness: 0.5, emissive: 0x4a2a00 }),
-  });
-  viewport.scene.add(figure.root);
-  viewport.placementFor = (preset) => (isCloseUp(preset) ? closeUpPlacement(preset, model, rig.fk) : null);
+  };
+  const figure = new Figure(model, materials);
+  const figureSlot = new FigureSlot(figure, model, materials);
+  viewport.scene.add(figureSlot.root);
+  viewport.placementFor = (preset) => (isCloseUp(preset) ? closeUpPlacement(preset, store.model, rig.fk) : null);
   const handles = new IkHandles();
   viewport.scene.add(handles.group);
-  const pointer = new PointerTools(viewport, figure, handles, store, ui);
+  const pointer = new PointerTools(viewport, figureSlot, handles, store, ui);
   const gizmo = new RotateGizmo(viewport, store, ui);
   pointer.blockers.push(() => gizmo.hovered);
 
   const menuBar = new MenuBar(["File", "Examples"]);
-  menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(model, store.doc.pose), null, 2))));
+  menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(store.model, store.doc.pose), null, 2))));
   for (const page of __EXAMPLE_PAGES__) menuBar.menu("Examples").addLink(page.title, page.path);
   layout.header.append(menuBar.element);
 
@@ -133,7 +145,8 @@ export function createApp(host: HTMLElement): App {
   // Scene objects follow the document at once (cheap); panels follow at the next frame.
   let panelsDirty = true;
   const syncScene = () => {
-    figure.update(rig.fk);
+    figureSlot.follow(avatars.bodyOf(store.doc.project));
+    figureSlot.update(rig.fk, store.doc.pose);
     handles.update(rig);
     gizmo.follow();
     panelsDirty = true;
@@ -163,7 +176,7 @@ export function createApp(host: HTMLElement): App {
       viewport.requestRender();
     }
     if (changed.has("selectedJoint")) {
-      figure.setSelected(v.selectedJoint);
+      figureSlot.setSelected(v.selectedJoint);
       gizmo.follow();
       viewport.requestRender();
     }
@@ -181,5 +194,5 @@ export function createApp(host: HTMLElement): App {
   showHint(status, hints.select);
   syncScene();
 
-  return { model, store, ui, layout, menuBar, viewport, figure, handles, pointer, gizmo, shortcuts, requestSync: syncScene };
+  return { model, store, ui, layout, menuBar, viewport, figure, figureSlot, avatars, handles, pointer, gizmo, shortcuts, requestSync: syncScene };
 }

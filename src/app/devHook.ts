@@ -7,6 +7,7 @@ import * as THREE from "three";
 import type { Side } from "../core/boneNames.ts";
 import type { App } from "./app.ts";
 import { createFigureDevHook } from "./figureDevHook.ts";
+import { createAvatarDevHook } from "./avatarDevHook.ts";
 import { poseToJson } from "./state/poseJson.ts";
 import { penetrations } from "../core/collision/penetrations.ts";
 
@@ -14,24 +15,24 @@ type V3 = [number, number, number];
 const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
 
 export function createDevHook(app: App) {
-  const { model, store, viewport, pointer, ui } = app;
+  const { store, viewport, pointer, ui } = app;
   const rig = store.rig;
   const perSide = <T>(f: (s: Side) => T): Record<Side, T> => ({ left: f("left"), right: f("right") });
   return {
     version: 1,
     /** DOF list: accessible slider names are `${joint} ${dof}`; ranges in degrees. */
-    dofs: () => model.joints.flatMap((j) => j.dofs.map((d) => ({ joint: j.name, dof: d.name, min: (d.min * 180) / Math.PI, max: (d.max * 180) / Math.PI }))),
-    pose: () => poseToJson(model, store.doc.pose),
+    dofs: () => store.model.joints.flatMap((j) => j.dofs.map((d) => ({ joint: j.name, dof: d.name, min: (d.min * 180) / Math.PI, max: (d.max * 180) / Math.PI }))),
+    pose: () => poseToJson(store.model, store.doc.pose),
     /** Angles in radians in `Pose.angles` order (exact, for comparisons). */
     angles: () => Array.from(store.doc.pose.angles),
-    joints: () => Object.fromEntries(model.joints.map((j) => [j.name, v3(rig.fk.worldPosition[j.index])])),
-    landmarks: () => Object.fromEntries(model.landmarks.map((l) => [l.name, v3(rig.fk.landmarkPosition[l.index])])),
+    joints: () => Object.fromEntries(store.model.joints.map((j) => [j.name, v3(rig.fk.worldPosition[j.index])])),
+    landmarks: () => Object.fromEntries(store.model.landmarks.map((l) => [l.name, v3(rig.fk.landmarkPosition[l.index])])),
     articulators: () => perSide((s) => v3(rig.articulatorPosition[s])),
     /** The penetration report of the pose as shown (`penetrations`, depth in mm). */
-    penetrations: () => penetrations(model, store.doc.pose, rig.fk),
+    penetrations: () => penetrations(store.model, store.doc.pose, rig.fk),
     settings: () => structuredClone(store.doc.arms),
     /** The articulator each arm uses: joint name and offset in that joint's frame. */
-    articulatorRefs: () => perSide((s) => ({ joint: model.joints[rig.ik[s].articulator.joint].name, offset: v3(rig.ik[s].articulator.offset), landmark: rig.ik[s].articulator.landmark ?? null })),
+    articulatorRefs: () => perSide((s) => ({ joint: store.model.joints[rig.ik[s].articulator.joint].name, offset: v3(rig.ik[s].articulator.offset), landmark: rig.ik[s].articulator.landmark ?? null })),
     ik: () =>
       perSide((s) => {
         const ik = rig.ik[s];
@@ -69,10 +70,10 @@ export function createDevHook(app: App) {
       viewport.refreshRect();
       const tag = app.pointer.handleAt(x, y);
       viewport.rayAt(x, y);
-      const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];
+      const hit = viewport.raycaster.intersectObjects(app.figureSlot.pickables, false)[0];
       return {
         handle: tag ? `${tag.side} ${tag.handle}` : null,
-        joint: hit ? model.joints[hit.object.userData.joint as number].name : null,
+        joint: hit ? store.model.joints[hit.object.userData.joint as number].name : null,
         point: hit ? (hit.point.toArray() as V3) : null,
       };
     },
@@ -102,6 +103,8 @@ export function createDevHook(app: App) {
     },
     /** The default figure: face morphs, gaze, camera, landmark-to-surface distances (figureDevHook.ts). */
     figure: createFigureDevHook(app),
+    /** The avatar shown (avatarDevHook.ts): which file, and where its own bones are. */
+    avatar: createAvatarDevHook(app),
   };
 }
 

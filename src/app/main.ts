@@ -2,10 +2,13 @@
 import { createApp } from "./app.ts";
 import { createDevHook } from "./devHook.ts";
 import { mountTimeline } from "./timeline/mountTimeline.ts";
+import { AvatarFiles } from "./ui/avatarFiles.ts";
 import "./styles.css";
 
 const host = document.getElementById("app");
 if (!host) throw new Error("index.html: missing <div id=\"app\">");
 const app = createApp(host);
+// Before the timeline: its drop handler takes any file; an avatar file stops at this one first.
+new AvatarFiles(app);
 mountTimeline(app);
 if (import.meta.env.DEV || import.meta.env.MODE === "test") window.__elbowroom = createDevHook(app);

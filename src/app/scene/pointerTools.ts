@@ -67,7 +67,7 @@ export class PointerTools {
 
   constructor(
     private readonly viewport: Viewport,
-    private readonly figure: Figure,
+    private readonly figure: Pick<Figure, "pickables">,
     private readonly handles: IkHandles,
     private readonly store: DocumentStore,
     private readonly ui: UiState,

@@ -46,13 +46,19 @@ export class DocumentStore {
   private ctx: EditContext;
 
   constructor(
-    readonly model: BodyModel,
+    model: BodyModel,
     readonly rig: Rig,
     doc: AppDocument,
   ) {
     this.current = doc;
-    this.ctx = { model, doc, rig };
+    if (rig.model !== model) throw new Error("store: the rig is made for another model");
+    this.ctx = contextOf(doc, rig);
     rig.settle(doc);
+  }
+
+  /** The body model on screen: the rig's (it follows the document's project, see Rig.modelOf). */
+  get model(): BodyModel {
+    return this.rig.model;
   }
 
   get doc(): AppDocument {
@@ -125,7 +131,7 @@ export class DocumentStore {
     this.undoStack.length = 0;
     this.redoStack.length = 0;
     this.current = doc;
-    this.ctx = { model: this.model, doc, rig: this.rig };
+    this.ctx = contextOf(doc, this.rig);
     this.rig.settle(doc);
     this.notify("load", label, false);
   }
@@ -167,7 +173,7 @@ export class DocumentStore {
   /** Snapshots stay immutable: the live document is always a copy. No re-solve: the pose is exact. */
   private restoreInPlace(snapshot: AppDocument): void {
     this.current = cloneDocument(snapshot);
-    this.ctx = { model: this.model, doc: this.current, rig: this.rig };
+    this.ctx = contextOf(this.current, this.rig);
     this.rig.evaluate(this.current);
   }
 
@@ -178,6 +184,17 @@ export class DocumentStore {
     c.temporary = temporary;
     for (let i = 0; i < this.listeners.length; i++) this.listeners[i](c);
   }
+}
+
+/** An edit's context; its model is the rig's at the time the edit runs. */
+function contextOf(doc: AppDocument, rig: Rig): EditContext {
+  return {
+    get model() {
+      return rig.model;
+    },
+    doc,
+    rig,
+  };
 }
 
 class TransactionImpl implements Transaction {

@@ -19,9 +19,10 @@ import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.t
 import { FieldError } from "../../core/fieldError.ts";
 
 export class Rig {
-  readonly fk: FkData;
-  readonly chains: Readonly<Record<Side, ArmChain>>;
-  readonly ik: Readonly<Record<Side, ArmIk>>;
+  /** The FK data, arm chains and IK state of `model`: replaced together when the model is (`useModel`). */
+  fk: FkData;
+  chains: Readonly<Record<Side, ArmChain>>;
+  ik: Readonly<Record<Side, ArmIk>>;
   /** World position of each arm's articulator, from the last settle. */
   readonly articulatorPosition: Readonly<Record<Side, Vec3>>;
   /**
@@ -36,10 +37,15 @@ export class Rig {
   /** "avoid": IK solves keep the upper arms and forearms outside the torso, neck and head (UI setting, not undone). */
   collisions: CollisionMode = "ignore";
   private readonly held: Record<Side, boolean> = { left: false, right: false };
-  private readonly cache = new WeakMap<ArticulatorRef, Articulator>();
+  private cache = new WeakMap<ArticulatorRef, Articulator>();
   private readonly scratch = vec3();
+  /**
+   * Where the body model comes from (the avatar session: the document's project decides which
+   * body is shown). Asked at every evaluate; must return the same object while nothing changed.
+   */
+  modelOf: ((doc: AppDocument) => BodyModel) | null = null;
 
-  constructor(readonly model: BodyModel) {
+  constructor(public model: BodyModel) {
     this.fk = createFkData(model);
     this.chains = { left: createArmChain(model, "left"), right: createArmChain(model, "right") };
     this.ik = {
@@ -93,8 +99,22 @@ export class Rig {
     return i === undefined ? -1 : this.model.landmarks[i].joint;
   }
 
+  /** Makes `model` the body everything is derived from (an avatar opened, or closed by undo). */
+  useModel(model: BodyModel): void {
+    if (model === this.model) return;
+    this.model = model;
+    this.fk = createFkData(model);
+    this.chains = { left: createArmChain(model, "left"), right: createArmChain(model, "right") };
+    this.ik = {
+      left: createArmIk("left", createArticulator(model, "left", "leftIndexTip")),
+      right: createArmIk("right", createArticulator(model, "right", "rightIndexTip")),
+    };
+    this.cache = new WeakMap();
+  }
+
   /** FK, then both arms recovered from the pose. Leaves the pose untouched. */
   evaluate(doc: AppDocument): void {
+    if (this.modelOf) this.useModel(this.modelOf(doc));
     forwardKinematics(this.model, doc.pose, this.fk);
     this.recoverBoth(doc);
   }

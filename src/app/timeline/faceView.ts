@@ -12,7 +12,8 @@ import type { TimelineState } from "./timelineState.ts";
 
 export class FaceView {
   readonly driver: MorphFaceDriver;
-  private readonly evaluator: FaceEvaluator;
+  private evaluator: FaceEvaluator;
+  private slotVersion = 0;
   readonly frame: FaceFrame = createFaceFrame();
   private readonly viewer = new Float64Array(3);
   /** The notice for expressions the figure lacks (null when it has them all). */
@@ -23,8 +24,8 @@ export class FaceView {
     private readonly app: App,
     private readonly state: TimelineState,
   ) {
-    this.driver = new MorphFaceDriver(app.figure.root);
-    this.evaluator = createFaceEvaluator(app.model);
+    this.driver = new MorphFaceDriver(app.figureSlot.root);
+    this.evaluator = createFaceEvaluator(app.store.model);
     state.subscribe((changed) => {
       if (changed.has("time")) this.show();
     });
@@ -44,6 +45,13 @@ export class FaceView {
   }
 
   show(): void {
+    const slot = this.app.figureSlot;
+    if (slot.version !== this.slotVersion) {
+      // Another body is shown (an avatar opened, or undone): its meshes, eyes and landmarks.
+      this.slotVersion = slot.version;
+      this.driver.rescan();
+      this.evaluator = createFaceEvaluator(this.app.store.model);
+    }
     const { project } = playableProject(this.app.store.doc.project);
     const cam = this.app.viewport.camera.position;
     this.viewer[0] = cam.x;
@@ -52,7 +60,10 @@ export class FaceView {
     evaluateFace(project.face, this.state.value.time, this.app.store.rig.fk, this.viewer, this.evaluator, this.frame);
     const g = this.frame.gaze;
     this.driver.apply(this.frame.weights, g.active ? g : null);
-    this.notice = missingExpressionsNotice(missingExpressions(project.face, this.driver.expressions), "The figure");
+    // A VRM avatar's face goes through three-vrm (its expressions, its look-at).
+    slot.showFace(this.frame.weights, g.active ? g : null);
+    const available = slot.avatar?.expressionNames() ?? this.driver.expressions;
+    this.notice = missingExpressionsNotice(missingExpressions(project.face, available), slot.avatar ? "The avatar" : "The figure");
     this.app.viewport.requestRender();
     for (const l of this.listeners) l();
   }

@@ -13,9 +13,9 @@ import mother from "../../../examples/signs/mother.json";
 import thankYou from "../../../examples/signs/thank-you.json";
 import whQuestion from "../../../examples/signs/wh-question.json";
 import yesNoQuestion from "../../../examples/signs/yes-no-question.json";
-import { type ProjectJson, projectFromJson, projectToJson, parseProject, serializeProject } from "../../formats/projectDocument.ts";
+import { type ProjectJson, projectFromJson, parseProject, serializeProject } from "../../formats/projectDocument.ts";
 import type { RetargetReport } from "../../animation/retarget.ts";
-import { type OpenedProject, openOnFigure } from "./retargetOnOpen.ts";
+import type { OpenedProject } from "./retargetOnOpen.ts";
 import type { Pose } from "../../core/pose.ts";
 import type { App } from "../app.ts";
 import { askUser } from "../ui/confirmDialog.ts";
@@ -89,7 +89,7 @@ export class ProjectFiles {
       void this.openFile(f);
     });
     const examples = app.menuBar.menu("Examples");
-    for (const ex of EXAMPLES) examples.add(ex.name, () => void this.open(projectToJson(projectFromJson(ex.json)), `example ${ex.name}`, { fromFile: true }));
+    for (const ex of EXAMPLES) examples.add(ex.name, () => void this.open(app.avatars.place(projectFromJson(ex.json), `example ${ex.name}`, app.store.doc.project).json, `example ${ex.name}`, { fromFile: true }));
   }
 
   /** Saves the project with the main view's camera (a view setting: recorded, not an edit). */
@@ -126,7 +126,7 @@ export class ProjectFiles {
   async openText(text: string, name: string): Promise<boolean> {
     let opened: OpenedProject;
     try {
-      opened = openOnFigure(parseProject(text), this.app.store.model, name);
+      opened = this.app.avatars.place(parseProject(text), name, this.app.store.doc.project);
     } catch (e) {
       this.show(`Could not open ${name}: ${(e as Error).message}. Your work is unchanged.`);
       return false;

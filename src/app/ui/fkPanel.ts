@@ -29,7 +29,7 @@ export function fkControl(store: DocumentStore, dof: number, label: string, capt
     edit: setAngle,
     payload: (v) => {
       // With joint limits on, the slider stops where the joint meets them (the shoulder's cone too).
-      payload.value = store.rig.limits === "clamp" ? stopAtLimit(model, store.doc.pose, dof, v / DEG) : v / DEG;
+      payload.value = store.rig.limits === "clamp" ? stopAtLimit(store.model, store.doc.pose, dof, v / DEG) : v / DEG;
       return payload;
     },
     read: () => store.doc.pose.angles[dof] * DEG,
