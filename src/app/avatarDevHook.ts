@@ -9,7 +9,7 @@ import type { App } from "./app.ts";
 type V3 = [number, number, number];
 
 export function createAvatarDevHook(app: App) {
-  const { figureSlot, avatars, store } = app;
+  const { figureSlot, avatars, store, viewport } = app;
   const _v = new THREE.Vector3();
   return {
     /** The avatar file shown, or null (the default figure, possibly with recorded proportions). */
@@ -36,6 +36,11 @@ export function createAvatarDevHook(app: App) {
         out[name] = [_v.x, _v.y, _v.z];
       }
       return out;
+    },
+    /** The name of the pick mesh a press at a page pixel hits (avatar pick meshes end in `-pick-<joint>`), or null. */
+    hitMesh: (x: number, y: number): string | null => {
+      viewport.rayAt(x, y);
+      return viewport.raycaster.intersectObjects(figureSlot.pickables, false)[0]?.object.name ?? null;
     },
     /** three-vrm's expression weights and look-at yaw/pitch (degrees, three-vrm's signs), or null. */
     vrmFace: () => {

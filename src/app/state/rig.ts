@@ -124,6 +124,17 @@ export class Rig {
    * hand goes after that hand's arm), then everything is evaluated.
    */
   settle(doc: AppDocument): void {
+    if (this.modelOf) {
+      // An edit that changes the body (an avatar opened, a project on another body) keeps the
+      // pose's angles — they mean the same on every body — and moves the hips from the old
+      // body's rest to the new one's. (Undo and redo restore snapshots made on their own body.)
+      const next = this.modelOf(doc);
+      if (next !== this.model) {
+        const a = this.model.joints[0].offset, b = next.joints[0].offset, r = doc.pose.rootPosition;
+        for (let i = 0; i < 3; i++) r[i] = b[i] + (r[i] - a[i]);
+        this.useModel(next);
+      }
+    }
     this.evaluate(doc);
     const leftFirst = this.boundToHand(doc, "right", "left");
     this.followBinding(doc, leftFirst ? "left" : "right");

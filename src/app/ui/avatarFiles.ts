@@ -86,7 +86,7 @@ export class AvatarFiles {
       const placed = avatars.placeOnAvatar(projectFromJson(store.doc.project), avatar, "The project");
       avatars.add(avatar);
       store.openTransaction?.discard();
-      store.apply(openAvatarEdit, { project: placed.json, model: avatar.avatar.model });
+      store.apply(openAvatarEdit, { project: placed.json });
     } catch (e) {
       return this.fail(`Could not open avatar ${name}: ${(e as Error).message}. Your work is unchanged.`);
     }
