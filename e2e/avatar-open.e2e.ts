@@ -234,6 +234,62 @@ describe("projects and the avatar", () => {
   });
 });
 
+describe("face keys on a VRM avatar (three-vrm expressions and look-at)", () => {
+  const RAD = 180 / Math.PI;
+  const faceData = async () => ({
+    weights: JSON.parse((await page.locator(".face-timeline").getAttribute("data-weights")) ?? "{}") as Record<string, number>,
+    gaze: JSON.parse((await page.locator(".face-timeline").getAttribute("data-gaze")) ?? "{}") as { active: boolean; left: [number, number]; right: [number, number] },
+  });
+  async function keyExpression(name: string, weight: number): Promise<void> {
+    await page.getByRole("combobox", { name: "expression", exact: true }).fill(name);
+    await page.getByRole("slider", { name: "expression weight" }).fill(String(weight));
+    await page.getByRole("button", { name: "Key expression" }).click();
+    await settled(page);
+  }
+  async function scrubTo(time: number): Promise<void> {
+    const box = (await page.locator(".timeline-ruler").boundingBox())!;
+    await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
+    await settled(page);
+  }
+
+  it("expression keys set three-vrm's expression weights as the timeline evaluates them; a gaze key sets its look-at (yaw, pitch negated) and its lookLeft/Right weights; an expression it lacks is named", async () => {
+    await page.setInputFiles('input[aria-label="open avatar file"]', { name: "faces.vrm", mimeType: "application/octet-stream", buffer: withVrmFace(await avatarBytes("vrm1")) });
+    await page.locator(".avatar-status").waitFor({ state: "visible" });
+    await settled(page);
+    expect(Object.keys((await hook((h) => h.avatar.vrmFace()))!.weights).sort()).toEqual(["aa", "happy", "lookDown", "lookLeft", "lookRight", "lookUp"]);
+    await scrubTo(0);
+    await keyExpression("happy", 0);
+    await keyExpression("aa", 1);
+    await scrubTo(0.5);
+    await keyExpression("happy", 1);
+    await scrubTo(0.25);
+    const { weights } = await faceData();
+    expect(weights.happy).toBeGreaterThan(0.05);
+    expect(weights.happy).toBeLessThan(0.95);
+    const vrm = (await hook((h) => h.avatar.vrmFace()))!;
+    expect(vrm.weights.happy).toBeCloseTo(weights.happy, 6); // three-vrm stores float weights
+    expect(vrm.weights.aa).toBe(1);
+    expect(await page.locator(".face-notice").textContent()).toBe("");
+
+    // Gaze at the right hand: three-vrm's look-at gets the eyes' mean yaw and pitch (degrees; its pitch is down-positive).
+    await page.getByRole("combobox", { name: "gaze target" }).selectOption("right hand");
+    await page.getByRole("button", { name: "Key gaze" }).click();
+    await settled(page);
+    const { gaze } = await faceData();
+    expect(gaze.active).toBe(true);
+    const yaw = ((gaze.left[0] + gaze.right[0]) / 2) * RAD, pitch = ((gaze.left[1] + gaze.right[1]) / 2) * RAD;
+    expect(Math.abs(yaw)).toBeGreaterThan(1);
+    const face = (await hook((h) => h.avatar.vrmFace()))!;
+    expect(face.lookAt!.yaw).toBeCloseTo(yaw, 9);
+    expect(face.lookAt!.pitch).toBeCloseTo(-pitch, 9);
+    // The hand is to the avatar's right: an expression-type look-at turns that into lookRight.
+    expect(face.weights.lookRight + face.weights.lookLeft).toBeGreaterThan(0.01);
+
+    await keyExpression("browRaise", 1);
+    expect(await page.locator(".face-notice").textContent()).toMatch(/The avatar has no expression "browRaise"/);
+  });
+});
+
 describe("bad avatar files", () => {
   async function workState() {
     return { angles: await hook((h) => h.angles()), history: await hook((h) => h.history()), keys: await page.locator(".key-marker").count(), stature: await hook((h) => h.avatar.stature()) };
@@ -287,6 +343,25 @@ describe("bad avatar files", () => {
     expect(await workState()).toEqual(before);
   });
 });
+
+/** The VRM 1.0 file with expressions happy, aa and the look-at ones (no binds) and an expression-type look-at. */
+function withVrmFace(glb: Buffer): Buffer {
+  const jsonLength = glb.readUInt32LE(12);
+  const json = JSON.parse(glb.subarray(20, 20 + jsonLength).toString("utf8"));
+  const preset = Object.fromEntries(["happy", "aa", "lookUp", "lookDown", "lookLeft", "lookRight"].map((n) => [n, {}]));
+  json.extensions.VRMC_vrm.expressions = { preset };
+  json.extensions.VRMC_vrm.lookAt = { type: "expression", offsetFromHeadBone: [0, 0.06, 0], rangeMapHorizontalInner: { inputMaxValue: 90, outputScale: 1 }, rangeMapHorizontalOuter: { inputMaxValue: 90, outputScale: 1 }, rangeMapVerticalDown: { inputMaxValue: 90, outputScale: 1 }, rangeMapVerticalUp: { inputMaxValue: 90, outputScale: 1 } };
+  let text = Buffer.from(JSON.stringify(json), "utf8");
+  text = Buffer.concat([text, Buffer.alloc((4 - (text.length % 4)) % 4, 0x20)]);
+  const rest = glb.subarray(20 + jsonLength);
+  const header = Buffer.alloc(20);
+  header.writeUInt32LE(0x46546c67, 0);
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(20 + text.length + rest.length, 8);
+  header.writeUInt32LE(text.length, 12);
+  header.writeUInt32LE(0x4e4f534a, 16);
+  return Buffer.concat([header, text, rest]);
+}
 
 /** A glTF binary with one box mesh and no skeleton, written by three's GLTFExporter here. */
 async function cubeGlb(): Promise<Buffer> {

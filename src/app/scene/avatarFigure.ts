@@ -87,8 +87,9 @@ export class AvatarFigure implements ShownFigure {
     // Weights not in the sample go back to 0 (a key removed, or the time moved past it).
     if (manager) for (const e of manager.expressions) if (!(e.expressionName in weights)) manager.setValue(e.expressionName, 0);
     const missing = applyFaceToVrm(vrm, { expressions: weights, lookAt });
-    manager?.update();
+    // Look-at first: an expression-type look-at sets lookLeft/… weights, which the manager then applies.
     vrm.lookAt?.update(0);
+    manager?.update();
     return missing;
   }
 
