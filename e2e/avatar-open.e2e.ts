@@ -339,7 +339,7 @@ describe("bad avatar files", () => {
     });
     const message = page.locator(".avatar-message");
     await message.waitFor({ state: "visible" });
-    expect(await message.textContent()).toMatch(/^Could not open avatar huge\.vrm: too large: 101\.0 MiB, the limit is 100 MiB\. Your work is unchanged\./);
+    expect(await message.textContent()).toMatch(/^Could not open avatar huge\.vrm: too large: 101\.0 MiB, the limit is 100 MiB \(refused before reading it\)\. Your work is unchanged\./);
     expect(await workState()).toEqual(before);
   });
 });

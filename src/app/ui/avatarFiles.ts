@@ -62,7 +62,7 @@ export class AvatarFiles {
   /** Opens an avatar file; every failure shows its message and leaves the work as it was. */
   async openFile(file: File): Promise<boolean> {
     if (file.size > MAX_AVATAR_BYTES) {
-      return this.fail(`Could not open avatar ${file.name}: too large: ${(file.size / 2 ** 20).toFixed(1)} MiB, the limit is ${MAX_AVATAR_BYTES / 2 ** 20} MiB. Your work is unchanged.`);
+      return this.fail(`Could not open avatar ${file.name}: too large: ${(file.size / 2 ** 20).toFixed(1)} MiB, the limit is ${MAX_AVATAR_BYTES / 2 ** 20} MiB (refused before reading it). Your work is unchanged.`);
     }
     let bytes: ArrayBuffer;
     try {
