@@ -120,7 +120,7 @@ describe("opening an avatar", () => {
     expect((await hook((h) => h.avatar.shown()))?.name).toBe("vrm1-tpose.vrm");
   });
 
-  it("VRM 0.x (facing −Z in its file) dropped on the page: shown facing +Z, bones on FK, the articulator picked on its hand's skinned mesh", async () => {
+  it("VRM 0.x (facing −Z in its file) dropped on the page: shown facing +Z, bones on FK, the articulator picked on its hand's skinned mesh, the target snapped to its chin and following it", async () => {
     await drop(fileName("vrm0"), await avatarBytes("vrm0"));
     await page.locator(".avatar-status").waitFor({ state: "visible" });
     await settled(page);
@@ -147,6 +147,17 @@ describe("opening an avatar", () => {
     // The new articulator is the clicked point on the avatar's skin (hit point), within 0.1 mm.
     expect(dist(await hook((h) => h.articulators().right), hit.point!)).toBeLessThan(1e-4);
     expect((await hook((h) => h.history())).undoLabel).toBe("Set articulator");
+    // Snap the target to the avatar's chin landmark: the picked point goes onto it, and follows when the neck bends.
+    await page.getByRole("combobox", { name: "right snap target" }).selectOption("chin");
+    await settled(page);
+    expect((await hook((h) => h.ik())).right.status).toBe("ok");
+    expect(dist(await hook((h) => h.articulators().right), (await hook((h) => h.landmarks())).chin)).toBeLessThan(1e-3);
+    await page.getByRole("slider", { name: "neck flexion", exact: true }).fill("15");
+    await settled(page);
+    const after = await hook((h) => h.landmarks());
+    expect(dist(after.chin, lm.chin)).toBeGreaterThan(0.005);
+    expect(dist(await hook((h) => h.articulators().right), after.chin)).toBeLessThan(1e-3);
+    expect(await bonesOffFk()).toBeLessThan(1e-5);
   });
 
   it("Mixamo glb: key a pose, change it, play: the avatar plays the keyed angles and its bones follow", async () => {
