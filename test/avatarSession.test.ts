@@ -87,3 +87,15 @@ describe("avatar session", () => {
     expect(Math.max(...placed.report!.contacts.map((c) => c.worstActiveMm))).toBeLessThan(1);
   });
 });
+
+describe("a whole pose opened with a project (an autosave)", () => {
+  it("keeps its hips when the project's body differs from the one on screen (the pose was made on that body)", () => {
+    const { session, store } = setup();
+    session.add(child);
+    const json = session.placeOnAvatar(projectFromJson(store.doc.project), child, "p").json;
+    const pose = { rootPosition: Float64Array.from([0.01, 0.7, -0.02]), rootRotation: store.doc.pose.rootRotation.slice(), angles: store.doc.pose.angles.slice() };
+    store.apply(openProjectEdit, { project: json, pose });
+    expect(store.model).toBe(child.avatar.model);
+    expect(Array.from(store.doc.pose.rootPosition)).toEqual([0.01, 0.7, -0.02]);
+  });
+});

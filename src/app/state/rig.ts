@@ -44,6 +44,8 @@ export class Rig {
    * body is shown). Asked at every evaluate; must return the same object while nothing changed.
    */
   modelOf: ((doc: AppDocument) => BodyModel) | null = null;
+  /** Set by an edit that writes a whole pose made on the body it opens (an autosave): the next settle keeps its hips. */
+  poseOnNewBody = false;
 
   constructor(public model: BodyModel) {
     this.fk = createFkData(model);
@@ -131,10 +133,11 @@ export class Rig {
       const next = this.modelOf(doc);
       if (next !== this.model) {
         const a = this.model.joints[0].offset, b = next.joints[0].offset, r = doc.pose.rootPosition;
-        for (let i = 0; i < 3; i++) r[i] = b[i] + (r[i] - a[i]);
+        if (!this.poseOnNewBody) for (let i = 0; i < 3; i++) r[i] = b[i] + (r[i] - a[i]);
         this.useModel(next);
       }
     }
+    this.poseOnNewBody = false;
     this.evaluate(doc);
     const leftFirst = this.boundToHand(doc, "right", "left");
     this.followBinding(doc, leftFirst ? "left" : "right");

@@ -16,8 +16,11 @@ export interface OpenPayload {
 export const openProjectEdit = defineEdit<OpenPayload>({
   name: "project.open",
   label: "Open project",
-  apply({ doc }, { project, pose }) {
+  apply({ doc, rig }, { project, pose }) {
     doc.project = project;
-    if (pose) copyPose(doc.pose, pose);
+    if (pose) {
+      copyPose(doc.pose, pose);
+      rig.poseOnNewBody = true; // the pose was made on the project's body: its hips stay
+    }
   },
 });
