@@ -13,6 +13,8 @@ import { type CameraPreset, UiState } from "./state/uiState.ts";
 import { closeUpPlacement, isCloseUp } from "./scene/closeUps.ts";
 import { Figure } from "./scene/figure.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
+import { frameSelection } from "./scene/frameSelection.ts";
+import { MoveGizmo } from "./scene/moveGizmo.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
 import { RotateGizmo } from "./scene/rotateGizmo.ts";
 import { SplitViewLabels } from "./scene/splitViewLabels.ts";
@@ -67,6 +69,7 @@ export function createApp(host: HTMLElement): App {
   const pointer = new PointerTools(viewport, figure, handles, store, ui);
   const gizmo = new RotateGizmo(viewport, store, ui);
   pointer.blockers.push(() => gizmo.hovered);
+  pointer.moveGizmo = new MoveGizmo(viewport, store, ui);
 
   const menuBar = new MenuBar(["File", "Examples"]);
   menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(model, store.doc.pose), null, 2))));
@@ -103,6 +106,14 @@ export function createApp(host: HTMLElement): App {
       ui.update({ pickMode: "select", helpOpen: false });
     },
     preset,
+    frame: () => frameSelection(viewport, store, ui),
+    move: () => void pointer.grab(ui.value.activeArm),
+    confirm: () => void pointer.confirmDrag(),
+    moving: () => pointer.dragging,
+    rotate: () => {
+      if (ui.value.selectedJoint < 0) showHint(status, "Select a joint first (click the body); then R rotates it.");
+      else ui.update({ gizmo: !ui.value.gizmo });
+    },
     split: () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }),
     mirror: () => guarded(() => store.apply(mirrorPose, {})),
     reset: () => guarded(() => store.apply(resetDocument, {})),

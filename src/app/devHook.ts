@@ -71,10 +71,17 @@ export function createDevHook(app: App) {
       viewport.rayAt(x, y);
       const hit = viewport.raycaster.intersectObjects(app.figure.pickables, false)[0];
       return {
-        handle: tag ? `${tag.side} ${tag.handle}` : null,
+        handle: tag ? (app.pointer.picked ? `${tag.side} move ${app.pointer.picked.name}` : `${tag.side} ${tag.handle}`) : null,
         joint: hit ? model.joints[hit.object.userData.joint as number].name : null,
         point: hit ? (hit.point.toArray() as V3) : null,
       };
+    },
+    /** The move gizmo: shown or not, its arm, each handle's world centre (and an arrow's tip), the highlighted handle. */
+    moveGizmo: () => ({ ...app.pointer.moveGizmo!.describe(), highlighted: app.pointer.moveGizmo!.highlightedName }),
+    /** The main camera: position, orbit target, view direction. */
+    camera: () => {
+      const c = viewport.camera;
+      return { position: c.position.toArray() as V3, target: viewport.controls.target.toArray() as V3, direction: c.getWorldDirection(new THREE.Vector3()).toArray() as V3 };
     },
     /** The plane of the last target/elbow drag and its grab offset. */
     lastDrag: () => ({

@@ -3,6 +3,11 @@
  * camera) or an elbow handle (around the shoulder–target axis), and clicks on the body that select
  * a joint, set the articulator or snap a target. A drag is one temporary transaction: committed on
  * release, discarded on Escape. The move path allocates nothing.
+ *
+ * The move gizmo's handles (`moveGizmo.ts`) start a target drag held to a world axis (an arrow)
+ * or to a world plane (a square: the third coordinate is kept exactly). `grab` starts the same
+ * drag from the keyboard (G): it follows the pointer without a button held, a click or Enter
+ * confirms, Esc or a right-click cancels.
  */
 import * as THREE from "three";
 import { isInHand } from "../../core/bodyModel.ts";
@@ -13,6 +18,7 @@ import { bindTarget, setArticulator, setElevation, setTarget } from "../state/ik
 import type { UiState } from "../state/uiState.ts";
 import type { Figure } from "./figure.ts";
 import type { HandleTag, IkHandles } from "./ikHandles.ts";
+import type { MoveGizmo, MoveHandle } from "./moveGizmo.ts";
 import type { Viewport } from "./viewport.ts";
 
 const _hit = new THREE.Vector3();
@@ -64,6 +70,16 @@ export class PointerTools {
   private readonly elbowRadial0 = new THREE.Vector3();
   /** While any of these says true (e.g. the pointer is over the rotate gizmo), presses are left to others. */
   readonly blockers: (() => boolean)[] = [];
+  /** The move gizmo whose handles this drags (set by the app). */
+  moveGizmo: MoveGizmo | null = null;
+  /** The gizmo handle the last `handleAt` found (null: the target itself, an elbow, nothing). */
+  picked: MoveHandle | null = null;
+  /** The world axis normal to the plane a gizmo square drag keeps (−1: none). */
+  private planeAxis = -1;
+  /** A keyboard move (G): follows the pointer with no button held. */
+  private modal = false;
+  private hoverX = Number.NaN;
+  private hoverY = Number.NaN;
 
   constructor(
     private readonly viewport: Viewport,
@@ -78,6 +94,8 @@ export class PointerTools {
     el.addEventListener("pointermove", this.onMove);
     el.addEventListener("pointerup", this.onUp);
     el.addEventListener("pointercancel", this.onCancel);
+    // A right-click cancels a keyboard move; the canvas has no context menu of its own to offer.
+    el.addEventListener("contextmenu", (e) => e.preventDefault());
   }
 
   get dragging(): boolean {
@@ -93,12 +111,21 @@ export class PointerTools {
   }
 
   private readonly onDown = (e: PointerEvent): void => {
+    if (this.modal) {
+      // A keyboard move: a click confirms it, a right-click cancels it; neither orbits or picks.
+      e.stopPropagation();
+      e.preventDefault();
+      if (e.button === 0) this.confirmDrag();
+      else if (e.button === 2) this.cancelDrag();
+      return;
+    }
     if (e.button !== 0 || this.tx) return;
     for (const b of this.blockers) if (b()) return;
     const tag = this.handleAt(e.clientX, e.clientY);
     const cam = this.viewport.rayAt(e.clientX, e.clientY);
     if (tag) {
-      this.startDrag(e, tag, cam);
+      e.stopPropagation();
+      this.startDrag(e.clientX, e.clientY, e.pointerId, tag, cam);
       return;
     }
     const ray = this.viewport.raycaster;
@@ -117,6 +144,7 @@ export class PointerTools {
     const view = this.viewport.viewAt(clientX);
     let best: HandleTag | null = null;
     let bestDist = HANDLE_PICK_PX;
+    this.picked = null;
     for (const side of SIDES) {
       const t = this.store.rig.shownTarget[side];
       const p = this.viewport.project(_w.set(t[0], t[1], t[2]), view);
@@ -128,6 +156,11 @@ export class PointerTools {
     }
     if (best) return best;
     this.viewport.rayAt(clientX, clientY);
+    const move = this.moveGizmo && view === 0 ? this.moveGizmo.pick() : null;
+    if (move) {
+      this.picked = move;
+      return this.moveGizmo!.side === "left" ? LEFT_TARGET : RIGHT_TARGET;
+    }
     const hit = this.viewport.raycaster.intersectObjects(this.handles.pickables, false)[0];
     return hit ? (hit.object.userData as HandleTag) : null;
   }
@@ -161,11 +194,11 @@ export class PointerTools {
     }
   }
 
-  private startDrag(e: PointerEvent, tag: HandleTag, cam: THREE.Camera): void {
-    e.stopPropagation();
+  private startDrag(clientX: number, clientY: number, pointerId: number, tag: HandleTag, cam: THREE.Camera): void {
     this.viewport.controls.enabled = false;
-    this.viewport.renderer.domElement.setPointerCapture(e.pointerId);
-    this.pointerId = e.pointerId;
+    if (pointerId >= 0) this.viewport.renderer.domElement.setPointerCapture(pointerId);
+    this.pointerId = pointerId;
+    const move = tag.handle === "target" ? this.picked : null;
     const rig = this.store.rig;
     const info = this.lastDrag;
     info.side = tag.side;
@@ -177,6 +210,8 @@ export class PointerTools {
       const el = rig.fk.worldPosition[rig.chains[tag.side].elbow];
       info.planePoint.set(el[0], el[1], el[2]);
     }
+    // A gizmo square: the drag plane is that world plane through the target.
+    if (move && move.normal >= 0) info.planeNormal.set(0, 0, 0).setComponent(move.normal, 1);
     this.plane.setFromNormalAndCoplanarPoint(info.planeNormal, info.planePoint);
     if (!this.viewport.raycaster.ray.intersectPlane(this.plane, _hit)) _hit.copy(info.planePoint);
     info.grabOffset.subVectors(info.planePoint, _hit);
@@ -187,8 +222,14 @@ export class PointerTools {
     this.dragStart.set(t[0], t[1], t[2]);
     this.pressRay.copy(this.viewport.raycaster.ray);
     this.axis = -1;
-    this.lastX = e.clientX;
-    this.lastY = e.clientY;
+    this.planeAxis = move ? move.normal : -1;
+    if (move && move.axis >= 0) {
+      this.axis = move.axis;
+      this.axisStart = this.alongAxis(this.pressRay) ?? 0;
+    }
+    this.moveGizmo?.highlight(move);
+    this.lastX = clientX;
+    this.lastY = clientY;
     this.ui.update({ activeArm: tag.side });
     this.tx = this.store.begin(tag.handle === "target" ? setTarget.label : setElevation.label);
   }
@@ -207,6 +248,7 @@ export class PointerTools {
     if (!this.tx || this.lastDrag.kind !== "target") return false;
     this.axis = this.axis === axis ? -1 : axis;
     if (this.axis >= 0) this.axisStart = this.alongAxis(this.pressRay) ?? 0;
+    this.moveGizmo?.highlightAxis(this.axis);
     this.dragTo(this.lastX, this.lastY);
     return true;
   }
@@ -231,7 +273,41 @@ export class PointerTools {
     return out.copy(_c).addScaledVector(_u, -_c.dot(_u));
   }
 
+  /**
+   * G: move the active arm's target with the pointer, no button held, from where the pointer is
+   * (or the target's own place on screen when the pointer has not been over the view). X / Y / Z
+   * hold it to an axis; a click or Enter confirms, Esc or a right-click cancels.
+   */
+  grab(side: Side): boolean {
+    if (this.tx || this.store.inTransaction || this.viewport.currentLayout !== "single") return false;
+    this.viewport.refreshRect();
+    const t = this.store.rig.shownTarget[side];
+    let x = this.hoverX, y = this.hoverY;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) ({ x, y } = this.viewport.project(_w.set(t[0], t[1], t[2])));
+    this.picked = null;
+    const cam = this.viewport.rayAt(x, y);
+    this.startDrag(x, y, -1, side === "left" ? LEFT_TARGET : RIGHT_TARGET, cam);
+    this.modal = true;
+    this.viewport.renderer.domElement.ownerDocument.addEventListener("pointermove", this.onModalMove);
+    return true;
+  }
+
+  /** Enter or a click during a keyboard move: keep it (one undo step). */
+  confirmDrag(): boolean {
+    if (!this.tx) return false;
+    this.tx.commit();
+    this.end();
+    return true;
+  }
+
+  private readonly onModalMove = (e: PointerEvent): void => {
+    if (this.modal) this.dragTo(e.clientX, e.clientY);
+  };
+
   private readonly onMove = (e: PointerEvent): void => {
+    this.hoverX = e.clientX;
+    this.hoverY = e.clientY;
+    if (this.modal) return; // the document's listener moves it
     if (!this.tx) {
       if (e.buttons === 0) this.hover(e);
       return;
@@ -266,6 +342,8 @@ export class PointerTools {
       p.target[0] = _hit.x;
       p.target[1] = _hit.y;
       p.target[2] = _hit.z;
+      // A gizmo square keeps its normal's coordinate exactly (the intersection is only close).
+      if (this.planeAxis >= 0) p.target[this.planeAxis] = this.dragStart.getComponent(this.planeAxis);
       this.tx.apply(setTarget, p);
     } else {
       _hit.add(info.grabOffset);
@@ -284,6 +362,7 @@ export class PointerTools {
   /** The cursor tells what a press would do: grab a handle, or pick on the body. */
   private hover(e: PointerEvent): void {
     const handle = this.handleAt(e.clientX, e.clientY) !== null;
+    this.moveGizmo?.highlight(this.picked);
     this.viewport.rayAt(e.clientX, e.clientY);
     const ray = this.viewport.raycaster;
     let cursor = "";
@@ -309,6 +388,10 @@ export class PointerTools {
     if (this.pointerId >= 0 && el.hasPointerCapture(this.pointerId)) el.releasePointerCapture(this.pointerId);
     this.pointerId = -1;
     this.tx = null;
+    if (this.modal) el.ownerDocument.removeEventListener("pointermove", this.onModalMove);
+    this.modal = false;
+    this.planeAxis = -1;
+    this.moveGizmo?.highlight(null);
     this.viewport.controls.enabled = this.viewport.currentLayout === "single";
   }
 }

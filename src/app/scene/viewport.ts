@@ -82,6 +82,11 @@ export class Viewport {
     this.resize();
   }
 
+  /** The canvas's height in page pixels, as of the last refresh (no layout read). */
+  get viewHeight(): number {
+    return this.rect[3];
+  }
+
   get currentLayout(): ViewLayout {
     return this.layout;
   }

@@ -20,6 +20,8 @@ export interface UiFields {
   pickMode: PickMode;
   helpOpen: boolean;
   gizmo: boolean;
+  /** The move gizmo (axis arrows and plane squares) on the active arm's target. */
+  moveGizmo: boolean;
 }
 
 export type UiListener = (changed: ReadonlySet<keyof UiFields>) => void;
@@ -33,6 +35,7 @@ export class UiState {
     pickMode: "select",
     helpOpen: false,
     gizmo: false,
+    moveGizmo: true,
   };
   private readonly listeners: UiListener[] = [];
 

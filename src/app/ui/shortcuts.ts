@@ -1,4 +1,6 @@
 /** Keyboard shortcuts: one table that both the key handler and the help overlay read. */
+import type { CameraPreset } from "../state/uiState.ts";
+
 export interface Shortcut {
   /** As shown in the help, e.g. "Ctrl+Shift+Z". */
   readonly keys: string;
@@ -12,7 +14,17 @@ export interface ShortcutActions {
   undo(): void;
   redo(): void;
   escape(): void;
-  preset(name: "front" | "side" | "top" | "perspective"): void;
+  preset(name: CameraPreset): void;
+  /** F: frame the selection. */
+  frame(): void;
+  /** G: move the active arm's target with the pointer. */
+  move(): void;
+  /** Enter during a move: keep it. */
+  confirm(): void;
+  /** Whether a target move (a drag or G) is in progress. */
+  moving(): boolean;
+  /** R: the rotate gizmo on the selected joint, on / off. */
+  rotate(): void;
   split(): void;
   mirror(): void;
   reset(): void;
@@ -23,6 +35,17 @@ export interface ShortcutActions {
 }
 
 const ctrl = (e: KeyboardEvent) => e.ctrlKey || e.metaKey;
+
+/** The number keys of the views (1…7), with the older letter keys kept where they had one. */
+export const VIEW_KEYS: readonly (readonly [string, string, CameraPreset, string])[] = [
+  ["1", "", "front", "Front"],
+  ["2", "s", "side", "Side"],
+  ["3", "t", "top", "Top"],
+  ["4", "p", "perspective", "Perspective"],
+  ["5", "", "face", "Face close-up"],
+  ["6", "", "rightHand", "Right hand close-up"],
+  ["7", "", "leftHand", "Left hand close-up"],
+];
 const plain = (e: KeyboardEvent, key: string) => !ctrl(e) && !e.altKey && e.key.toLowerCase() === key;
 
 export function createShortcuts(a: ShortcutActions): Shortcut[] {
@@ -30,10 +53,21 @@ export function createShortcuts(a: ShortcutActions): Shortcut[] {
     { keys: "Ctrl+Z", description: "Undo", match: (e) => ctrl(e) && !e.shiftKey && e.key.toLowerCase() === "z", run: a.undo },
     { keys: "Ctrl+Shift+Z / Ctrl+Y", description: "Redo", match: (e) => ctrl(e) && ((e.shiftKey && e.key.toLowerCase() === "z") || e.key.toLowerCase() === "y"), run: a.redo },
     { keys: "Esc", description: "Cancel the drag (restores the pose), leave pick mode, close help", match: (e) => e.key === "Escape", run: a.escape },
-    { keys: "F", description: "Front view", match: (e) => plain(e, "f"), run: () => a.preset("front") },
-    { keys: "S", description: "Side view", match: (e) => plain(e, "s"), run: () => a.preset("side") },
-    { keys: "T", description: "Top view", match: (e) => plain(e, "t"), run: () => a.preset("top") },
-    { keys: "P", description: "Perspective view", match: (e) => plain(e, "p"), run: () => a.preset("perspective") },
+    ...VIEW_KEYS.map(([digit, letter, preset, label]) => ({
+      keys: letter ? `${digit} or ${letter.toUpperCase()}` : digit,
+      description: `${label} view`,
+      match: (e: KeyboardEvent) => plain(e, digit) || (letter !== "" && plain(e, letter)),
+      run: () => a.preset(preset),
+    })),
+    { keys: "F", description: "Frame the selection: the selected joint, or the active arm's target", match: (e) => plain(e, "f"), run: a.frame },
+    {
+      keys: "G",
+      description: "Move the active arm's target with the pointer (X / Y / Z: hold to an axis; click or Enter: keep; Esc or right-click: cancel)",
+      match: (e) => plain(e, "g") && !a.moving(),
+      run: a.move,
+    },
+    { keys: "Enter (moving)", description: "Keep the move", match: (e) => e.key === "Enter" && !ctrl(e) && a.moving(), run: a.confirm },
+    { keys: "R", description: "Rotate the selected joint: the rotate gizmo on / off", match: (e) => plain(e, "r") && !e.shiftKey, run: a.rotate },
     { keys: "V", description: "Split Front + Side view", match: (e) => plain(e, "v"), run: a.split },
     { keys: "M", description: "Mirror the pose left ↔ right", match: (e) => plain(e, "m"), run: a.mirror },
     { keys: "Shift+R", description: "Reset the pose", match: (e) => !ctrl(e) && e.shiftKey && e.key.toLowerCase() === "r", run: a.reset },

@@ -5,14 +5,14 @@ import type { CameraPreset, UiState } from "../state/uiState.ts";
 import { button, el } from "./dom.ts";
 import { guarded } from "./statusBar.ts";
 
-const VIEWS: [CameraPreset, string][] = [
-  ["front", "Front"],
-  ["side", "Side"],
-  ["top", "Top"],
-  ["perspective", "Perspective"],
-  ["face", "Face"],
-  ["rightHand", "Right hand"],
-  ["leftHand", "Left hand"],
+const VIEWS: [CameraPreset, string, string][] = [
+  ["front", "Front", "1"],
+  ["side", "Side", "2 or S"],
+  ["top", "Top", "3 or T"],
+  ["perspective", "Perspective", "4 or P"],
+  ["face", "Face", "5"],
+  ["rightHand", "Right hand", "6"],
+  ["leftHand", "Left hand", "7"],
 ];
 
 export class Toolbar {
@@ -21,6 +21,7 @@ export class Toolbar {
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
   private readonly gizmoButton: HTMLButtonElement;
+  private readonly moveButton: HTMLButtonElement;
   private readonly limitsButton: HTMLButtonElement;
   private readonly avoidButton: HTMLButtonElement;
 
@@ -30,12 +31,12 @@ export class Toolbar {
     actions: { undo(): void; redo(): void; help(): void; preset?(camera: CameraPreset): void },
   ) {
     const views = el("div", { class: "group", role: "group", "aria-label": "Views" });
-    for (const [preset, label] of VIEWS) {
-      const b = button(label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false" });
+    for (const [preset, label, key] of VIEWS) {
+      const b = button(label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false", title: `${label} view (${key}); F frames the selection` });
       this.viewButtons.set(preset, b);
       views.append(b);
     }
-    const split = button("Front + Side", () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }), { "aria-pressed": "false" });
+    const split = button("Front + Side", () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }), { "aria-pressed": "false", title: "Split Front + Side view (V)" });
     this.viewButtons.set("split", split);
     views.append(split);
 
@@ -49,7 +50,11 @@ export class Toolbar {
       button("Copy L→R", () => guarded(() => store.apply(copyArm, { from: "left" })), { title: "Copy the left arm's pose to the right arm" }),
       button("Copy R→L", () => guarded(() => store.apply(copyArm, { from: "right" })), { title: "Copy the right arm's pose to the left arm" }),
     ]);
-    this.gizmoButton = button("Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view" });
+    this.gizmoButton = button("Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view (R)" });
+    this.moveButton = button("Move gizmo", () => ui.update({ moveGizmo: !ui.value.moveGizmo }), {
+      "aria-pressed": "false",
+      title: "Axis arrows and plane squares on the active arm's target: drag one to move only along it (G moves from the keyboard; X / Y / Z hold an axis)",
+    });
     this.limitsButton = button(
       "Joint limits",
       () => {
@@ -69,7 +74,7 @@ export class Toolbar {
     this.element = el("div", { class: "toolbar", role: "toolbar", "aria-label": "Tools" }, [
       views,
       edits,
-      el("div", { class: "group" }, [this.limitsButton, this.avoidButton, this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
+      el("div", { class: "group" }, [this.limitsButton, this.avoidButton, this.moveButton, this.gizmoButton, button("?", actions.help, { "aria-label": "Help", title: "Keyboard shortcuts (?)" })]),
     ]);
     ui.subscribe(() => this.sync());
     this.sync();
@@ -82,6 +87,7 @@ export class Toolbar {
       b.setAttribute("aria-pressed", String(on));
     }
     this.gizmoButton.setAttribute("aria-pressed", String(v.gizmo));
+    this.moveButton.setAttribute("aria-pressed", String(v.moveGizmo));
     this.limitsButton.setAttribute("aria-pressed", String(this.store.rig.limits === "clamp"));
     this.avoidButton.setAttribute("aria-pressed", String(this.store.rig.collisions === "avoid"));
     this.undoButton.disabled = !this.store.canUndo;
