@@ -154,13 +154,16 @@ export class PointerTools {
         best = side === "left" ? LEFT_TARGET : RIGHT_TARGET;
       }
     }
-    if (best) return best;
+    // The gizmo's own target first, then its handles (drawn over everything), then the other target.
+    const gizmo = this.moveGizmo && this.moveGizmo.visible && view === 0 ? this.moveGizmo : null;
+    if (best && (!gizmo || best.side === gizmo.side)) return best;
     this.viewport.rayAt(clientX, clientY);
-    const move = this.moveGizmo && view === 0 ? this.moveGizmo.pick() : null;
+    const move = gizmo ? gizmo.pick() : null;
     if (move) {
       this.picked = move;
-      return this.moveGizmo!.side === "left" ? LEFT_TARGET : RIGHT_TARGET;
+      return gizmo!.side === "left" ? LEFT_TARGET : RIGHT_TARGET;
     }
+    if (best) return best;
     const hit = this.viewport.raycaster.intersectObjects(this.handles.pickables, false)[0];
     return hit ? (hit.object.userData as HandleTag) : null;
   }

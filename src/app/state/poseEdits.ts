@@ -17,8 +17,15 @@ export function jointOfDof(model: BodyModel, dof: number): number {
   return 0;
 }
 
+/**
+ * An FK angle kept to its range. A swing–twist joint (the shoulder) is limited by a cone, not by a
+ * box in its angles (`core/limits`; the FK slider stops at it when joint limits are on), so its
+ * angles are only kept within ±180°, everything the IK can produce: an FK edit can reach any
+ * pose an IK solve can.
+ */
 function clampDof(model: BodyModel, dof: number, value: number): number {
   const j = model.joints[jointOfDof(model, dof)];
+  if (j.rotation === "swingTwist") return Math.min(Math.PI, Math.max(-Math.PI, value));
   const d = j.dofs[dof - j.dofOffset];
   return Math.min(d.max, Math.max(d.min, value));
 }

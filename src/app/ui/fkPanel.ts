@@ -3,8 +3,11 @@
  * the DOF's range and grouped by joint. Accessible names are "<joint> <dof>", e.g.
  * "leftLowerArm flexion". The selected joint's group is highlighted and scrolled into view.
  */
-import type { BodyModel } from "../../core/bodyModel.ts";
+import type { BodyModel, JointDef } from "../../core/bodyModel.ts";
 import { stopAtLimit } from "../../core/limits/angleStop.ts";
+import { limitModelOf } from "../../core/limits/limitModel.ts";
+import { shoulderExcessOfPose } from "../../core/limits/shoulderLimit.ts";
+import { LIMIT_TOLERANCE } from "../../core/limits/violations.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
 import { type SetAnglePayload, setAngle } from "../state/poseEdits.ts";
 import type { UiState } from "../state/uiState.ts";
@@ -13,17 +16,48 @@ import { el } from "./dom.ts";
 
 const DEG = 180 / Math.PI;
 
+/**
+ * The stretch a shoulder angle can take from the pose, the other two held: from where it is, each
+ * way to where the upper arm meets its cone or the twist its range (`stopAtLimit`), in degrees.
+ * Null when the shoulder is already outside its limits (no stretch from here is within them).
+ * Recomputed only when one of that shoulder's three angles changed.
+ */
+function shoulderAllowed(store: DocumentStore, joint: JointDef, dof: number): () => [number, number] | null {
+  const model = store.model;
+  const limits = limitModelOf(model);
+  const last = new Float64Array(3).fill(Number.NaN);
+  const excess = { cone: 0, twist: 0 };
+  let result: [number, number] | null = null;
+  return () => {
+    const a = store.doc.pose.angles;
+    const o = joint.dofOffset;
+    if (a[o] === last[0] && a[o + 1] === last[1] && a[o + 2] === last[2]) return result;
+    last[0] = a[o];
+    last[1] = a[o + 1];
+    last[2] = a[o + 2];
+    shoulderExcessOfPose(limits.shoulder, joint, a, excess);
+    const inside = excess.cone <= LIMIT_TOLERANCE && Math.abs(excess.twist) <= LIMIT_TOLERANCE;
+    result = inside ? [stopAtLimit(model, store.doc.pose, dof, -Math.PI, limits) * DEG, stopAtLimit(model, store.doc.pose, dof, Math.PI, limits) * DEG] : null;
+    return result;
+  };
+}
+
 /** The FK control for one DOF (also used by the IK panel's FK wrist section). */
 export function fkControl(store: DocumentStore, dof: number, label: string, caption: string): AngleControl<SetAnglePayload> {
   const model = store.model;
   const joint = model.joints.find((j) => j.dofOffset <= dof && dof < j.dofOffset + j.dofs.length)!;
   const d = joint.dofs[dof - joint.dofOffset];
   const payload: SetAnglePayload = { dof, value: 0 };
+  // The shoulders' limit is a cone, not a box in their angles: their sliders span every angle the
+  // IK can produce (a swing–twist angle lies in ±180°), and a bar shows what the limits allow.
+  const cone = limitModelOf(model).rangeOfAngle[dof] < 0;
   return new AngleControl(store, {
     label,
     caption,
-    min: Math.round(d.min * DEG * 10) / 10,
-    max: Math.round(d.max * DEG * 10) / 10,
+    min: cone ? -180 : Math.round(d.min * DEG * 10) / 10,
+    max: cone ? 180 : Math.round(d.max * DEG * 10) / 10,
+    allowed: cone ? shoulderAllowed(store, joint, dof) : undefined,
+    allowedLabel: "within the joint limits",
     step: 0.1,
     digits: 1,
     edit: setAngle,
