@@ -108,7 +108,7 @@ describe("issue 13 defects", () => {
     await page.mouse.wheel(0, -600);
     await page.waitForTimeout(200);
     await blur();
-    await page.keyboard.press("f");
+    await page.keyboard.press("1"); // the Front view's key (F frames the selection)
     await settled(page);
     const byKey = await page.evaluate((p) => window.__elbowroom!.project(p), point);
     expect(Math.hypot(byKey.x - framed.x, byKey.y - framed.y)).toBeLessThan(0.5);

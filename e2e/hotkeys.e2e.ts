@@ -111,7 +111,7 @@ describe("R, F and the number keys", () => {
     await page.keyboard.press("r");
     await settled(page);
     expect(await page.evaluate(() => window.__elbowroom!.gizmoRings())).toEqual([]);
-    expect(await page.getByRole("status").textContent()).toContain("Select a joint first");
+    expect(await page.locator(".status-bar").textContent()).toContain("Select a joint first");
     await page.getByRole("button", { name: "select rightLowerArm" }).click();
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await page.keyboard.press("r");
@@ -141,11 +141,11 @@ describe("R, F and the number keys", () => {
     for (let k = 0; k < 3; k++) expect(cam.direction[k]).toBeCloseTo(dir0[k], 9);
     expect(box.width).toBeGreaterThan(0);
 
-    await page.getByRole("button", { name: "select spine2" }).click();
+    await page.getByRole("button", { name: "select chest" }).click();
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await page.keyboard.press("f");
     await settled(page);
-    const j = (await page.evaluate(() => window.__elbowroom!.joints().spine2)) as V3;
+    const j = (await page.evaluate(() => window.__elbowroom!.joints().chest)) as V3;
     p = await project(j);
     expect(Math.hypot(p.x - c.x, p.y - c.y)).toBeLessThan(1);
     cam = await camera();

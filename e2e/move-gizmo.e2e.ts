@@ -115,7 +115,6 @@ describe("move gizmo", () => {
   });
 
   it(`handles stay the same size on screen, and at least ${MIN_PX} px wide, zoomed in and out`, async () => {
-    const box = (await page.locator(".viewport-canvas").boundingBox())!;
     const measure = async () => {
       const out: Record<string, number> = {};
       for (const name of ["X", "Y", "Z"]) {
@@ -138,17 +137,19 @@ describe("move gizmo", () => {
     const near = await measure();
     const t = (await rightIk()).shownTarget;
     const d0 = (await page.evaluate(() => window.__elbowroom!.moveGizmo())).metresPerPx;
-    await page.mouse.move(box.x + 40, box.y + 40);
-    await page.mouse.wheel(0, 1500); // zoom out a long way
+    // Zoom out a long way about the target itself (zoom to cursor), so the view direction to the
+    // target, and with it each arrow's foreshortening, stays as it was.
+    const at = await project(t);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.wheel(0, 1500);
     await page.waitForTimeout(300);
     await settled(page);
     const far = await measure();
     const d1 = (await page.evaluate(() => window.__elbowroom!.moveGizmo())).metresPerPx;
     // The camera moved away: a gizmo sized in metres would shrink on screen by this factor.
     expect(d1).toBeGreaterThan(d0 * 1.5);
-    // Sized in pixels, each half-arrow keeps its screen length within 12 % (only the perspective
-    // foreshortening changes as the view direction turns with the zoom; measured within 10 %).
-    for (const name of ["X", "Y", "Z"]) expect(Math.abs(far[name] / near[name] - 1)).toBeLessThan(0.12);
+    // Sized in pixels, each half-arrow keeps its screen length (within 1 px: the perspective across the arrow's length).
+    for (const name of ["X", "Y", "Z"]) expect(Math.abs(far[name] - near[name])).toBeLessThan(1);
     expect((await rightIk()).shownTarget).toEqual(t);
   });
 

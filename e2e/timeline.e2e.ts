@@ -251,7 +251,7 @@ describe("timeline", () => {
     const png = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==", "base64");
     await page.setInputFiles('input[aria-label="footage file"]', { name: "front.png", mimeType: "image/png", buffer: png });
     await blur();
-    await page.keyboard.press("f");
+    await page.keyboard.press("1"); // the Front view
     await settled(page);
     const layer = page.locator('.footage[data-view="front"]');
     expect(await layer.isVisible()).toBe(true);
