@@ -4,6 +4,8 @@ import { button, el } from "./dom.ts";
 
 const MOUSE: [string, string][] = [
   ["Drag a target (sphere)", "move the hand's articulator there (IK); green = reached, red = unreachable"],
+  ["Drag a gizmo arrow / square", "move the active target along that world axis only / in that world plane only"],
+  ["Shift-drag a slider", "a tenth of the speed; drag a number field sideways to change it"],
   ["Drag an elbow ring", "swing the elbow about the shoulder–target axis"],
   ["Click the body", "select that joint's FK controls"],
   ["Drag empty space / wheel", "orbit / zoom (single view)"],
