@@ -73,8 +73,10 @@ describe("posing app: load and views", () => {
     for (const d of dofs) {
       const slider = app.page.getByRole("slider", { name: `${d.joint} ${d.dof}`, exact: true });
       await expect.poll(() => slider.count()).toBe(1);
-      expect(Number(await slider.getAttribute("min"))).toBeCloseTo(d.min, 1);
-      expect(Number(await slider.getAttribute("max"))).toBeCloseTo(d.max, 1);
+      // The shoulders' limit is a cone, not a box: their sliders span ±180°, all the IK can produce (docs/limits.md).
+      const cone = d.joint.endsWith("UpperArm");
+      expect(Number(await slider.getAttribute("min"))).toBeCloseTo(cone ? -180 : d.min, 1);
+      expect(Number(await slider.getAttribute("max"))).toBeCloseTo(cone ? 180 : d.max, 1);
       await expect.poll(() => app.page.getByRole("spinbutton", { name: `${d.joint} ${d.dof} value`, exact: true }).count()).toBe(1);
     }
   });

@@ -170,7 +170,7 @@ export const setJointAngles = defineEdit<SetJointAnglesPayload>({
     for (let k = 0; k < j.dofs.length; k++) {
       const v = p.values[k];
       if (!Number.isFinite(v)) throw new FieldError(`values[${k}]`, `expected a finite angle in radians`);
-      doc.pose.angles[j.dofOffset + k] = Math.min(j.dofs[k].max, Math.max(j.dofs[k].min, v));
+      doc.pose.angles[j.dofOffset + k] = clampDof(model, j.dofOffset + k, v);
     }
     releaseIfSolved(model, doc, p.joint);
   },
