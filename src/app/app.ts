@@ -15,6 +15,8 @@ import { Figure } from "./scene/figure.ts";
 import { FigureSlot } from "./scene/figureSlot.ts";
 import { AvatarSession } from "./state/avatarSession.ts";
 import { IkHandles } from "./scene/ikHandles.ts";
+import { frameSelection } from "./scene/frameSelection.ts";
+import { MoveGizmo } from "./scene/moveGizmo.ts";
 import { PointerTools } from "./scene/pointerTools.ts";
 import { RotateGizmo } from "./scene/rotateGizmo.ts";
 import { SplitViewLabels } from "./scene/splitViewLabels.ts";
@@ -79,6 +81,7 @@ export function createApp(host: HTMLElement): App {
   const pointer = new PointerTools(viewport, figureSlot, handles, store, ui);
   const gizmo = new RotateGizmo(viewport, store, ui);
   pointer.blockers.push(() => gizmo.hovered);
+  pointer.moveGizmo = new MoveGizmo(viewport, store, ui);
 
   const menuBar = new MenuBar(["File", "Examples"]);
   menuBar.menu("File").add("Copy pose as JSON", () => guarded(() => void navigator.clipboard.writeText(JSON.stringify(poseToJson(store.model, store.doc.pose), null, 2))));
@@ -115,6 +118,14 @@ export function createApp(host: HTMLElement): App {
       ui.update({ pickMode: "select", helpOpen: false });
     },
     preset,
+    frame: () => frameSelection(viewport, store, ui),
+    move: () => void pointer.grab(ui.value.activeArm),
+    confirm: () => void pointer.confirmDrag(),
+    moving: () => pointer.dragging,
+    rotate: () => {
+      if (ui.value.selectedJoint < 0) showHint(status, "Select a joint first (click the body); then R rotates it.");
+      else ui.update({ gizmo: !ui.value.gizmo });
+    },
     split: () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }),
     mirror: () => guarded(() => store.apply(mirrorPose, {})),
     reset: () => guarded(() => store.apply(resetDocument, {})),
