@@ -6,10 +6,12 @@
  * reads it before the command runs, once per process) or a described one (`model`:
  * `{ "stature"?, "proportions"? }`, as in a project's `model`). `--lines` retargets a stream.
  */
+import { basename } from "node:path";
 import { z } from "zod";
 import type { BodyModel } from "../../core/index.ts";
 import { projectFromJson, projectToJson } from "../../formats/projectDocument.ts";
 import { retargetProject } from "../../formats/retargetProject.ts";
+import { avatarRecord } from "../../formats/avatarRecord.ts";
 import { avatarContext } from "../avatarContext.ts";
 import { RequestError } from "../requestError.ts";
 import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
@@ -34,8 +36,14 @@ export const retargetCommand: Command = {
     );
     if (req.avatar !== undefined && req.model !== undefined) throw new RequestError("avatar", 'give either "avatar" (a file) or "model" (a described body), not both');
     const project = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document")), "project");
-    const target = req.avatar !== undefined ? avatarContext(req.avatar).model : describedModel(requirePresent(req.model, "model", NO_BODY));
-    const out = retargetProject(project, target);
+    if (req.avatar !== undefined) {
+      // The result records the avatar (file name, content hash, measured model), so it reopens on it.
+      const { file } = avatarContext(req.avatar);
+      const record = avatarRecord(basename(file.name), file.sha256, file.avatar.model, file.avatar.missing);
+      const out = retargetProject(project, file.avatar.model, {}, { avatar: record });
+      return { project: projectToJson(out.project), report: out.report };
+    }
+    const out = retargetProject(project, describedModel(requirePresent(req.model, "model", NO_BODY)));
     return { project: projectToJson(out.project), report: out.report };
   },
 };
