@@ -14,7 +14,7 @@
  * Frames: the keys' own rate when they are evenly spaced (snapped to a whole number of frames per
  * second when it is one), else `fps` (default 30); up to `MAX_IMPORT_FRAMES` frames.
  */
-import { AnimationMixer, type KeyframeTrack, type Object3D } from "three";
+import { AnimationMixer, Euler, type KeyframeTrack, type Object3D, Quaternion } from "three";
 import { type GLTF, GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { VRMAnimationLoaderPlugin, type VRMAnimation } from "@pixiv/three-vrm-animation";
 import { type BodyModel, type Pose, createPose, isBoneName, jointAngles, quat } from "../../core/index.ts";
@@ -41,6 +41,11 @@ export interface AnimationImportResult {
   readonly missing: readonly string[];
   /** The largest rotation a joint could not make and was projected away, radians. */
   readonly maxProjection: number;
+  /**
+   * A .vrma's look-at at each frame (radians, head frame: yaw positive towards the figure's left,
+   * pitch positive up), when the file has one.
+   */
+  readonly lookAt?: { readonly yaw: Float64Array; readonly pitch: Float64Array };
 }
 
 function loader(): GLTFLoader {
@@ -138,7 +143,24 @@ export async function importVrma(model: BodyModel, bytes: Uint8Array, options: A
     return pose;
   });
   const missing = model.joints.filter((j) => j.dofs.length > 0 && !used.has(j.index)).map((j) => j.name);
-  return { clip: { fps, frames }, mapped, missing, maxProjection };
+  const result = { clip: { fps, frames }, mapped, missing, maxProjection };
+  return anim.lookAtTrack ? { ...result, lookAt: lookAtAngles(anim.lookAtTrack, times) } : result;
+}
+
+/**
+ * The look-at node's rotation at each time as gaze angles: VRM's Euler YXZ (y = yaw, x = pitch
+ * positive down, as three-vrm-animation's VRMLookAtQuaternionProxy reads it).
+ */
+function lookAtAngles(track: KeyframeTrack, times: readonly number[]): { yaw: Float64Array; pitch: Float64Array } {
+  const yaw = new Float64Array(times.length), pitch = new Float64Array(times.length);
+  const v = new Float64Array(4), q = new Quaternion(), e = new Euler();
+  times.forEach((t, i) => {
+    valueAt(track, t, v);
+    e.setFromQuaternion(q.set(v[0], v[1], v[2], v[3]).normalize(), "YXZ");
+    yaw[i] = e.y;
+    pitch[i] = -e.x;
+  });
+  return { yaw, pitch };
 }
 
 /** The first animation of a glTF humanoid → a clip of `model`. Throws a DocumentError naming what is wrong. */

@@ -13,6 +13,8 @@ import type { Project } from "../../formats/projectDocument.ts";
 import type { FaceClip } from "../../formats/gltf/faceMorphs.ts";
 import { createFaceSampler, sampleFaceFrames } from "../../formats/sampleFace.ts";
 import { faceKeyCount } from "../../animation/index.ts";
+import type { VrmaLookAt } from "../../formats/vrma/vrmaExport.ts";
+import { vrmaLookAt } from "../../formats/vrma/vrmaGaze.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -99,6 +101,7 @@ export const exportCommand: Command = {
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
     let face: FaceClip | undefined;
     let expressions: Record<string, Float64Array> | undefined;
+    let lookAt: VrmaLookAt | null = null;
     if (pose) {
       const m = avatarModel ?? createBodyModel();
       model = m;
@@ -118,11 +121,12 @@ export const exportCommand: Command = {
         face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
       }
       if (format === "vrma" && faceKeyCount(p.face) > 0) expressions = expressionWeights(p, clip);
+      if (format === "vrma") lookAt = vrmaLookAt(p, clip);
     }
     if (format === "bvh") return bvhChunks(model, clipFrames(clip));
     if (format === "vrma") {
       const { exportVrma } = await import("../../formats/vrma/vrmaExport.ts");
-      return new Uint8Array(await exportVrma(model, clip, expressions ? { expressions } : {}));
+      return new Uint8Array(await exportVrma(model, clip, { ...(expressions ? { expressions } : {}), ...(lookAt ? { lookAt } : {}) }));
     }
     // glTF export needs three.js (a peer dependency of the package): loaded only when asked for.
     const { exportGlb } = await import("../../formats/gltf/glbExport.ts");

@@ -10,9 +10,18 @@
  * Expressions: `options.expressions` maps VRM expression names (presets such as `aa`, `blink`,
  * `happy`; anything else is written as custom) to one weight per frame, 0 to 1; each becomes a
  * node whose translation.x is the weight, as the spec says. This is the hook for the non-manual
- * channels (a `sampleFace`-style API, when the project has one, fills it). Look-at is not written.
+ * channels (`export --format vrma` fills it from the project's expression tracks).
+ *
+ * Look-at: `options.lookAt` (one yaw and pitch per frame, radians, in the head's frame: yaw
+ * positive towards the figure's left, pitch positive up — elbowroom's gaze convention) becomes
+ * the spec's `lookAt` node, a child of the head placed at `offsetFromHeadBone` (between the eyes),
+ * whose local rotation carries the gaze: Euler YXZ with y = yaw and x = −pitch (VRM's pitch is
+ * positive down), so it turns the head's forward (+Z) onto the gaze direction
+ * (sin yaw · cos pitch, sin pitch, cos yaw · cos pitch). This is what VRMC_vrm_animation 1.0
+ * settled on (the node's rotation; the draft's model-space position is gone) and what
+ * three-vrm-animation reads (`VRMLookAtQuaternionProxy` → `vrm.lookAt.yaw/pitch`).
  */
-import { Group, Object3D, VectorKeyframeTrack, AnimationClip } from "three";
+import { Group, Object3D, VectorKeyframeTrack, AnimationClip, Euler, Quaternion, QuaternionKeyframeTrack } from "three";
 import { GLTFExporter } from "three/examples/jsm/exporters/GLTFExporter.js";
 import type { BodyModel } from "../../core/index.ts";
 import type { MotionClip } from "../bvh/motionClip.ts";
@@ -28,9 +37,32 @@ export const VRM_EXPRESSION_PRESETS = [
   "blink", "blinkLeft", "blinkRight", "lookUp", "lookDown", "lookLeft", "lookRight", "neutral",
 ] as const;
 
+export interface VrmaLookAt {
+  /** Radians per frame (as many as the clip's frames), positive towards the figure's left. */
+  readonly yaw: ArrayLike<number>;
+  /** Radians per frame, positive up. */
+  readonly pitch: ArrayLike<number>;
+  /** The look-at origin (between the eyes) in the head's frame, metres. */
+  readonly offsetFromHeadBone: ArrayLike<number>;
+}
+
 export interface VrmaExportOptions {
   /** Expression name → weight per frame (as many as the clip's frames), each 0 to 1. */
   readonly expressions?: Readonly<Record<string, ArrayLike<number>>>;
+  /** The gaze per frame (the spec's look-at). */
+  readonly lookAt?: VrmaLookAt;
+}
+
+function checkLookAt(lookAt: VrmaLookAt, frames: number): void {
+  for (const k of ["yaw", "pitch"] as const) {
+    const a = lookAt[k];
+    if (a.length !== frames) throw new FieldError(`lookAt.${k}`, `expected ${frames} angles (one per frame), got ${a.length}`);
+    for (let i = 0; i < a.length; i++) {
+      if (!Number.isFinite(a[i]) || Math.abs(a[i]) > Math.PI / 2) throw new FieldError(`lookAt.${k}[${i}]`, `expected radians from −π/2 to π/2, got ${String(a[i])}`);
+    }
+  }
+  const o = lookAt.offsetFromHeadBone;
+  if (o.length !== 3 || ![0, 1, 2].every((c) => Number.isFinite(o[c]) && Math.abs(o[c]) <= 10)) throw new FieldError(`lookAt.offsetFromHeadBone`, `expected [x, y, z], three finite numbers within ±10 m`);
 }
 
 const NAME = /^[A-Za-z][A-Za-z0-9_]{0,63}$/;
@@ -51,6 +83,7 @@ export async function exportVrma(model: BodyModel, clip: MotionClip, options: Vr
   installFileReaderShim();
   const expressions = options.expressions ?? {};
   checkExpressions(expressions, clip.frames.length);
+  if (options.lookAt) checkLookAt(options.lookAt, clip.frames.length);
   const animation = animationClip(model, clip, "elbowroom");
   const root = new Group();
   root.name = "elbowroom-vrma";
@@ -74,6 +107,21 @@ export async function exportVrma(model: BodyModel, clip: MotionClip, options: Vr
     for (let i = 0; i < weights.length; i++) values[i * 3] = weights[i];
     tracks.push(new VectorKeyframeTrack(`${node.name}.position`, times, values));
   }
+  let lookAtNode: Object3D | undefined;
+  if (options.lookAt) {
+    const { yaw, pitch, offsetFromHeadBone: o } = options.lookAt;
+    lookAtNode = new Object3D();
+    lookAtNode.name = "lookAt";
+    lookAtNode.position.set(o[0], o[1], o[2]);
+    nodes[model.jointIndex.head].add(lookAtNode);
+    const values = new Float32Array(yaw.length * 4);
+    const e = new Euler(0, 0, 0, "YXZ"), q = new Quaternion();
+    for (let i = 0; i < yaw.length; i++) {
+      q.setFromEuler(e.set(-pitch[i], yaw[i], 0, "YXZ"));
+      q.toArray(values, i * 4);
+    }
+    tracks.push(new QuaternionKeyframeTrack(`${lookAtNode.name}.quaternion`, times, values));
+  }
   const withExpressions = new AnimationClip(animation.name, animation.duration, tracks);
   root.updateMatrixWorld(true);
 
@@ -91,6 +139,10 @@ export async function exportVrma(model: BodyModel, clip: MotionClip, options: Vr
           ((VRM_EXPRESSION_PRESETS as readonly string[]).includes(name) ? preset : custom)[name] = { node: w.nodeMap.get(node)! };
         }
         extension.expressions = { preset, custom };
+      }
+      if (lookAtNode) {
+        const o = lookAtNode.position;
+        extension.lookAt = { node: w.nodeMap.get(lookAtNode)!, offsetFromHeadBone: [o.x, o.y, o.z] };
       }
       w.json.extensions = { ...(w.json.extensions ?? {}), [VRMA_EXTENSION]: extension };
       w.extensionsUsed[VRMA_EXTENSION] = true;
