@@ -265,12 +265,16 @@ export function evaluate(animation: Animation, time: number, pose: Pose, evaluat
   evaluateFkTrack(tracks.leftHand, time, pose);
   evaluateFkTrack(tracks.rightHand, time, pose);
   // An arm whose contact is on the other hand goes second, so that hand is where it is this
-  // frame. (Both arms on each other's hands at once is a cycle the project refuses; were it to
-  // happen, the left arm would use the right hand as the pose held it before this frame.)
-  if (handContactAt(tracks.leftArm, time) && !handContactAt(tracks.rightArm, time)) {
+  // frame. Both arms on each other's hands (segments overlapping in a hand-over; the same key
+  // time is refused by the project) is a cycle: it is broken the same way at every frame, never
+  // by what `pose` held before — the right arm by its keyed angles, the left arm onto that, then
+  // the right arm onto the left as placed (handContactOverlap.ts).
+  const leftOnHand = handContactAt(tracks.leftArm, time);
+  if (leftOnHand && !handContactAt(tracks.rightArm, time)) {
     evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
     evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
   } else {
+    if (leftOnHand) evaluateFkTrack(tracks.rightArm, time, pose);
     evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
     evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
   }

@@ -13,3 +13,4 @@ export * from "./face.ts";
 export * from "./faceEvaluator.ts";
 export * from "./nonManualMarkers.ts";
 export * from "./retarget.ts";
+export * from "./handContactOverlap.ts";
