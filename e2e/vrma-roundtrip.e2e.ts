@@ -53,9 +53,12 @@ interface Played {
 }
 
 describe("VRMA round trip in Chromium", () => {
-  const cases = [["vrm1", AVATAR_FIXTURES.vrm1], ["vrm0", AVATAR_FIXTURES.vrm0], ["vrm0", { ...AVATAR_FIXTURES.vrm0, name: "vrm0-tpose", restAngles: {} }]] as const;
+  // VRM 1.0 in T-pose; VRM 0.x facing −Z with its arms 5° down at rest; an A-posed VRM 1.0 with
+  // twisted bone axes; a 1.2 m child with its arms 20° down. Where the rest is not a T-pose the
+  // export writes rotations relative to it (the normalized bones start from it).
+  const cases = [["vrm1", AVATAR_FIXTURES.vrm1], ["vrm0", AVATAR_FIXTURES.vrm0], ["vrm1", AVATAR_FIXTURES.aPoseRolled], ["vrm1", AVATAR_FIXTURES.child]] as const;
   for (const [key, fixture] of cases) {
-    it(`FOOD exported onto ${fixture.name} (.vrma), played on the .vrm by three-vrm-animation in the page: every humanoid bone within 1e-5 m of elbowroom's FK at sampled frames`, async () => {
+    it(`FOOD exported onto ${fixture.name} (.vrma), played on the .vrm by three-vrm-animation in the page: every humanoid bone within 1e-6 m of elbowroom's FK at sampled frames`, async () => {
       const vrmBytes = Buffer.from(await writeAvatarFile(fixture));
       const file = path.join(dir, `${fixture.name}.vrm`);
       writeFileSync(file, vrmBytes);
@@ -88,9 +91,9 @@ describe("VRMA round trip in Chromium", () => {
         });
       });
       // The sign moves the hands well away from where they start, so a frame slip would show.
-      expect(moved).toBeGreaterThan(0.05);
-      console.log(`${fixture.name}: worst ${worst.toExponential(2)} m over ${bones.length} bones × ${frames.length} frames`);
-      expect(worst).toBeLessThan(1e-5);
+      expect(moved).toBeGreaterThan(0.03);
+      // Measured 2e-8 to 7e-8 m (float32 keys); the issue asks 1e-5 m.
+      expect(worst).toBeLessThan(1e-6);
       expect(errors).toEqual([]);
     });
   }

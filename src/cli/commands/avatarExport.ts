@@ -2,8 +2,9 @@
  * `export --format glb|bvh|vrma --avatar <file>`: the project retargeted onto the avatar's
  * measured model (contacts kept, `retarget`'s report available from that command), then written
  * onto the avatar: glb — its own mesh and skeleton with the motion on its bones; bvh — its bone
- * names and rest pose; vrma — VRM Animation of the avatar's proportions (humanoid rotations are
- * relative to the T-pose, so any VRM plays it).
+ * names and rest pose; vrma — VRM Animation of the avatar's proportions, its rotations relative
+ * to the avatar's own rest (a VRM's normalized bones start from it), so its bones land where the
+ * model's FK puts them even where that rest is not an exact T-pose.
  */
 import { exportAvatarBvh, exportAvatarGlb } from "../../adapters/three/avatarAnimationExport.ts";
 import { clipFromProject } from "../../formats/bvh/projectClip.ts";
@@ -26,5 +27,6 @@ export async function exportOntoAvatar(format: "bvh" | "glb" | "vrma", input: st
     : clipFromProject(retargetProject(readProject(() => parseProject(input)), model).project, fps);
   if (format === "bvh") return exportAvatarBvh(file, clip);
   if (format === "glb") return new Uint8Array(await exportAvatarGlb(file, clip));
-  return new Uint8Array(await exportVrma(file.avatar.model, clip));
+  // Rotations relative to the avatar's own rest: what its normalized bones start from.
+  return new Uint8Array(await exportVrma(file.avatar.model, clip, { rest: file.avatar.restPose }));
 }

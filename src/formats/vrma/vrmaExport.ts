@@ -23,7 +23,7 @@
  */
 import { Group, Object3D, VectorKeyframeTrack, AnimationClip, Euler, Quaternion, QuaternionKeyframeTrack } from "three";
 import { GLTFExporter } from "three/examples/jsm/exporters/GLTFExporter.js";
-import type { BodyModel } from "../../core/index.ts";
+import { type BodyModel, type Pose, conjugateQuat, createFkData, forwardKinematics, multiplyQuat, quat } from "../../core/index.ts";
 import type { MotionClip } from "../bvh/motionClip.ts";
 import { animationClip } from "../gltf/figureScene.ts";
 import { installFileReaderShim } from "../gltf/nodeShims.ts";
@@ -51,6 +51,35 @@ export interface VrmaExportOptions {
   readonly expressions?: Readonly<Record<string, ArrayLike<number>>>;
   /** The gaze per frame (the spec's look-at). */
   readonly lookAt?: VrmaLookAt;
+  /**
+   * The rest the animation is to be played from, as a pose of `model` (an avatar's `restPose`).
+   * A VRM's normalized bones take the file's own rest as the T-pose, so on an avatar whose rest is
+   * not the model's T-pose (arms a little down, an A-pose) the rotations are written relative to
+   * that rest: each joint's world rotation W becomes W · R⁻¹ (R its world rotation at rest), so the
+   * avatar's bones, turned from its rest, land where the model's FK puts them. Default: the T-pose.
+   */
+  readonly rest?: Pose;
+}
+
+/** Each joint's rotation track relative to `rest` (see `VrmaExportOptions.rest`), replacing the T-pose-relative ones. */
+function restRelativeTracks(model: BodyModel, clip: MotionClip, rest: Pose, times: Float32Array): QuaternionKeyframeTrack[] {
+  const fk = createFkData(model);
+  forwardKinematics(model, rest, fk);
+  const restInv = model.joints.map((j) => conjugateQuat(quat(), fk.worldRotation[j.index]));
+  const n = clip.frames.length;
+  const values = model.joints.map(() => new Float32Array(n * 4));
+  const world = model.joints.map(() => quat());
+  const parentInv = quat(), local = quat();
+  clip.frames.forEach((pose, f) => {
+    forwardKinematics(model, pose, fk);
+    for (const j of model.joints) {
+      multiplyQuat(world[j.index], fk.worldRotation[j.index], restInv[j.index]);
+      if (j.parent < 0) local.set(world[j.index]);
+      else multiplyQuat(local, conjugateQuat(parentInv, world[j.parent]), world[j.index]);
+      values[j.index].set(local, f * 4);
+    }
+  });
+  return model.joints.map((j) => new QuaternionKeyframeTrack(`${j.name}.quaternion`, times, values[j.index]));
 }
 
 function checkLookAt(lookAt: VrmaLookAt, frames: number): void {
@@ -97,7 +126,9 @@ export async function exportVrma(model: BodyModel, clip: MotionClip, options: Vr
   }
   const expressionNodes = new Map<string, Object3D>();
   const times = Float32Array.from({ length: clip.frames.length }, (_, i) => i / clip.fps);
-  const tracks = [...animation.tracks];
+  const tracks = options.rest
+    ? [animation.tracks.find((t) => t.name.endsWith(".position"))!, ...restRelativeTracks(model, clip, options.rest, times)]
+    : [...animation.tracks];
   for (const [name, weights] of Object.entries(expressions)) {
     const node = new Object3D();
     node.name = `expression_${name}`;
