@@ -4,8 +4,10 @@
  *
  * - open: `readAvatar` (GLTFLoader + three-vrm parse, bone mapping, measuring every vertex, the
  *   model) + `createAvatarPoseAdapter` + `setPose(restPose)` with the scene's matrices and the
- *   skeleton's bone matrices updated — everything before the first draw call (no GPU upload, no
- *   textures: the test avatar has none). The file is the code-made A-pose VRM at `detail: 2.5` (about 10 MB).
+ *   skeleton's bone matrices updated — everything before the first draw call (no GPU upload).
+ *   Two files of about 10 MB, both the code-made A-pose VRM: one with a fine mesh (`detail: 2.5`),
+ *   one with the default mesh and a 1448 × 1448 RGBA PNG texture (test/fixtures/textureAvatar.ts;
+ *   Node does not decode it, so this measures parsing past it).
  * - drag move: the target moved along a seeded path of reachable points, `solveArm` and
  *   `recoverArm`-free update as in the app's drag (solve, then the adapter's `setPose` on the
  *   avatar's raw bones, `updateMatrixWorld`, `skeleton.update()`); raycasting the pointer and
@@ -16,10 +18,14 @@ import { createArmChain, createArmIk, createArticulator, createFkData, forwardKi
 import { createAvatarPoseAdapter } from "../src/adapters/three/index.ts";
 import { readAvatar } from "../src/formats/avatar/index.ts";
 import { AVATAR_FIXTURES, writeAvatarFile } from "../test/fixtures/avatars.ts";
+import { withTexture } from "../test/fixtures/textureAvatar.ts";
 import { type Cell, bench, report } from "./harness.ts";
 import { poseSampler } from "./fixtures.ts";
 
 const bytes = new Uint8Array(await writeAvatarFile({ ...AVATAR_FIXTURES.aPoseRolled, detail: 2.5 }));
+// The same avatar at the default mesh, padded to about 10 MB with a 1448 × 1448 RGBA texture (as a
+// VRoid or Ready Player Me file mostly is): Node skips decoding it, so this is the parse of the rest.
+const textured = new Uint8Array(withTexture(await writeAvatarFile(AVATAR_FIXTURES.aPoseRolled), 1448, 1448));
 
 function skinnedMeshes(root: { traverse(f: (o: unknown) => void): void }): SkinnedMesh[] {
   const out: SkinnedMesh[] = [];
@@ -35,25 +41,32 @@ report({
   order: 60,
   async run(ctx) {
     const runs = ctx.quick ? 3 : 9;
-    const times: number[] = [];
-    let vertices = 0;
-    for (let r = 0; r < runs; r++) {
-      globalThis.gc?.();
-      const t0 = performance.now();
-      const file = await readAvatar(bytes, "bench.vrm");
-      const adapter = createAvatarPoseAdapter(file);
-      adapter.setPose(file.avatar.restPose);
-      file.gltf.scene.updateMatrixWorld(true);
-      for (const m of skinnedMeshes(file.gltf.scene)) m.skeleton.update();
-      times.push(performance.now() - t0);
-      vertices = Object.values(file.skeleton.mesh ?? {}).reduce((n, g) => n + g!.length / 3, 0);
+    const rows: Cell[][] = [];
+    let meshMedian = 0, texturedMedian = 0;
+    for (const [what, data] of [["mesh", bytes], ["texture", textured]] as const) {
+      const times: number[] = [];
+      let vertices = 0;
+      for (let r = 0; r < runs; r++) {
+        globalThis.gc?.();
+        const t0 = performance.now();
+        const file = await readAvatar(data, "bench.vrm");
+        const adapter = createAvatarPoseAdapter(file);
+        adapter.setPose(file.avatar.restPose);
+        file.gltf.scene.updateMatrixWorld(true);
+        for (const m of skinnedMeshes(file.gltf.scene)) m.skeleton.update();
+        times.push(performance.now() - t0);
+        vertices = Object.values(file.skeleton.mesh ?? {}).reduce((n, g) => n + g!.length / 3, 0);
+      }
+      times.sort((a, b) => a - b);
+      const median = times[Math.floor(times.length / 2)];
+      if (what === "mesh") meshMedian = median;
+      else texturedMedian = median;
+      const label = what === "mesh" ? "fine mesh" : "default mesh + 1448² RGBA texture";
+      rows.push([`${(data.byteLength / 2 ** 20).toFixed(1)} MiB (${label}), ${vertices} vertices`, `${median.toFixed(0)} ms`, `${times[0].toFixed(0)} ms`, `${times[times.length - 1].toFixed(0)} ms`, String(runs)]);
     }
-    times.sort((a, b) => a - b);
-    const median = times[Math.floor(times.length / 2)];
-    const rows: Cell[][] = [[`${(bytes.byteLength / 2 ** 20).toFixed(1)} MiB, ${vertices} vertices`, `${median.toFixed(0)} ms`, `${times[0].toFixed(0)} ms`, `${times[times.length - 1].toFixed(0)} ms`, String(runs)]];
     return {
       tables: [{ title: "readAvatar → adapter → setPose(restPose) → bone matrices", columns: ["file", "median", "fastest", "slowest", "runs"], rows }],
-      headline: { avatarOpenMs: median },
+      headline: { avatarOpenMs: meshMedian, avatarOpenTexturedMs: texturedMedian },
     };
   },
 });
