@@ -177,7 +177,7 @@ describe.each(keys)("avatar %s", (key) => {
     }
   });
 
-  it("landmarks measured from the mesh lie on its drawn surface: face, torso and fingertips within 2 mm of a triangle", () => {
+  it("landmarks measured from the mesh lie on its drawn surface: face (ears included), torso and fingertips within 2 mm of a triangle", () => {
     const { file } = get();
     const model = file.avatar.model;
     const fk = forwardKinematics(model, file.avatar.restPose, createFkData(model));
@@ -197,7 +197,7 @@ describe.each(keys)("avatar %s", (key) => {
       for (const t of triangles) best = Math.min(best, t.closestPointToPoint(q, c).distanceTo(q));
       return best;
     };
-    const names = ["mouth", "chin", "nose", "forehead", "rightEye", "leftCheek", "sternum", "navel", "rightIndexTip", "leftMiddleTip", "rightThumbTip"];
+    const names = ["mouth", "chin", "nose", "forehead", "rightEye", "leftCheek", "leftEar", "rightEar", "sternum", "navel", "rightIndexTip", "leftMiddleTip", "rightThumbTip"];
     // A rigid hand (no finger bones) has its four fingertips from the mesh; the thumb is the default's.
     for (const name of names.filter((n) => !(key === "noFingers" && n === "rightThumbTip"))) {
       expect(file.avatar.measured, name).toContain(name);
@@ -209,6 +209,12 @@ describe.each(keys)("avatar %s", (key) => {
     expect(at("nose")[1]).toBeLessThan(at("rightEye")[1]);
     expect(at("mouth")[2]).toBeGreaterThan(fk.worldPosition[model.jointIndex.head][2]);
     expect(at("leftEye")[0]).toBeGreaterThan(at("rightEye")[0]);
+    // The ears are the sides of the head: beyond the eyes and temples on their side, below the eyes, behind the nose.
+    for (const [side, sign] of [["left", 1], ["right", -1]] as const) {
+      expect(sign * at(`${side}Ear`)[0]).toBeGreaterThan(sign * at(`${side}Temple`)[0]);
+      expect(at(`${side}Ear`)[1]).toBeLessThan(at(`${side}Eye`)[1]);
+      expect(at(`${side}Ear`)[2]).toBeLessThan(at("nose")[2] - 0.05);
+    }
   });
 });
 

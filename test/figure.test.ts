@@ -63,7 +63,7 @@ describe("the default figure's surface carries the landmarks", () => {
       const [name, dist] = worst(d);
       expect(dist, name).toBeLessThanOrEqual(0.002 * (stature / 1.75));
       // Face and contact landmarks sit on the skin itself (mouth at the lips, chin on the chin).
-      for (const n of ["mouth", "chin", "forehead", "topOfHead", "leftCheek", "rightTemple", "sternum", "navel", "rightIndexTip", "rightMiddleTip", "rightThumbTip"]) {
+      for (const n of ["mouth", "chin", "forehead", "topOfHead", "leftCheek", "rightTemple", "leftEar", "rightEar", "sternum", "navel", "rightIndexTip", "rightMiddleTip", "rightThumbTip"]) {
         expect(d.get(n)!, n).toBeLessThanOrEqual(0.0005);
       }
     });

@@ -13,6 +13,7 @@
  *   segment; knuckles on the back of the proximal segment; palm and back of the hand across the
  *   middle of the palm.
  * A landmark with too few vertices near it is not measured (the default figure's is used).
+ * Ears: the head's lateral extreme at ear height (see `lateralPoint`).
  */
 import type { BodyModel } from "./bodyModel.ts";
 import type { BoneName } from "./boneNames.ts";
@@ -126,6 +127,26 @@ function extremeIn(pts: Float64Array, centre: ReadonlyVec3, window: readonly (nu
   return count >= atLeast ? sign * best : Number.NaN;
 }
 
+/**
+ * The point of `pts` furthest to side `sign` (x) within `dy` of height `y` and `dz` of depth `z`
+ * (the window doubling up to 8 times on a coarse mesh); null if none lies on that side.
+ */
+function lateralPoint(pts: Float64Array, sign: 1 | -1, cx: number, y: number, dy: number, z: number, dz: number): Vec3 | null {
+  for (let grow = 1; grow <= 8; grow *= 2) {
+    let best = -Infinity, at = -1;
+    for (let i = 0; i < pts.length; i += 3) {
+      if (Math.abs(pts[i + 1] - y) > dy * grow || Math.abs(pts[i + 2] - z) > dz * grow) continue;
+      const side = sign * (pts[i] - cx);
+      if (side > 0 && side > best) {
+        best = side;
+        at = i;
+      }
+    }
+    if (at >= 0) return vec3(pts[at], pts[at + 1], pts[at + 2]);
+  }
+  return null;
+}
+
 function bounds(pts: Float64Array): { min: Vec3; max: Vec3 } {
   const min = vec3(Infinity, Infinity, Infinity), max = vec3(-Infinity, -Infinity, -Infinity);
   for (let i = 0; i < pts.length; i += 3) {
@@ -138,7 +159,7 @@ function bounds(pts: Float64Array): { min: Vec3; max: Vec3 } {
 }
 
 // Face heights as fractions of chin → crown on the default figure (chin 0.87 H, crown 1.0 H).
-const FACE = { mouth: 0.192, nose: 0.369, eye: 0.508, forehead: 0.731, cheek: 0.269, temple: 0.577 } as const;
+const FACE = { mouth: 0.192, nose: 0.369, eye: 0.508, forehead: 0.731, cheek: 0.269, temple: 0.577, ear: 0.451 } as const;
 // Lateral positions as fractions of the head's half width.
 const FACE_X = { eye: 0.42, cheek: 0.66, temple: 0.92 } as const;
 const MIN_VERTICES = 12;
@@ -201,6 +222,10 @@ export function measureLandmarks(
       put(`${side}Cheek`, h, [cheekX, cheekY, front(cheekX, cheekY)]);
       const templeX = cx + s * FACE_X.temple * half, templeY = chinY + FACE.temple * height;
       put(`${side}Temple`, h, [templeX, templeY, front(templeX, templeY)]);
+      // The ear: the head's lateral extreme at the default figure's ear height, within the middle
+      // half of the head's depth (hair weighted to the head counts as head, as everywhere here).
+      const ear = lateralPoint(head, s, cx, chinY + FACE.ear * height, 0.04 * height, 0.5 * (min[2] + max[2]), 0.25 * (max[2] - min[2]));
+      if (ear) put(`${side}Ear`, h, ear);
     }
     if (top) out.set("topOfHead", vec3(top[0], top[1], top[2]));
   }

@@ -155,6 +155,9 @@ export function defaultBodySpec(H: number = DEFAULT_STATURE): BodySpec {
       { name: `right${finger}Knuckle`, joint: `right${finger}Proximal` as BoneName, local: [0, 0.01 * s, 0] },
     );
   }
-  return { stature: H, joints, landmarks: [...landmarks, ...handPoints], lengths: { upperArm, forearm, hand }, mirror: true };
+  // The ears (last, so the older landmarks keep their indices): the outer surface of the drawn ear,
+  // the head's lateral extreme a little below the eyes.
+  const ears: LandmarkSpec[] = [{ name: "rightEar", joint: "head", restWorld: head(-0.0855, 0.9286, -0.0092) }];
+  return { stature: H, joints, landmarks: [...landmarks, ...handPoints, ...ears], lengths: { upperArm, forearm, hand }, mirror: true };
 }
 
