@@ -113,6 +113,7 @@ export async function exportVrma(model: BodyModel, clip: MotionClip, options: Vr
   const expressions = options.expressions ?? {};
   checkExpressions(expressions, clip.frames.length);
   if (options.lookAt) checkLookAt(options.lookAt, clip.frames.length);
+  if (options.rest && options.rest.angles.length !== model.dofCount) throw new FieldError("rest", `expected a pose of the model (${model.dofCount} angles), got ${options.rest.angles.length}`);
   const animation = animationClip(model, clip, "elbowroom");
   const root = new Group();
   root.name = "elbowroom-vrma";
