@@ -13,3 +13,5 @@ export * from "./face.ts";
 export * from "./faceEvaluator.ts";
 export * from "./nonManualMarkers.ts";
 export * from "./retarget.ts";
+export * from "./retimeKeys.ts";
+export * from "./mirrorKeys.ts";
