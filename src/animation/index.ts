@@ -15,3 +15,4 @@ export * from "./nonManualMarkers.ts";
 export * from "./retarget.ts";
 export * from "./retimeKeys.ts";
 export * from "./mirrorKeys.ts";
+export * from "./faceKeyCopy.ts";

@@ -4,17 +4,31 @@
  * a named non-manual marker over a span from the current time, and to edit that marker's mapping
  * for this avatar; below it one lane per expression track and one for the gaze, with the same time
  * scale as the body lanes. Click a key to select it (Shift adds), Delete removes it; clicking a lane
- * scrubs. Every change is an undoable store edit.
+ * scrubs, dragging on a lane box-selects (body and face keys together); Ctrl+C / Ctrl+V copy and
+ * paste (with the body keys selected). The selection is the timeline's, shared with the body
+ * lanes. Every change is an undoable store edit.
  */
 import { type GazeTargetSpec, type MarkerName, figureExpressions, markerLabels, markerNames, resolveMarkerMappings, vrmExpressionPresets } from "../../animation/index.ts";
 import type { App } from "../app.ts";
 import { button, el, fixed } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
-import { applyMarkerEdit, deleteFaceKeysEdit, keyExpressionEdit, keyGazeEdit, markerNotices, moveFaceKeysEdit, setFaceInterpolationEdit, setMarkerMappingEdit } from "./faceEdits.ts";
+import { applyMarkerEdit, keyExpressionEdit, keyGazeEdit, markerNotices, setFaceInterpolationEdit, setMarkerMappingEdit } from "./faceEdits.ts";
 import type { FaceView } from "./faceView.ts";
 import type { Playback } from "./playback.ts";
 import { playableProject } from "./playableProject.ts";
 import type { TimelineState } from "./timelineState.ts";
+import type { KeyBoxSelect } from "./keyBoxSelect.ts";
+import type { KeyRetimeDrag } from "./keyRetimeDrag.ts";
+import { snapToFrame } from "./timelineEdits.ts";
+
+/** What the face lanes share with the body lanes: selection tools and the selection's actions. */
+export interface FaceLaneTools {
+  readonly boxSelect: KeyBoxSelect;
+  readonly retimeDrag: KeyRetimeDrag;
+  readonly copy: () => void;
+  readonly paste: () => void;
+  readonly delete: () => void;
+}
 
 /** The avatar name the default figure's mappings are saved under. */
 export const FIGURE_AVATAR = "figure";
@@ -40,8 +54,6 @@ export class FacePanel {
   private readonly mapping = el("textarea", { "aria-label": "marker mapping", rows: "3", cols: "60", hidden: "", class: "face-mapping" });
   private readonly noticeLine = el("div", { class: "face-notice", role: "status" });
   private readonly lanes = el("div", { class: "face-lanes" });
-  private selection: string[] = [];
-  private drag: { startX: number; ids: string[]; moved: boolean } | null = null;
   private shownProject: unknown = null;
 
   constructor(
@@ -49,6 +61,7 @@ export class FacePanel {
     private readonly state: TimelineState,
     private readonly playback: Playback,
     private readonly view: FaceView,
+    private readonly tools: FaceLaneTools,
   ) {
     const store = app.store;
     const names = el("datalist", { id: "face-expressions" }, [...new Set([...figureExpressions, ...vrmExpressionPresets])].map((n) => el("option", { value: n })));
@@ -74,9 +87,9 @@ export class FacePanel {
       button("Apply marker", () => this.applyMarker()),
       button("Edit mapping", () => this.toggleMapping()),
       el("span", { class: "timeline-sep" }),
-      button("Hold", () => guarded(() => store.apply(setFaceInterpolationEdit, { ids: this.selection, mode: "hold" })), { "aria-label": "face segment hold" }),
-      button("Blend", () => guarded(() => store.apply(setFaceInterpolationEdit, { ids: this.selection, mode: "blend" })), { "aria-label": "face segment blend" }),
-      button("Delete face key", () => this.deleteSelected()),
+      button("Hold", () => guarded(() => store.apply(setFaceInterpolationEdit, { ids: state.value.selection, mode: "hold" })), { "aria-label": "face segment hold" }),
+      button("Blend", () => guarded(() => store.apply(setFaceInterpolationEdit, { ids: state.value.selection, mode: "blend" })), { "aria-label": "face segment blend" }),
+      button("Delete face key", () => tools.delete()),
     ]);
     this.mapping.addEventListener("change", () => this.saveMapping());
     this.marker.addEventListener("change", () => this.fillMapping());
@@ -86,16 +99,22 @@ export class FacePanel {
     this.lanes.addEventListener("pointerup", (e) => this.pointerUp(e));
     this.element.addEventListener("keydown", (e) => {
       if ((e.target as HTMLElement).matches("input, select, textarea")) return;
-      if (e.key === "Delete" || e.key === "Backspace") {
-        this.deleteSelected();
-        e.preventDefault();
-        e.stopPropagation();
-      }
+      const ctrl = e.ctrlKey || e.metaKey;
+      if (e.key === "Delete" || e.key === "Backspace") tools.delete();
+      else if (ctrl && e.key.toLowerCase() === "c") tools.copy();
+      else if (ctrl && e.key.toLowerCase() === "v") tools.paste();
+      else if (e.key === "Escape" && tools.retimeDrag.cancel()) this.render();
+      else return;
+      e.preventDefault();
+      e.stopPropagation();
     });
     store.subscribe((change) => {
       if (!change.temporary) this.render();
     });
-    state.subscribe(() => this.render());
+    state.subscribe((changed) => {
+      if (changed.has("selection")) this.showSelection();
+      this.render();
+    });
     view.onShow(() => this.showWeights());
     this.render();
   }
@@ -157,7 +176,7 @@ export class FacePanel {
     if (this.shownProject === doc.project && this.lanes.childElementCount > 0) return this.playheadOnly();
     this.shownProject = doc.project;
     const left = (t: number) => `${(100 * t) / this.span}%`;
-    const selected = new Set(this.selection);
+    const selected = new Set(this.state.value.selection);
     const marker = (id: string, time: number, track: string, mode: string, label: string) =>
       el("button", { type: "button", class: "face-key-marker", "data-key-id": id, "data-time": String(time), "data-track": track, "data-mode": mode, "aria-pressed": String(selected.has(id)), "aria-label": label, style: `left: ${left(time)}`, title: label });
     const row = (label: string, track: string, keys: HTMLElement[]) =>
@@ -170,6 +189,11 @@ export class FacePanel {
     this.playheadOnly();
   }
 
+  private showSelection(): void {
+    const selected = new Set(this.state.value.selection);
+    for (const m of this.lanes.querySelectorAll<HTMLElement>(".face-key-marker")) m.setAttribute("aria-pressed", String(selected.has(m.dataset.keyId!)));
+  }
+
   private playheadOnly(): void {
     const head = this.lanes.querySelector<HTMLElement>(".face-playhead");
     if (head) head.style.left = `calc(var(--label-width) + (100% - var(--label-width)) * ${this.state.value.time / this.span})`;
@@ -179,48 +203,31 @@ export class FacePanel {
     const m = (e.target as HTMLElement).closest<HTMLElement>(".face-key-marker");
     if (m) {
       const id = m.dataset.keyId!;
-      this.selection = e.shiftKey ? (this.selection.includes(id) ? this.selection.filter((s) => s !== id) : [...this.selection, id]) : this.selection.includes(id) ? this.selection : [id];
-      this.shownProject = null;
-      this.render();
+      const current = this.state.value.selection;
+      const selection = e.shiftKey ? (current.includes(id) ? current.filter((s) => s !== id) : [...current, id]) : current.includes(id) ? current : [id];
+      this.state.update({ selection });
       this.element.focus();
       this.lanes.setPointerCapture(e.pointerId);
-      this.drag = { startX: e.clientX, ids: this.selection, moved: false };
+      const lane = this.lanes.querySelector<HTMLElement>(".face-lane")!;
+      if (selection.includes(id)) this.tools.retimeDrag.begin(e, Number(m.dataset.time), lane.getBoundingClientRect().width / this.span);
       return;
     }
     const lane = (e.target as HTMLElement).closest<HTMLElement>(".face-lane");
     if (!lane) return;
     const r = lane.getBoundingClientRect();
-    this.state.update({ time: Math.min(this.span, Math.max(0, ((e.clientX - r.left) / r.width) * this.span)) });
+    const fps = playableProject(this.app.store.doc.project).project.fps;
+    const time = Math.min(this.span, snapToFrame(((e.clientX - r.left) / r.width) * this.span, fps));
+    this.tools.boxSelect.start(e, () => this.state.update({ time }));
   }
 
   private pointerMove(e: PointerEvent): void {
-    if (!this.drag || !this.lanes.hasPointerCapture(e.pointerId)) return;
-    const dx = e.clientX - this.drag.startX;
-    if (Math.abs(dx) > 2) this.drag.moved = true;
-    if (!this.drag.moved) return;
-    for (const id of this.drag.ids) {
-      const m = this.lanes.querySelector<HTMLElement>(`.face-key-marker[data-key-id="${id}"]`);
-      if (m) m.style.transform = `translateX(${dx}px)`;
-    }
+    if (this.lanes.hasPointerCapture(e.pointerId)) this.tools.retimeDrag.move(e);
   }
 
-  /** Drag a selected key to retime it (snapped to frames), undoably. */
+  /** Drag selected keys to move them (Alt: scale), with the body keys selected; one undo step. */
   private pointerUp(e: PointerEvent): void {
-    const drag = this.drag;
-    this.drag = null;
     if (this.lanes.hasPointerCapture(e.pointerId)) this.lanes.releasePointerCapture(e.pointerId);
-    if (!drag || !drag.moved) return;
-    const lane = this.lanes.querySelector<HTMLElement>(".face-lane")!;
-    const delta = ((e.clientX - drag.startX) / lane.getBoundingClientRect().width) * this.span;
-    this.shownProject = null;
-    guarded(() => this.app.store.apply(moveFaceKeysEdit, { ids: drag.ids, delta }));
+    if (this.tools.retimeDrag.end(e)) this.shownProject = null;
     this.render();
-  }
-
-  private deleteSelected(): void {
-    if (this.selection.length === 0) return;
-    const ids = this.selection;
-    this.selection = [];
-    guarded(() => this.app.store.apply(deleteFaceKeysEdit, { ids }));
   }
 }

@@ -14,6 +14,10 @@ import { FacePanel } from "./facePanel.ts";
 import { FaceView } from "./faceView.ts";
 import { addTimelineShortcuts } from "./timelineShortcuts.ts";
 import { followUndoTime } from "./undoTime.ts";
+import { AutoKey } from "./autoKey.ts";
+import { KeyBoxSelect } from "./keyBoxSelect.ts";
+import { KeyRetimeDrag } from "./keyRetimeDrag.ts";
+import { TimeControls } from "./timeControls.ts";
 import "./timeline.css";
 
 export interface Timeline {
@@ -24,20 +28,31 @@ export interface Timeline {
   readonly autosave: Autosave;
   readonly footage: ReferenceFootage;
   readonly face: FacePanel;
+  readonly autoKey: AutoKey;
 }
 
 export function mountTimeline(app: App): Timeline {
   const state = new TimelineState();
   const playback = new Playback(app, state);
   const footage = new ReferenceFootage(app, state);
-  const panel = new TimelinePanel(app, state, playback, [footage.controls]);
+  const autoKey = new AutoKey(app, state, playback);
+  const boxSelect = new KeyBoxSelect(app.layout.bottomPanel, state);
+  const retimeDrag = new KeyRetimeDrag(app, state, app.layout.bottomPanel);
+  const timeControls = new TimeControls(app, state, playback);
+  const panel = new TimelinePanel(app, state, playback, { autoKey, boxSelect, retimeDrag, timeControls }, [footage.controls]);
   app.layout.bottomPanel.append(panel.element);
-  const face = new FacePanel(app, state, playback, new FaceView(app, state));
+  const face = new FacePanel(app, state, playback, new FaceView(app, state), {
+    boxSelect,
+    retimeDrag,
+    copy: () => panel.copySelected(),
+    paste: () => panel.paste(),
+    delete: () => panel.deleteSelected(),
+  });
   app.layout.bottomPanel.append(face.element);
   showBottomPanel(app.layout);
   const files = new ProjectFiles(app, state, playback);
   const autosave = new Autosave(app, files);
   followUndoTime(app, state, playback);
   addTimelineShortcuts(app, state, playback, panel);
-  return { state, playback, panel, files, autosave, footage, face };
+  return { state, playback, panel, files, autosave, footage, face, autoKey };
 }

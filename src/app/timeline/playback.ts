@@ -8,11 +8,14 @@ import { projectDuration } from "../../formats/sampleProject.ts";
 import type { App } from "../app.ts";
 import { playableProject } from "./playableProject.ts";
 import type { TimelineState } from "./timelineState.ts";
+import { advance, effectiveRange, type PlayRange } from "./playRange.ts";
+import { snapToFrame } from "./timelineEdits.ts";
 
 export class Playback {
   private lastClock = 0;
   private frame = 0;
   private keepPose = false;
+  private readonly shownListeners: (() => void)[] = [];
 
   constructor(
     private readonly app: App,
@@ -32,6 +35,16 @@ export class Playback {
     return projectDuration(playableProject(this.app.store.doc.project).project);
   }
 
+  /** The play range in effect: the one set in the bar, or 0 to the last key. */
+  get range(): PlayRange {
+    return effectiveRange(this.state.value.range, this.duration);
+  }
+
+  /** Called after the animation's pose has been written into the document (not an edit). */
+  onShow(listener: () => void): void {
+    this.shownListeners.push(listener);
+  }
+
   /** Writes the pose at the current time (an animation without keys leaves the pose alone). */
   show(): void {
     const { store } = this.app;
@@ -41,39 +54,41 @@ export class Playback {
     evaluate(playable.project.animation, this.state.value.time, store.doc.pose, playable.evaluator);
     store.rig.evaluate(store.doc);
     this.app.requestSync();
+    for (const l of this.shownListeners) l();
   }
 
   /** Moves the playhead without writing the animation's pose (undo/redo bring their own). */
   seekKeepingPose(time: number): void {
     this.keepPose = true;
     try {
-      this.state.update({ time });
+      this.state.update({ time }, { force: true }); // nothing is overwritten
     } finally {
       this.keepPose = false;
     }
   }
 
+  /** Plays, or pauses on the nearest frame (keys sit on frames, so a key made there is what shows). */
   toggle(): void {
-    this.state.update({ playing: !this.state.value.playing && this.duration > 0 });
+    if (this.state.value.playing) {
+      const fps = playableProject(this.app.store.doc.project).project.fps;
+      this.state.update({ playing: false, time: snapToFrame(this.state.value.time, fps) });
+    } else this.state.update({ playing: this.duration > 0 });
   }
 
   private start(): void {
-    const duration = this.duration;
-    if (this.state.value.time >= duration) this.state.update({ time: 0 });
+    const { start, end } = this.range;
+    const t = this.state.value.time;
+    if (t < start || t >= end) this.state.update({ time: start });
     this.lastClock = performance.now();
     const tick = (now: number) => {
       if (!this.state.value.playing) return;
-      let time = this.state.value.time + (now - this.lastClock) / 1000;
+      const step = advance(this.state.value.time, (now - this.lastClock) / 1000, this.range, this.state.value.loop);
       this.lastClock = now;
-      const end = this.duration;
-      if (time >= end) {
-        if (this.state.value.loop && end > 0) time %= end;
-        else {
-          this.state.update({ time: end, playing: false });
-          return;
-        }
+      if (step.stopped) {
+        this.state.update({ time: step.time, playing: false });
+        return;
       }
-      this.state.update({ time });
+      this.state.update({ time: step.time });
       this.frame = requestAnimationFrame(tick);
     };
     this.frame = requestAnimationFrame(tick);

@@ -172,7 +172,7 @@ export class ProjectFiles {
     if (options.fromFile) this.unsaved.markSaved();
     this.hide();
     this.showNotice(`Opened ${what}.`);
-    this.state.update({ time: 0, selection: [], playing: false });
+    this.state.update({ time: 0, selection: [], playing: false, range: null }, { force: true }); // asked above; undoable
     this.playback.show();
     this.showCamera(json.camera);
     return true;

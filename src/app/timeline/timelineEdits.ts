@@ -24,7 +24,7 @@ import type { ArmSettings } from "../state/appDocument.ts";
 import { type EditContext, defineEdit } from "../state/editRegistry.ts";
 import { FieldError } from "../../core/fieldError.ts";
 
-function editProject(ctx: EditContext, change: (project: Project) => void): void {
+export function editProject(ctx: EditContext, change: (project: Project) => void): void {
   const project = projectFromJson(ctx.doc.project);
   change(project);
   ctx.doc.project = projectToJson(project);

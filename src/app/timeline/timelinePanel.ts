@@ -1,18 +1,35 @@
 /**
- * The timeline panel: a bar (key part, Key, Delete, Copy, Paste, Play, Loop, fps, time and frame,
- * the selected segments' interpolation) above one lane per track with its key markers and a
- * playhead. Click or drag the ruler or a lane to scrub; click a marker to select it (Shift adds),
- * drag it to retime (snapped to frames; Escape cancels). Every change to keys is a store edit.
+ * The timeline panel: a bar (key part, Key, Delete, Copy, Paste, Mirror range, Auto-key, Play,
+ * Loop, fps, time, frame field and play range, the selected segments' interpolation) above a ruler
+ * labelled in seconds and frames and one lane per track with its key markers and a playhead.
+ * Click or drag the ruler to scrub, click a lane to jump there, drag on empty lane space to
+ * box-select keys (body and face lanes); click a marker to select it (Shift adds), drag the
+ * selection to move it, Alt+drag to scale it (snapped to frames; Escape cancels). A part changed
+ * since its key is marked on its lane. Every change to keys is a store edit.
  */
-import { type BodyPart, type TrackName, bodyParts, easings, findKey, interpolationModes, pathCurves, trackNames } from "../../animation/index.ts";
+import { type BodyPart, type TrackName, bodyParts, copyFaceKeys, easings, findKey, interpolationModes, pathCurves, trackNames } from "../../animation/index.ts";
 import type { App } from "../app.ts";
 import { button, el, fixed } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
 import type { Playback } from "./playback.ts";
 import { playableProject } from "./playableProject.ts";
 import { simplifyButton } from "./simplifyButton.ts";
-import { addKeyEdit, deleteKeysEdit, moveKeysEdit, pasteKeysEdit, setFpsEdit, setInterpolationEdit, snapToFrame } from "./timelineEdits.ts";
+import { addKeyEdit, setFpsEdit, setInterpolationEdit, snapToFrame } from "./timelineEdits.ts";
 import type { TimelineState } from "./timelineState.ts";
+import type { AutoKey } from "./autoKey.ts";
+import type { KeyBoxSelect } from "./keyBoxSelect.ts";
+import type { KeyRetimeDrag } from "./keyRetimeDrag.ts";
+import { rulerTicks } from "./rulerTicks.ts";
+import { deleteSelectionEdit, mirrorRangeEdit, pasteSelectionEdit } from "./selectionEdits.ts";
+import type { TimeControls } from "./timeControls.ts";
+
+/** The pieces the panel works with (made by mountTimeline). */
+export interface TimelineTools {
+  readonly autoKey: AutoKey;
+  readonly boxSelect: KeyBoxSelect;
+  readonly retimeDrag: KeyRetimeDrag;
+  readonly timeControls: TimeControls;
+}
 
 const TRACK_LABELS: Record<TrackName, string> = { torso: "Torso + head", leftArm: "Left arm", rightArm: "Right arm", leftHand: "Left hand", rightHand: "Right hand" };
 const PART_LABELS: Record<BodyPart, string> = { body: "Whole body", ...TRACK_LABELS };
@@ -21,12 +38,6 @@ function select<T extends string>(label: string, options: readonly T[], names: P
   const s = el("select", { "aria-label": label });
   for (const o of options) s.append(el("option", { value: o, text: names[o] ?? o }));
   return s;
-}
-
-interface Drag {
-  readonly startX: number;
-  readonly ids: readonly string[];
-  moved: boolean;
 }
 
 export class TimelinePanel {
@@ -41,31 +52,39 @@ export class TimelinePanel {
   private readonly ease = select("segment ease", easings);
   private readonly lanes = new Map<TrackName, HTMLElement>();
   private readonly ruler = el("div", { class: "timeline-ruler", "aria-label": "scrub" });
+  private readonly rangeShade = el("div", { class: "play-range" });
+  private readonly autoKeyButton: HTMLButtonElement;
+  private shownTicks = "";
+  private scrubbing = false;
   private readonly playhead = el("div", { class: "timeline-playhead" });
   private readonly body: HTMLElement;
-  private drag: Drag | null = null;
   private shownProject: unknown = null;
 
   constructor(
     private readonly app: App,
     private readonly state: TimelineState,
     private readonly playback: Playback,
+    private readonly tools: TimelineTools,
     extra: readonly HTMLElement[] = [],
   ) {
     const store = app.store;
     this.playButton = button("Play", () => playback.toggle(), { "aria-label": "play", class: "play-button", title: "Play / Pause (Space)" });
+    this.autoKeyButton = button("Auto-key", () => tools.autoKey.toggle(), { "aria-pressed": "false", title: "Auto-key: every edit of a part keys it at the playhead" });
     const bar = el("div", { class: "timeline-bar" }, [
       this.part,
       button("Key", () => this.keySelected(), { title: "Key the chosen part at the playhead (I or K)" }),
       button("Delete", () => this.deleteSelected()),
       button("Copy", () => this.copySelected()),
       button("Paste", () => this.paste()),
+      button("Mirror range L↔R", () => this.mirrorRange(), { title: "Mirror the animation in the play range (or all of it) left ↔ right" }),
+      this.autoKeyButton,
       simplifyButton(store),
       el("span", { class: "timeline-sep" }),
       this.playButton,
       el("label", {}, [this.loopBox, " Loop"]),
       el("label", {}, ["fps ", this.fpsInput]),
       this.clock,
+      tools.timeControls.element,
       el("span", { class: "timeline-sep" }),
       el("span", { class: "timeline-muted", text: "Segment" }),
       this.mode,
@@ -79,7 +98,8 @@ export class TimelinePanel {
     this.loopBox.addEventListener("change", () => state.update({ loop: this.loopBox.checked }));
     this.fpsInput.addEventListener("change", () => guarded(() => store.apply(setFpsEdit, { fps: Number(this.fpsInput.value) })));
 
-    const rows: HTMLElement[] = [el("div", { class: "timeline-row" }, [el("span", { class: "track-label" }), this.ruler])];
+    this.ruler.append(this.rangeShade);
+    const rows: HTMLElement[] = [el("div", { class: "timeline-row ruler-row" }, [el("span", { class: "track-label" }), this.ruler])];
     for (const track of trackNames) {
       const lane = el("div", { class: "track-lane", "data-track": track, "aria-label": `${TRACK_LABELS[track]} keys` });
       this.lanes.set(track, lane);
@@ -97,7 +117,22 @@ export class TimelinePanel {
       if (!change.temporary) this.render();
     });
     state.subscribe(() => this.render());
+    tools.autoKey.onChange((changed) => this.markChanged(changed));
     this.render();
+  }
+
+  /** Marks the lanes of parts changed since their key (the pose on screen is not what the keys give). */
+  private markChanged(changed: readonly TrackName[]): void {
+    for (const [track, lane] of this.lanes) {
+      const is = changed.includes(track);
+      const row = lane.parentElement!;
+      row.dataset.changed = String(is);
+      row.title = is ? `${TRACK_LABELS[track]}: changed since its key — press K (or I) to key it` : "";
+    }
+  }
+
+  private get pxPerSecond(): number {
+    return this.ruler.getBoundingClientRect().width / this.span;
   }
 
   /** Seconds shown across the lanes: past the last key, so there is room to key after it. */
@@ -107,7 +142,9 @@ export class TimelinePanel {
 
   private timeAt(clientX: number): number {
     const r = this.ruler.getBoundingClientRect();
-    return Math.min(this.span, Math.max(0, ((clientX - r.left) / r.width) * this.span));
+    const fps = playableProject(this.app.store.doc.project).project.fps;
+    // On frames: keys sit on frames, so keying at the playhead keys exactly what is shown.
+    return Math.min(this.span, snapToFrame(((clientX - r.left) / r.width) * this.span, fps));
   }
 
   private leftOf(time: number): string {
@@ -128,8 +165,13 @@ export class TimelinePanel {
     this.clock.textContent = `${fixed(v.time, 2)} s · frame ${Math.round(v.time * fps)}${keyCount > 0 ? ` / ${frames}` : " · no keys yet"}`;
     this.playhead.style.left = `calc(var(--label-width) + (100% - var(--label-width)) * ${v.time / this.span})`;
     this.element.dataset.keys = String(keyCount);
+    this.autoKeyButton.setAttribute("aria-pressed", String(v.autoKey));
+    this.renderRuler(fps);
+    const range = this.playback.range;
+    Object.assign(this.rangeShade.style, { left: this.leftOf(range.start), width: this.leftOf(range.end - range.start) });
+    this.rangeShade.hidden = v.range === null;
 
-    if (this.shownProject !== doc.project || this.drag === null) {
+    if (this.shownProject !== doc.project || !this.tools.retimeDrag.active) {
       this.shownProject = doc.project;
       const selected = new Set(v.selection);
       for (const track of trackNames) {
@@ -161,50 +203,55 @@ export class TimelinePanel {
     }
   }
 
+  /** The ruler's labels (seconds · frame), rebuilt when the span, the frame rate or the width change. */
+  private renderRuler(fps: number): void {
+    const width = this.ruler.getBoundingClientRect().width;
+    const id = `${this.span}:${fps}:${Math.round(width)}`;
+    if (id === this.shownTicks) return;
+    this.shownTicks = id;
+    for (const t of this.ruler.querySelectorAll(".ruler-tick")) t.remove();
+    for (const t of rulerTicks(this.span, fps, width)) {
+      this.ruler.append(el("span", { class: "ruler-tick", "data-frame": String(t.frame), style: `left: ${this.leftOf(t.time)}`, text: t.label }));
+    }
+  }
+
   private pointerDown(e: PointerEvent): void {
-    const marker = (e.target as HTMLElement).closest<HTMLElement>(".key-marker");
-    this.body.setPointerCapture(e.pointerId);
+    const target = e.target as HTMLElement;
+    const marker = target.closest<HTMLElement>(".key-marker");
     if (!marker) {
+      if (target.closest(".track-lane")) {
+        const time = this.timeAt(e.clientX);
+        this.tools.boxSelect.start(e, () => this.state.update({ time }));
+        return;
+      }
+      this.body.setPointerCapture(e.pointerId);
+      this.scrubbing = true;
       this.state.update({ time: this.timeAt(e.clientX) });
       return;
     }
+    this.body.setPointerCapture(e.pointerId);
     const id = marker.dataset.keyId!;
     const current = this.state.value.selection;
     const selection = e.shiftKey ? (current.includes(id) ? current.filter((s) => s !== id) : [...current, id]) : current.includes(id) ? current : [id];
     this.state.update({ selection });
-    this.drag = { startX: e.clientX, ids: selection, moved: false };
+    if (selection.includes(id)) this.tools.retimeDrag.begin(e, Number(marker.dataset.time), this.pxPerSecond);
   }
 
   private pointerMove(e: PointerEvent): void {
     if (!this.body.hasPointerCapture(e.pointerId)) return;
-    if (!this.drag) {
-      this.state.update({ time: this.timeAt(e.clientX) });
-      return;
-    }
-    const dx = e.clientX - this.drag.startX;
-    if (Math.abs(dx) > 2) this.drag.moved = true;
-    if (!this.drag.moved) return;
-    for (const id of this.drag.ids) {
-      const m = this.body.querySelector<HTMLElement>(`.key-marker[data-key-id="${id}"]`);
-      if (m) m.style.transform = `translateX(${dx}px)`;
-    }
+    if (this.scrubbing) this.state.update({ time: this.timeAt(e.clientX) });
+    else this.tools.retimeDrag.move(e);
   }
 
   private pointerUp(e: PointerEvent): void {
-    this.body.releasePointerCapture(e.pointerId);
-    const drag = this.drag;
-    this.drag = null;
-    if (!drag || !drag.moved) return this.render();
-    const width = this.ruler.getBoundingClientRect().width;
-    const delta = ((e.clientX - drag.startX) / width) * this.span;
-    guarded(() => this.app.store.apply(moveKeysEdit, { ids: drag.ids, delta }));
-    this.shownProject = null;
+    if (this.body.hasPointerCapture(e.pointerId)) this.body.releasePointerCapture(e.pointerId);
+    this.scrubbing = false;
+    if (this.tools.retimeDrag.end(e)) this.shownProject = null;
     this.render();
   }
 
   private cancelDrag(): void {
-    if (!this.drag) return;
-    this.drag = null;
+    if (!this.tools.retimeDrag.cancel()) return;
     this.shownProject = null;
     this.render();
   }
@@ -227,26 +274,40 @@ export class TimelinePanel {
     guarded(() => this.app.store.apply(addKeyEdit, { part: this.part.value as BodyPart, time: this.state.value.time }));
   }
 
-  private deleteSelected(): void {
+  /** Deletes the selected keys, body and face (one undo step). */
+  deleteSelected(): void {
     const ids = this.state.value.selection;
     if (ids.length === 0) return;
-    guarded(() => this.app.store.apply(deleteKeysEdit, { ids }));
+    guarded(() => this.app.store.apply(deleteSelectionEdit, { ids }));
     this.state.update({ selection: [] });
   }
 
-  private copySelected(): void {
+  /** Copies the selected keys, body and face. */
+  copySelected(): void {
     const ids = new Set(this.state.value.selection);
     const keys = this.app.store.doc.project.keys.filter((k) => ids.has(k.id));
-    this.state.update({ clipboard: structuredClone(keys) });
+    const face = copyFaceKeys(playableProject(this.app.store.doc.project).project.face, [...ids]);
+    this.state.update({ clipboard: structuredClone(keys), faceClipboard: face });
   }
 
-  private paste(): void {
-    const { clipboard, time } = this.state.value;
-    if (clipboard.length === 0) return;
-    const before = new Set(this.app.store.doc.project.keys.map((k) => k.id));
-    guarded(() => this.app.store.apply(pasteKeysEdit, { keys: clipboard, time: snapToFrame(time, playableProject(this.app.store.doc.project).project.fps) }));
-    this.state.update({ selection: this.app.store.doc.project.keys.map((k) => k.id).filter((id) => !before.has(id)) });
+  /** Pastes the copied keys, body and face, with the earliest at the playhead (one undo step). */
+  paste(): void {
+    const { clipboard, faceClipboard, time } = this.state.value;
+    if (clipboard.length === 0 && faceClipboard.length === 0) return;
+    const ids = () => {
+      const { project } = playableProject(this.app.store.doc.project);
+      return [...project.animation.tracks.torso.keys, ...trackNames.slice(1).flatMap((t) => project.animation.tracks[t].keys), ...project.face.gaze, ...project.face.expressions.flatMap((t) => t.keys)].map((k) => k.id);
+    };
+    const before = new Set(ids());
+    guarded(() => this.app.store.apply(pasteSelectionEdit, { keys: clipboard, face: faceClipboard, time: snapToFrame(time, playableProject(this.app.store.doc.project).project.fps) }));
+    this.state.update({ selection: ids().filter((id) => !before.has(id)) });
     // The pasted key is at the playhead: show its pose, so what is on screen (and a Key after it) is the pasted pose.
+    this.playback.show();
+  }
+
+  private mirrorRange(): void {
+    const { start, end } = this.playback.range;
+    guarded(() => this.app.store.apply(mirrorRangeEdit, { start, end }));
     this.playback.show();
   }
 }

@@ -1,7 +1,8 @@
 /**
  * The timeline's keys, from anywhere on the page (not only with the timeline focused), added to
  * the app's shortcut table so the help overlay lists them: Space plays or pauses, ← / → step one
- * frame, Home / End jump to the start / the last key, I or K keys the chosen part.
+ * frame, Home / End jump to the play range's ends (without a range: the start / the last key),
+ * I or K keys the chosen part.
  */
 import type { App } from "../app.ts";
 import type { Shortcut } from "../ui/shortcuts.ts";
@@ -27,8 +28,8 @@ export function addTimelineShortcuts(app: App, state: TimelineState, playback: P
     { keys: "Space", description: "Play / pause (from anywhere)", match: (e) => bare(e) && e.key === " ", run: () => playback.toggle() },
     { keys: "←", description: "Step one frame back", match: (e) => key(e, "ArrowLeft"), run: () => step(-1) },
     { keys: "→", description: "Step one frame forward", match: (e) => key(e, "ArrowRight"), run: () => step(1) },
-    { keys: "Home", description: "Jump to the start", match: (e) => key(e, "Home"), run: () => seek(0) },
-    { keys: "End", description: "Jump to the last key", match: (e) => key(e, "End"), run: () => seek(playback.duration) },
+    { keys: "Home", description: "Jump to the play range's start (no range: the start)", match: (e) => key(e, "Home"), run: () => seek(playback.range.start) },
+    { keys: "End", description: "Jump to the play range's end (no range: the last key)", match: (e) => key(e, "End"), run: () => seek(playback.range.end) },
     { keys: "I or K", description: "Key the part chosen in the timeline bar at the playhead", match: (e) => bare(e) && !e.shiftKey && (e.key.toLowerCase() === "i" || e.key.toLowerCase() === "k"), run: () => panel.keySelected() },
   ];
   app.shortcuts.push(...added);
