@@ -55,6 +55,8 @@ export class FacePanel {
   private readonly noticeLine = el("div", { class: "face-notice", role: "status" });
   private readonly lanes = el("div", { class: "face-lanes" });
   private shownProject: unknown = null;
+  /** A press on a key of a larger selection: released without a drag, that key alone is selected. */
+  private pressedAlone: string | null = null;
 
   constructor(
     private readonly app: App,
@@ -205,6 +207,7 @@ export class FacePanel {
       const id = m.dataset.keyId!;
       const current = this.state.value.selection;
       const selection = e.shiftKey ? (current.includes(id) ? current.filter((s) => s !== id) : [...current, id]) : current.includes(id) ? current : [id];
+      this.pressedAlone = !e.shiftKey && current.includes(id) && current.length > 1 ? id : null;
       this.state.update({ selection });
       this.element.focus();
       this.lanes.setPointerCapture(e.pointerId);
@@ -228,6 +231,8 @@ export class FacePanel {
   private pointerUp(e: PointerEvent): void {
     if (this.lanes.hasPointerCapture(e.pointerId)) this.lanes.releasePointerCapture(e.pointerId);
     if (this.tools.retimeDrag.end(e)) this.shownProject = null;
+    else if (this.pressedAlone) this.state.update({ selection: [this.pressedAlone] });
+    this.pressedAlone = null;
     this.render();
   }
 }

@@ -46,8 +46,7 @@ export class KeyRetimeDrag {
     this.drag = { x0: e.clientX, grabbed: grabbedTime, ...span, scale: e.altKey, pxPerSecond, moved: false };
   }
 
-  private retime(clientX: number): Retime | null {
-    const d = this.drag!;
+  private retime(d: NonNullable<KeyRetimeDrag["drag"]>, clientX: number): Retime | null {
     return dragRetime(d.grabbed, (clientX - d.x0) / d.pxPerSecond, d.start, d.end, d.scale);
   }
 
@@ -56,7 +55,7 @@ export class KeyRetimeDrag {
     if (!d) return;
     if (Math.abs(e.clientX - d.x0) > 2) d.moved = true;
     if (!d.moved) return;
-    const r = this.retime(e.clientX);
+    const r = this.retime(d, e.clientX);
     const map = r ? mapOf(r) : (t: number) => t;
     for (const m of this.host.querySelectorAll<HTMLElement>(SELECTED)) {
       const t = Number(m.dataset.time);
@@ -71,7 +70,7 @@ export class KeyRetimeDrag {
     if (!d) return false;
     for (const m of this.host.querySelectorAll<HTMLElement>(SELECTED)) m.style.transform = "";
     if (!d.moved) return false;
-    const retime = this.retime(e.clientX);
+    const retime = this.retime(d, e.clientX);
     if (retime) guarded(() => this.app.store.apply(retimeSelectionEdit, { ids: this.state.value.selection, retime }));
     return true;
   }

@@ -31,7 +31,7 @@ export class TimeControls {
     this.end.title = "Play range end (frame); End jumps here";
     this.frame.addEventListener("change", () => guarded(() => this.jump()));
     for (const f of [this.start, this.end]) f.addEventListener("change", () => guarded(() => this.setRange()));
-    const clear = button("Clear", () => state.update({ range: null }), { "aria-label": "clear play range", title: "Play range back to 0 … the last key" });
+    const clear = button("Clear", () => state.update({ range: null }), { "aria-label": "clear range", title: "Play range back to 0 … the last key" });
     this.element = el("span", { class: "time-controls" }, [el("label", {}, ["frame ", this.frame]), el("label", { title: this.start.title }, ["range ", this.start]), el("label", {}, ["– ", this.end]), clear]);
     state.subscribe(() => this.sync());
     app.store.subscribe((c) => {

@@ -56,6 +56,8 @@ export class TimelinePanel {
   private readonly autoKeyButton: HTMLButtonElement;
   private shownTicks = "";
   private scrubbing = false;
+  /** A press on a key of a larger selection: released without a drag, that key alone is selected. */
+  private pressedAlone: string | null = null;
   private readonly playhead = el("div", { class: "timeline-playhead" });
   private readonly body: HTMLElement;
   private shownProject: unknown = null;
@@ -233,6 +235,7 @@ export class TimelinePanel {
     const id = marker.dataset.keyId!;
     const current = this.state.value.selection;
     const selection = e.shiftKey ? (current.includes(id) ? current.filter((s) => s !== id) : [...current, id]) : current.includes(id) ? current : [id];
+    this.pressedAlone = !e.shiftKey && current.includes(id) && current.length > 1 ? id : null;
     this.state.update({ selection });
     if (selection.includes(id)) this.tools.retimeDrag.begin(e, Number(marker.dataset.time), this.pxPerSecond);
   }
@@ -247,6 +250,8 @@ export class TimelinePanel {
     if (this.body.hasPointerCapture(e.pointerId)) this.body.releasePointerCapture(e.pointerId);
     this.scrubbing = false;
     if (this.tools.retimeDrag.end(e)) this.shownProject = null;
+    else if (this.pressedAlone) this.state.update({ selection: [this.pressedAlone] });
+    this.pressedAlone = null;
     this.render();
   }
 
