@@ -1,6 +1,8 @@
 /**
- * Auto-key and unkeyed changes. A part (a track: torso, an arm, a hand) is *changed* when it has
- * keys and the pose on screen differs from what its keys give at the playhead; the timeline marks
+ * Auto-key and unkeyed changes. A part (a track: torso, an arm, a hand) is *changed* when an edit
+ * of the pose changed it since the animation was last shown, it has keys, and the pose on screen
+ * differs from what its keys give at the playhead (so a timeline edit that changes keys under the
+ * pose — a marker, a paste — does not count as the user's change); the timeline marks
  * such a part's lane. Moving the playhead or starting playback would overwrite it, so that asks
  * first: Key (key the changed parts at the playhead, then go on), Discard (go on, the change is
  * dropped) or Cancel (stay). With auto-key on, every edit of a part keys the parts it changed at
@@ -37,6 +39,8 @@ export class AutoKey {
   /** The pose after the last change that was not a pose edit (what an edit is compared with). */
   private readonly before: Pose;
   private asking = false;
+  /** Parts edited since the animation's pose was last shown. */
+  private readonly edited = new Set<TrackName>();
   private readonly listeners: ((changed: readonly TrackName[]) => void)[] = [];
   private shown: readonly TrackName[] = [];
 
@@ -50,15 +54,20 @@ export class AutoKey {
     state.guard = (change) => this.allow(change);
     app.store.subscribe((c) => {
       if (c.temporary) return;
-      if (c.kind === "commit" && state.value.autoKey && !c.label.startsWith("Open")) {
+      if (c.kind === "load" || c.label.startsWith("Open")) this.edited.clear();
+      else if (c.kind === "commit") {
         const touched = differingTracks(app, app.store.doc.pose, this.before, trackNames);
+        for (const t of touched) this.edited.add(t);
         // After the edit's own notice has reached every listener: one undo step of its own.
-        if (touched.length > 0) queueMicrotask(() => this.keyAt(touched, state.value.time, "auto"));
+        if (touched.length > 0 && state.value.autoKey) queueMicrotask(() => this.keyAt(touched, state.value.time, "auto"));
       }
       copyPose(this.before, app.store.doc.pose);
       this.refresh();
     });
-    playback.onShow(() => copyPose(this.before, app.store.doc.pose));
+    playback.onShow(() => {
+      copyPose(this.before, app.store.doc.pose);
+      this.edited.clear();
+    });
     // Playback's listener (registered first) has shown the new time's pose by now.
     state.subscribe(() => {
       copyPose(this.before, app.store.doc.pose);
@@ -66,13 +75,14 @@ export class AutoKey {
     });
   }
 
-  /** The parts whose pose on screen differs from their keys at the playhead. */
+  /** The parts edited since the animation was shown whose pose differs from their keys at the playhead. */
   changedTracks(): TrackName[] {
     const { store } = this.app;
     if (store.inTransaction || this.state.value.playing) return [];
     const playable = playableProject(store.doc.project);
     if (playable.keyCount === 0) return [];
-    const keyed = trackNames.filter((t) => playable.project.animation.tracks[t].keys.length > 0);
+    const keyed = trackNames.filter((t) => this.edited.has(t) && playable.project.animation.tracks[t].keys.length > 0);
+    if (keyed.length === 0) return [];
     copyPose(this.scratch, store.doc.pose);
     evaluate(playable.project.animation, this.state.value.time, this.scratch, playable.evaluator);
     return differingTracks(this.app, store.doc.pose, this.scratch, keyed);
