@@ -40,7 +40,6 @@ async function menu(name: string, item: string): Promise<void> {
 /** Two keys and an elbow bend: unsaved work. */
 async function someWork(): Promise<void> {
   await page.getByRole("button", { name: "Key", exact: true }).click();
-  await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("75");
   const ruler = (await page.locator(".timeline-ruler").boundingBox())!;
   await page.mouse.click(ruler.x + ruler.width / 4, ruler.y + ruler.height / 2);
   await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("75");
