@@ -103,7 +103,7 @@ export class TimelinePanel {
     this.ruler.append(this.rangeShade);
     const rows: HTMLElement[] = [el("div", { class: "timeline-row ruler-row" }, [el("span", { class: "track-label" }), this.ruler])];
     for (const track of trackNames) {
-      const lane = el("div", { class: "track-lane", "data-track": track, "aria-label": `${TRACK_LABELS[track]} keys` });
+      const lane = el("div", { class: "track-lane", "data-track": track, "aria-label": `${TRACK_LABELS[track]} keys`, title: "Click: jump here · drag: box-select keys · drag a key: move the selection · Alt+drag: scale it" });
       this.lanes.set(track, lane);
       rows.push(el("div", { class: "timeline-row" }, [el("span", { class: "track-label", text: TRACK_LABELS[track] }), lane]));
     }
