@@ -14,3 +14,6 @@ export * from "./faceEvaluator.ts";
 export * from "./nonManualMarkers.ts";
 export * from "./retarget.ts";
 export * from "./handContactOverlap.ts";
+export * from "./retimeKeys.ts";
+export * from "./mirrorKeys.ts";
+export * from "./faceKeyCopy.ts";
