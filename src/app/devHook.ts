@@ -9,11 +9,12 @@ import type { App } from "./app.ts";
 import { createFigureDevHook } from "./figureDevHook.ts";
 import { poseToJson } from "./state/poseJson.ts";
 import { penetrations } from "../core/collision/penetrations.ts";
+import { type AnimatorViews, animatorViewsSnapshot } from "./timeline/animatorViews.ts";
 
 type V3 = [number, number, number];
 const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
 
-export function createDevHook(app: App) {
+export function createDevHook(app: App, extra: { views?: AnimatorViews } = {}) {
   const { model, store, viewport, pointer, ui } = app;
   const rig = store.rig;
   const perSide = <T>(f: (s: Side) => T): Record<Side, T> => ({ left: f("left"), right: f("right") });
@@ -102,6 +103,8 @@ export function createDevHook(app: App) {
     },
     /** The default figure: face morphs, gaze, camera, landmark-to-surface distances (figureDevHook.ts). */
     figure: createFigureDevHook(app),
+    /** Onion skins (offsets, times shown, re-pose count) and motion trails (samples, key markers), or null. */
+    animatorViews: () => (extra.views ? animatorViewsSnapshot(extra.views) : null),
   };
 }
 

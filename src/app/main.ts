@@ -2,10 +2,12 @@
 import { createApp } from "./app.ts";
 import { createDevHook } from "./devHook.ts";
 import { mountTimeline } from "./timeline/mountTimeline.ts";
+import { mountAnimatorViews } from "./timeline/animatorViews.ts";
 import "./styles.css";
 
 const host = document.getElementById("app");
 if (!host) throw new Error("index.html: missing <div id=\"app\">");
 const app = createApp(host);
-mountTimeline(app);
-if (import.meta.env.DEV || import.meta.env.MODE === "test") window.__elbowroom = createDevHook(app);
+const timeline = mountTimeline(app);
+const views = mountAnimatorViews(app, timeline.state);
+if (import.meta.env.DEV || import.meta.env.MODE === "test") window.__elbowroom = createDevHook(app, { views });

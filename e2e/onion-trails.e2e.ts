@@ -1,0 +1,185 @@
+// Onion skins and motion trails in Chromium: ghosts of the animation at frame offsets change the
+// pixels where the ghost is and hardly anywhere else, and are re-posed only when the playhead or
+// the animation changes; each contact point's trail passes exactly through the articulator at
+// every key and changes the pixels along it.
+import type { Page } from "playwright-core";
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { type Disc, canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
+
+type V3 = [number, number, number];
+let app: OpenApp;
+let page: Page;
+
+beforeAll(async () => {
+  app = await openApp();
+  page = app.page;
+});
+
+beforeEach(async () => {
+  await reloadApp(page, "Front");
+  app.errors.length = 0;
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+const hook = () => page.evaluate(() => window.__elbowroom!.animatorViews()!);
+const rightTip = () => page.evaluate(() => window.__elbowroom!.articulators().right);
+const project = (p: V3) => page.evaluate((p) => window.__elbowroom!.project(p), p);
+
+/** Home, then → `frames` times: the playhead on that exact frame. */
+async function seekFrame(frames: number): Promise<void> {
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("Home");
+  for (let i = 0; i < frames; i++) await page.keyboard.press("ArrowRight");
+  await settled(page);
+}
+
+/** Two keys through the UI: the rest pose at frame 0 and the right elbow bent 120° at frame 15 (0.5 s). */
+async function elbowAnimation(): Promise<void> {
+  await seekFrame(0);
+  await page.keyboard.press("k");
+  await seekFrame(15);
+  await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("120");
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("k");
+  await settled(page);
+}
+
+/** Discs of radius r along the segment a→b (page pixels), a disc every r/2. */
+async function along(a: V3, b: V3, r: number): Promise<Disc[]> {
+  const pa = await project(a), pb = await project(b);
+  const n = Math.max(1, Math.ceil(Math.hypot(pb.x - pa.x, pb.y - pa.y) / (r / 2)));
+  return Array.from({ length: n + 1 }, (_, i) => ({ x: pa.x + ((pb.x - pa.x) * i) / n, y: pa.y + ((pb.y - pa.y) * i) / n, r }));
+}
+
+describe("onion skins", () => {
+  it("draws a ghost at the chosen offset where the animation was, changing pixels there and hardly elsewhere", async () => {
+    await elbowAnimation();
+    // Where the ghost will be: the pose at frame 0 (forearm hanging).
+    await seekFrame(0);
+    const joints0 = await page.evaluate(() => window.__elbowroom!.joints());
+    const tip0 = await rightTip();
+    await seekFrame(15);
+    const tip15 = await rightTip();
+    expect(Math.hypot(tip15[0] - tip0[0], tip15[1] - tip0[1], tip15[2] - tip0[2])).toBeGreaterThan(0.2);
+
+    const offsets = page.getByRole("textbox", { name: "onion skin offsets (frames)" });
+    await offsets.fill("-15");
+    await offsets.press("Enter");
+    await grabCanvas(page, "off");
+    await page.getByRole("button", { name: "Onion skins" }).click();
+    await settled(page);
+    expect(await page.getByRole("button", { name: "Onion skins" }).getAttribute("aria-pressed")).toBe("true");
+    const v = await hook();
+    expect(v.onion.offsets).toEqual([-15]);
+    expect(v.onion.times).toEqual([0]);
+    await grabCanvas(page, "on");
+    await app.screenshot("onion-skin");
+
+    // The ghost's forearm and hand: from the elbow at frame 0 to the fingertip at frame 0.
+    const ghost = await along(joints0.rightLowerArm, tip0, 22);
+    const c = await canvasChanges(page, "off", "on", ghost);
+    // Measured: ≈ 2400 of ≈ 9800 pixels in the discs change, 0–40 outside them.
+    expect(c.inside).toBeGreaterThan(0.12 * c.insideArea);
+    expect(c.outside).toBeLessThan(0.05 * c.inside);
+
+    // Off again: the same pixels as before.
+    await page.getByRole("button", { name: "Onion skins" }).click();
+    await grabCanvas(page, "off2");
+    const back = await canvasChanges(page, "off", "off2", ghost);
+    expect(back.inside + back.outside).toBe(0);
+    expect(app.errors).toEqual([]);
+  });
+
+  it("re-poses the ghosts only when the playhead or the animation changes, not for a view change or a redraw", async () => {
+    await elbowAnimation();
+    await seekFrame(10);
+    await page.getByRole("button", { name: "Onion skins" }).click();
+    await settled(page);
+    const r0 = (await hook()).onion.reposes;
+    expect(r0).toBe(1);
+    expect((await hook()).onion.times.map((t) => Math.round(t * 30))).toEqual([8, 9, 11, 12]);
+    await page.getByRole("button", { name: "Side", exact: true }).click();
+    await page.evaluate(() => window.__elbowroom!.timeRender());
+    await page.getByRole("button", { name: "Front", exact: true }).click();
+    await settled(page);
+    expect((await hook()).onion.reposes).toBe(r0);
+    await page.keyboard.press("ArrowRight");
+    await settled(page);
+    expect((await hook()).onion.reposes).toBe(r0 + 1);
+    expect((await hook()).onion.times.map((t) => Math.round(t * 30))).toEqual([9, 10, 12, 13]);
+    // Past the last key there is nothing to show: that ghost hides.
+    await seekFrame(14);
+    expect((await hook()).onion.times.map((t) => (Number.isNaN(t) ? null : Math.round(t * 30)))).toEqual([12, 13, 15, null]);
+  });
+
+  it("refuses bad offsets with a message naming the field, keeping the ones it had", async () => {
+    const offsets = page.getByRole("textbox", { name: "onion skin offsets (frames)" });
+    await offsets.fill("-1 zero 2");
+    await offsets.press("Enter");
+    await expect.poll(() => page.locator(".status-bar").textContent()).toContain("onion skin offsets");
+    expect(await offsets.inputValue()).toBe("-2 -1 1 2");
+    expect((await hook()).onion.offsets).toEqual([-2, -1, 1, 2]);
+  });
+});
+
+describe("motion trails", () => {
+  it("passes through the articulator at every key and changes the pixels along it", async () => {
+    await elbowAnimation();
+    await page.getByRole("button", { name: "Motion trails" }).click();
+    await settled(page);
+    const v = (await hook()).trails;
+    expect(v.enabled).toBe(true);
+    expect(v.right.keyTimes).toEqual([0, 0.5]);
+    expect(v.right.points.length).toBe(16);
+    for (const [i, frame] of [0, 15].entries()) {
+      await seekFrame(frame);
+      const tip = await rightTip();
+      const k = v.right.keyPoints[i], s = v.right.points[frame];
+      expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+      expect(Math.hypot(s[0] - tip[0], s[1] - tip[1], s[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+    }
+    // Between the keys too, the trail is where playback puts the contact point, frame by frame.
+    for (const frame of [4, 8, 12]) {
+      await seekFrame(frame);
+      const tip = await rightTip(), s = v.right.points[frame];
+      expect(Math.hypot(s[0] - tip[0], s[1] - tip[1], s[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+    }
+
+    // Pixels: off vs on, in small discs around the samples between the keys (where the figure is not).
+    await page.getByRole("button", { name: "Motion trails" }).click();
+    await grabCanvas(page, "off");
+    await page.getByRole("button", { name: "Motion trails" }).click();
+    await grabCanvas(page, "on");
+    await app.screenshot("motion-trail");
+    const discs: Disc[] = [];
+    for (const i of [3, 5, 7, 9, 11]) {
+      const p = await project(v.right.points[i]);
+      discs.push({ ...p, r: 4 });
+    }
+    const c = await canvasChanges(page, "off", "on", discs);
+    expect(c.inside).toBeGreaterThan(discs.length * 3);
+    // Elsewhere only the rest of the line and its key dots: a thin curve, not a figure.
+    expect(c.outside).toBeLessThan(1500);
+    expect(app.errors).toEqual([]);
+  });
+
+  it("in FOOD, the right contact point's trail is where playback puts it at every key", async () => {
+    await page.locator("summary", { hasText: "Examples" }).click();
+    await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
+    await settled(page);
+    await page.getByRole("button", { name: "Motion trails" }).click();
+    await settled(page);
+    const v = (await hook()).trails;
+    expect(v.right.keyTimes).toEqual([0, 0.2, 0.4, 0.6, 0.8]);
+    for (const [i, frame] of [0, 6, 12, 18, 24].entries()) {
+      await seekFrame(frame);
+      const tip = await rightTip();
+      const k = v.right.keyPoints[i];
+      expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+    }
+  });
+});
