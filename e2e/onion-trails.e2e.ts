@@ -82,6 +82,7 @@ describe("onion skins", () => {
     // The ghost's forearm and hand: from the elbow at frame 0 to the fingertip at frame 0.
     const ghost = await along(joints0.rightLowerArm, tip0, 22);
     const c = await canvasChanges(page, "off", "on", ghost);
+    console.log("onion pixels", c);
     // Measured: ≈ 2400 of ≈ 9800 pixels in the discs change, 0–40 outside them.
     expect(c.inside).toBeGreaterThan(0.12 * c.insideArea);
     expect(c.outside).toBeLessThan(0.05 * c.inside);
@@ -161,6 +162,7 @@ describe("motion trails", () => {
       discs.push({ ...p, r: 4 });
     }
     const c = await canvasChanges(page, "off", "on", discs);
+    console.log("trail pixels", c);
     expect(c.inside).toBeGreaterThan(discs.length * 3);
     // Elsewhere only the rest of the line and its key dots: a thin curve, not a figure.
     expect(c.outside).toBeLessThan(1500);

@@ -17,6 +17,9 @@ const v3 = (a: ArrayLike<number>): V3 => [a[0], a[1], a[2]];
 export function createDevHook(app: App, extra: { views?: AnimatorViews } = {}) {
   const { model, store, viewport, pointer, ui } = app;
   const rig = store.rig;
+  // Marks the end of the before-render work (panel sync) inside a frame, for `timeFrameParts`.
+  let beforeRenderEnd = 0;
+  viewport.onBeforeRender(() => void (beforeRenderEnd = performance.now()));
   const perSide = <T>(f: (s: Side) => T): Record<Side, T> => ({ left: f("left"), right: f("right") });
   return {
     version: 1,
@@ -100,6 +103,18 @@ export function createDevHook(app: App, extra: { views?: AnimatorViews } = {}) {
       const t0 = performance.now();
       viewport.drawFrame();
       return performance.now() - t0;
+    },
+    /**
+     * One whole frame in parts, ms: the before-render work (panel sync), the draw calls, then the
+     * style recalculation and layout the panels' DOM writes cost (forced at once by a layout read).
+     */
+    timeFrameParts: () => {
+      const t0 = performance.now();
+      viewport.drawFrame();
+      const t1 = performance.now();
+      void document.body.getBoundingClientRect();
+      const t2 = performance.now();
+      return { panels: beforeRenderEnd - t0, draw: t1 - beforeRenderEnd, styleLayout: t2 - t1 };
     },
     /** The default figure: face morphs, gaze, camera, landmark-to-surface distances (figureDevHook.ts). */
     figure: createFigureDevHook(app),

@@ -7,7 +7,7 @@
  */
 import type { ReferenceClip } from "../../formats/projectDocument.ts";
 import type { App } from "../app.ts";
-import { button, el } from "../ui/dom.ts";
+import { button, el, setAttr, setText } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
 import { setReferenceEdit } from "./timelineEdits.ts";
 import type { TimelineState } from "./timelineState.ts";
@@ -53,7 +53,10 @@ export class ReferenceFootage {
       if (clip) this.setClip(this.currentView, { ...clip, opacity: Number(this.opacity.value) });
     });
     this.view.addEventListener("change", () => this.layout());
-    app.store.subscribe(() => this.layout());
+    // A drag's edits change the pose only, never the footage: no DOM work on every pointer-move.
+    app.store.subscribe((change) => {
+      if (!change.temporary) this.layout();
+    });
     app.ui.subscribe(() => this.layout());
     state.subscribe((changed) => {
       if (changed.has("playing")) this.playOrPause();
@@ -93,14 +96,17 @@ export class ReferenceFootage {
       const layer = this.layers.get(v)!;
       const clip = this.clip(v);
       const loaded = this.media.has(v) && clip !== null;
-      layer.hidden = !loaded || (layout === "single" && camera !== v);
-      layer.dataset.half = layout === "split" ? (v === "front" ? "left" : "right") : "full";
+      const hidden = !loaded || (layout === "single" && camera !== v);
+      if (layer.hidden !== hidden) layer.hidden = hidden;
+      setAttr(layer, "data-half", layout === "split" ? (v === "front" ? "left" : "right") : "full");
       const live = v === this.currentView && document.activeElement === this.opacity;
-      layer.style.opacity = String(live ? Number(this.opacity.value) : (clip?.opacity ?? 0.5));
+      const opacity = String(live ? Number(this.opacity.value) : (clip?.opacity ?? 0.5));
+      if (layer.style.opacity !== opacity) layer.style.opacity = opacity;
     }
     const clip = this.clip(this.currentView);
-    if (document.activeElement !== this.opacity) this.opacity.value = String(clip?.opacity ?? 0.5);
-    this.note.textContent = clip ? `${clip.source}${this.media.has(this.currentView) ? "" : " (load the file again)"}` : "";
+    const opacity = String(clip?.opacity ?? 0.5);
+    if (document.activeElement !== this.opacity && this.opacity.value !== opacity) this.opacity.value = opacity;
+    setText(this.note, clip ? `${clip.source}${this.media.has(this.currentView) ? "" : " (load the file again)"}` : "");
   }
 
   /** Playing videos drift from the clock a little; more than this and they are re-seeked (seconds). */

@@ -25,3 +25,16 @@ export function fixed(value: number, digits: number): string {
   const s = value.toFixed(digits);
   return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
 }
+
+/**
+ * Sets an attribute only when it changes: panels sync every frame of a drag, and re-writing an
+ * unchanged attribute still costs a style invalidation.
+ */
+export function setAttr(e: Element, name: string, value: string): void {
+  if (e.getAttribute(name) !== value) e.setAttribute(name, value);
+}
+
+/** Sets an element's text only when it changes (a new text node means layout). */
+export function setText(e: Node, value: string): void {
+  if (e.textContent !== value) e.textContent = value;
+}

@@ -11,13 +11,22 @@ import type { DocumentStore } from "../state/documentStore.ts";
 import { bindTarget, setArticulator, setElevation, setElevationMode, setIkWrist, setTarget } from "../state/ikEdits.ts";
 import type { UiState } from "../state/uiState.ts";
 import { AngleControl } from "./angleControl.ts";
-import { button, el, fixed } from "./dom.ts";
+import { button, el, fixed, setAttr, setText } from "./dom.ts";
 import { fkControl } from "./fkPanel.ts";
 import { guarded } from "./statusBar.ts";
 
 const DEG = 180 / Math.PI;
 const WRIST_DOFS = ["twist", "flexion", "deviation"] as const;
 const CLICKED = "__clicked";
+/** The readout's rows: name and tooltip (the paper's terms). */
+const READOUT_ROWS: readonly (readonly [string, string])[] = [
+  ["elbow swing", "elevation: the elbow's swing about the shoulder–target axis"],
+  ["elbow bend", "elbow flexion γ"],
+  ["wrist", "forearm twist, wrist flexion, wrist deviation"],
+  ["hand aim", "φs, θs: the angles that turn the bent arm's contact point onto its reference axis"],
+  ["target aim", "φa, θa: the direction from the shoulder to the target, as spherical angles"],
+  ["target", "the target in metres (x, y, z)"],
+];
 
 function option(value: string, text: string): HTMLOptionElement {
   return el("option", { value, text });
@@ -40,6 +49,14 @@ export class ArmIkPanel {
   /** Under it: the stretches where the upper arm or forearm would enter the body, red. */
   private readonly outsideBar: HTMLElement;
   private readonly outside = createElevationIntervals();
+  /** The readout's value cells, written in place (never rebuilt). */
+  private readonly readoutValues: HTMLElement[] = [];
+  /** What the bars were computed from: the pose DOFs that move this arm or the body, and the IK state. */
+  private readonly armDofs: number[] = [];
+  private readonly barInputs: Float64Array;
+  private barsShown = false;
+  private barsSettings: unknown = null;
+  private readonly barBackground = ["", ""];
 
   constructor(
     private readonly store: DocumentStore,
@@ -127,6 +144,15 @@ export class ArmIkPanel {
     elevation.row.append(this.outsideBar);
 
     this.readout = el("dl", { class: "readout", "aria-label": `${side} IK parameters` });
+    for (const [k, t] of READOUT_ROWS) {
+      const dd = el("dd");
+      this.readoutValues.push(dd);
+      this.readout.append(el("dt", { title: t, text: k }), dd);
+    }
+    // The other arm's joints move neither this arm's feasible elevations nor the body it avoids.
+    const otherPrefix = side === "left" ? "right" : "left";
+    for (const j of model.joints) if (!j.name.startsWith(otherPrefix)) for (let k = 0; k < j.dofs.length; k++) this.armDofs.push(j.dofOffset + k);
+    this.barInputs = new Float64Array(this.armDofs.length + 18);
 
     this.element = el("section", { class: `panel-section ik-panel ${side}`, "aria-label": title }, [
       el("h2", { text: title }),
@@ -191,10 +217,40 @@ export class ArmIkPanel {
     if (this.snapSelect.value !== bv) this.snapSelect.value = bv;
     if (this.modeSelect.value !== settings.mode) this.modeSelect.value = settings.mode;
     for (const c of this.controls) c.sync();
-    this.syncFeasible();
-    this.syncOutside();
+    if (this.barsChanged()) {
+      this.syncFeasible();
+      this.syncOutside();
+    }
     this.syncReadout();
   }
+
+  /** Whether anything the elevation bars depend on changed since they were computed (then records it). */
+  private barsChanged(): boolean {
+    const { doc, rig } = this.store;
+    const pose = doc.pose, ik = rig.ik[this.side], b = this.barInputs;
+    let changed = !this.barsShown || this.barsSettings !== doc.arms[this.side] || rig.limits !== this.barsLimits;
+    let n = 0;
+    const put = (v: number) => {
+      if (b[n] !== v) {
+        b[n] = v;
+        changed = true;
+      }
+      n++;
+    };
+    for (const d of this.armDofs) put(pose.angles[d]);
+    for (let i = 0; i < 3; i++) put(pose.rootPosition[i]);
+    for (let i = 0; i < 4; i++) put(pose.rootRotation[i]);
+    for (let i = 0; i < 3; i++) put(ik.target[i]);
+    for (let i = 0; i < 3; i++) put(ik.wrist[i]);
+    put(ik.elevation);
+    put(ik.articulator.joint);
+    for (let i = 0; i < 3; i++) put(ik.articulator.offset[i]);
+    this.barsShown = true;
+    this.barsSettings = doc.arms[this.side];
+    this.barsLimits = rig.limits;
+    return changed;
+  }
+  private barsLimits: unknown = null;
 
   /** The exact feasible elevations of the arm as it stands (its target, articulator and wrist). */
   private syncFeasible(): void {
@@ -209,12 +265,11 @@ export class ArmIkPanel {
       text.push(`${fixed(set.from[i] * DEG, 1)}…${fixed(set.to[i] * DEG, 1)}°`);
     }
     const background = stops.length ? `linear-gradient(to right, var(--limit-off) 0%, ${stops.join(", ")}, var(--limit-off) 100%)` : "var(--limit-off)";
-    if (this.feasibleBar.style.background !== background) this.feasibleBar.style.background = background;
+    // Compared with what was written, not with the style read back (the browser normalises it).
+    if (this.barBackground[0] !== background) this.feasibleBar.style.background = this.barBackground[0] = background;
     const title = text.length ? `within joint limits: ${text.join(", ")}` : "no elevation is within the joint limits";
-    if (this.feasibleBar.title !== title) {
-      this.feasibleBar.title = title;
-      this.feasibleBar.dataset.intervals = JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG]));
-    }
+    setAttr(this.feasibleBar, "title", title);
+    setAttr(this.feasibleBar, "data-intervals", JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG])));
   }
 
   /** The exact elevations at which the arm stays outside the body (`feasibleElevationOutside`); the excluded stretches red. */
@@ -230,26 +285,22 @@ export class ArmIkPanel {
       text.push(`${fixed(set.from[i] * DEG, 1)}…${fixed(set.to[i] * DEG, 1)}°`);
     }
     const background = stops.length ? `linear-gradient(to right, var(--inside) 0%, ${stops.join(", ")}, var(--inside) 100%)` : "var(--inside)";
-    if (this.outsideBar.style.background !== background) this.outsideBar.style.background = background;
+    if (this.barBackground[1] !== background) this.outsideBar.style.background = this.barBackground[1] = background;
     const title = text.length ? `outside the body: ${text.join(", ")}` : "every elevation puts the arm into the body";
-    if (this.outsideBar.title !== title) {
-      this.outsideBar.title = title;
-      this.outsideBar.dataset.intervals = JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG]));
-    }
+    setAttr(this.outsideBar, "title", title);
+    setAttr(this.outsideBar, "data-intervals", JSON.stringify(Array.from({ length: set.count }, (_, i) => [set.from[i] * DEG, set.to[i] * DEG])));
   }
 
+  /** The readout's values, each cell written only when its text changes. */
   private syncReadout(): void {
     const ik = this.store.rig.ik[this.side];
     const d = (r: number) => `${fixed(r * DEG, 2)}°`;
-    const rows: [string, string, string][] = [
-      ["elbow swing", d(ik.elevation), "elevation: the elbow's swing about the shoulder–target axis"],
-      ["elbow bend", d(ik.elbow), "elbow flexion γ"],
-      ["wrist", `${d(ik.wrist[0])} ${d(ik.wrist[1])} ${d(ik.wrist[2])}`, "forearm twist, wrist flexion, wrist deviation"],
-      ["hand aim", `${d(ik.phiS)} ${d(ik.thetaS)}`, "φs, θs: the angles that turn the bent arm's contact point onto its reference axis"],
-      ["target aim", `${d(ik.phiA)} ${d(ik.thetaA)}`, "φa, θa: the direction from the shoulder to the target, as spherical angles"],
-      ["target", `${fixed(ik.target[0], 3)} ${fixed(ik.target[1], 3)} ${fixed(ik.target[2], 3)}`, "the target in metres (x, y, z)"],
-    ];
-    const html = rows.map(([k, v, t]) => `<dt title="${t}">${k}</dt><dd>${v}</dd>`).join("");
-    if (this.readout.innerHTML !== html) this.readout.innerHTML = html;
+    const v = this.readoutValues;
+    setText(v[0], d(ik.elevation));
+    setText(v[1], d(ik.elbow));
+    setText(v[2], `${d(ik.wrist[0])} ${d(ik.wrist[1])} ${d(ik.wrist[2])}`);
+    setText(v[3], `${d(ik.phiS)} ${d(ik.thetaS)}`);
+    setText(v[4], `${d(ik.phiA)} ${d(ik.thetaA)}`);
+    setText(v[5], `${fixed(ik.target[0], 3)} ${fixed(ik.target[1], 3)} ${fixed(ik.target[2], 3)}`);
   }
 }

@@ -2,7 +2,7 @@
 import type { DocumentStore } from "../state/documentStore.ts";
 import { copyArm, mirrorPose, resetDocument } from "../state/poseEdits.ts";
 import type { CameraPreset, UiState } from "../state/uiState.ts";
-import { button, el } from "./dom.ts";
+import { button, el, setAttr } from "./dom.ts";
 import { guarded } from "./statusBar.ts";
 
 const VIEWS: [CameraPreset, string][] = [
@@ -79,14 +79,15 @@ export class Toolbar {
     const v = this.ui.value;
     for (const [k, b] of this.viewButtons) {
       const on = k === "split" ? v.layout === "split" : v.layout === "single" && v.camera === k;
-      b.setAttribute("aria-pressed", String(on));
+      setAttr(b, "aria-pressed", String(on));
     }
-    this.gizmoButton.setAttribute("aria-pressed", String(v.gizmo));
-    this.limitsButton.setAttribute("aria-pressed", String(this.store.rig.limits === "clamp"));
-    this.avoidButton.setAttribute("aria-pressed", String(this.store.rig.collisions === "avoid"));
-    this.undoButton.disabled = !this.store.canUndo;
-    this.redoButton.disabled = !this.store.canRedo;
-    this.undoButton.title = this.store.undoLabel ? `Undo ${this.store.undoLabel} (Ctrl+Z)` : "Nothing to undo";
-    this.redoButton.title = this.store.redoLabel ? `Redo ${this.store.redoLabel} (Ctrl+Shift+Z)` : "Nothing to redo";
+    // Runs every frame of a drag: write only what changed (docs/app.md, "Panels").
+    setAttr(this.gizmoButton, "aria-pressed", String(v.gizmo));
+    setAttr(this.limitsButton, "aria-pressed", String(this.store.rig.limits === "clamp"));
+    setAttr(this.avoidButton, "aria-pressed", String(this.store.rig.collisions === "avoid"));
+    if (this.undoButton.disabled !== !this.store.canUndo) this.undoButton.disabled = !this.store.canUndo;
+    if (this.redoButton.disabled !== !this.store.canRedo) this.redoButton.disabled = !this.store.canRedo;
+    setAttr(this.undoButton, "title", this.store.undoLabel ? `Undo ${this.store.undoLabel} (Ctrl+Z)` : "Nothing to undo");
+    setAttr(this.redoButton, "title", this.store.redoLabel ? `Redo ${this.store.redoLabel} (Ctrl+Shift+Z)` : "Nothing to redo");
   }
 }
