@@ -82,10 +82,10 @@ describe("onion skins", () => {
     // The ghost's forearm and hand: from the elbow at frame 0 to the fingertip at frame 0.
     const ghost = await along(joints0.rightLowerArm, tip0, 22);
     const c = await canvasChanges(page, "off", "on", ghost);
-    console.log("onion pixels", c);
-    // Measured: ≈ 2400 of ≈ 9800 pixels in the discs change, 0–40 outside them.
-    expect(c.inside).toBeGreaterThan(0.12 * c.insideArea);
-    expect(c.outside).toBeLessThan(0.05 * c.inside);
+    // Measured: 645 of the 3738 pixels in the discs change (the ghost's forearm is thinner than
+    // them), 0 outside them: where the ghost and the live figure coincide, the live one hides it.
+    expect(c.inside).toBeGreaterThanOrEqual(500);
+    expect(c.outside).toBeLessThanOrEqual(5);
 
     // Off again: the same pixels as before.
     await page.getByRole("button", { name: "Onion skins" }).click();
@@ -162,10 +162,10 @@ describe("motion trails", () => {
       discs.push({ ...p, r: 4 });
     }
     const c = await canvasChanges(page, "off", "on", discs);
-    console.log("trail pixels", c);
-    expect(c.inside).toBeGreaterThan(discs.length * 3);
-    // Elsewhere only the rest of the line and its key dots: a thin curve, not a figure.
-    expect(c.outside).toBeLessThan(1500);
+    // Measured: 72 of the 254 pixels in the five discs change (a 1-px line through each), and
+    // 210 elsewhere: the rest of the line and its two key dots, a thin curve and not a figure.
+    expect(c.inside).toBeGreaterThanOrEqual(50);
+    expect(c.outside).toBeLessThanOrEqual(400);
     expect(app.errors).toEqual([]);
   });
 
