@@ -8,32 +8,14 @@
  */
 import * as THREE from "three";
 import type { BodyModel } from "../../core/bodyModel.ts";
-import { FieldError } from "../../core/fieldError.ts";
 import type { ProjectJson } from "../../formats/projectDocument.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
 import { Figure } from "./figure.ts";
 import { PoseSampler } from "./poseSampler.ts";
 import type { Viewport } from "./viewport.ts";
 
-/** At most this many ghosts, each at most this many frames away. */
-export const MAX_ONION_SKINS = 8;
-export const MAX_ONION_OFFSET = 120;
 const PAST = 0x5b8cff;
 const FUTURE = 0x4fdc8a;
-
-/** "−2 −1 +1 +2" (spaces or commas; − or -) → [-2, -1, 1, 2]. Throws a FieldError naming the field. */
-export function parseOnionOffsets(text: string, field = "onion skin offsets"): number[] {
-  const parts = text.replace(/[−–]/g, "-").split(/[\s,]+/).filter((p) => p !== "");
-  if (parts.length === 0) throw new FieldError(field, "expected frame offsets such as -2 -1 1 2");
-  if (parts.length > MAX_ONION_SKINS) throw new FieldError(field, `at most ${MAX_ONION_SKINS} offsets, got ${parts.length}`);
-  const out: number[] = [];
-  for (const p of parts) {
-    const n = Number(p);
-    if (!/^[+-]?\d+$/.test(p) || n === 0 || Math.abs(n) > MAX_ONION_OFFSET) throw new FieldError(field, `"${p}" is not a whole number of frames from −${MAX_ONION_OFFSET} to ${MAX_ONION_OFFSET}, other than 0`);
-    if (!out.includes(n)) out.push(n);
-  }
-  return out.sort((a, b) => a - b);
-}
 
 interface Ghost {
   readonly figure: Figure;

@@ -6,7 +6,8 @@
 import type { Side } from "../../core/boneNames.ts";
 import type { App } from "../app.ts";
 import { MotionTrails } from "../scene/motionTrails.ts";
-import { OnionSkins, parseOnionOffsets } from "../scene/onionSkins.ts";
+import { parseOnionOffsets } from "../scene/onionOffsets.ts";
+import { OnionSkins } from "../scene/onionSkins.ts";
 import { button, el } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
 import { playableProject } from "./playableProject.ts";
