@@ -17,6 +17,10 @@ import type { Viewport } from "./viewport.ts";
 const PAST = 0x5b8cff;
 const FUTURE = 0x4fdc8a;
 
+function nearerCounts(offsets: readonly number[]): number[] {
+  return offsets.map((offset) => offsets.filter((o) => Math.sign(o) === Math.sign(offset) && Math.abs(o) < Math.abs(offset)).length);
+}
+
 interface Ghost {
   readonly figure: Figure;
   readonly material: THREE.MeshStandardMaterial;
@@ -31,6 +35,8 @@ export class OnionSkins {
   private readonly ghosts: Ghost[] = [];
   private readonly sampler: PoseSampler;
   private offsetList: number[] = [-2, -1, 1, 2];
+  /** Per offset: how many offsets on its side are nearer the playhead (it is drawn fainter). */
+  private nearer: number[] = nearerCounts(this.offsetList);
   private on = false;
   private posedProject: ProjectJson | null = null;
   private posedTime = Number.NaN;
@@ -66,6 +72,7 @@ export class OnionSkins {
 
   setOffsets(frames: readonly number[]): void {
     this.offsetList = [...frames];
+    this.nearer = nearerCounts(this.offsetList);
     this.viewport.requestRender();
   }
 
@@ -88,16 +95,16 @@ export class OnionSkins {
     const end = keyed ? this.sampler.duration(doc) : 0;
     const fps = this.clock.fps();
     this.shownTimes.length = 0;
-    this.offsetList.forEach((offset, i) => {
-      const nearer = this.offsetList.filter((o) => Math.sign(o) === Math.sign(offset) && Math.abs(o) < Math.abs(offset)).length;
-      const ghost = this.ghost(i, offset, nearer);
+    // Runs on every frame of playback: no allocation past the first build of each ghost.
+    for (let i = 0; i < this.offsetList.length; i++) {
+      const offset = this.offsetList[i];
+      const ghost = this.ghost(i, offset, this.nearer[i]);
       const t = Math.round(time * fps) / fps + offset / fps;
       const inside = keyed && t >= -1e-9 && t <= end + 1e-9;
       ghost.figure.root.visible = inside;
       this.shownTimes.push(inside ? t : Number.NaN);
-      if (!inside) return;
-      ghost.figure.update(this.sampler.sample(doc, Math.max(0, t)));
-    });
+      if (inside) ghost.figure.update(this.sampler.sample(doc, Math.max(0, t)));
+    }
     for (let i = this.offsetList.length; i < this.ghosts.length; i++) this.ghosts[i].figure.root.visible = false;
   }
 
