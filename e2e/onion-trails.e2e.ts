@@ -169,7 +169,7 @@ describe("motion trails", () => {
     expect(app.errors).toEqual([]);
   });
 
-  it("in FOOD, the right contact point's trail is where playback puts it at every key", async () => {
+  it("in FOOD, the trail follows the contact point its keys use (the middle fingertip) and is on the mouth at both taps", async () => {
     await page.locator("summary", { hasText: "Examples" }).click();
     await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
     await settled(page);
@@ -179,9 +179,13 @@ describe("motion trails", () => {
     expect(v.right.keyTimes).toEqual([0, 0.2, 0.4, 0.6, 0.8]);
     for (const [i, frame] of [0, 6, 12, 18, 24].entries()) {
       await seekFrame(frame);
-      const tip = await rightTip();
-      const k = v.right.keyPoints[i];
+      const lm = await page.evaluate(() => window.__elbowroom!.landmarks());
+      const k = v.right.keyPoints[i], tip = lm.rightMiddleTip, mouth = lm.mouth;
       expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+      const onMouth = Math.hypot(k[0] - mouth[0], k[1] - mouth[1], k[2] - mouth[2]);
+      // The taps (0.2 s, 0.6 s) on the mouth; the rests 7 cm off it.
+      if (frame === 6 || frame === 18) expect(onMouth).toBeLessThanOrEqual(1e-9);
+      else expect(onMouth).toBeGreaterThan(0.05);
     }
   });
 });

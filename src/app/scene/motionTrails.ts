@@ -1,5 +1,5 @@
 /**
- * Motion trails: the path of each arm's contact point (articulator) over the play range, one
+ * Motion trails: the path of each arm's contact point (articulator: the one its keys use) over the play range, one
  * sample a frame, with a marker at every key time of the tracks that move it (torso, that arm,
  * that hand). Drawn on top of the body. Re-sampled only when the animation or an articulator
  * setting changes — not when the playhead moves, nor during a drag.
@@ -121,7 +121,7 @@ export class MotionTrails {
     const record = (time: number, into: (side: Side, p: [number, number, number]) => void) => {
       this.sampler.sample(doc, time);
       for (const side of SIDES) {
-        const p = this.sampler.articulator(doc, this.store.rig, side, this.p);
+        const p = this.sampler.articulator(this.sampler.articulatorAt(doc, this.store.rig, side, time), this.p);
         into(side, [p[0], p[1], p[2]]);
       }
     };

@@ -5,6 +5,7 @@
  * playback does. One evaluator per parsed project, so arm continuity is never shared with playback.
  */
 import { type AnimationEvaluator, animationDuration, createEvaluator, evaluate } from "../../animation/index.ts";
+import type { Articulator } from "../../core/articulator.ts";
 import type { BodyModel } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
 import { type FkData, createFkData, forwardKinematics } from "../../core/forwardKinematics.ts";
@@ -49,9 +50,22 @@ export class PoseSampler {
     return forwardKinematics(this.model, this.pose, this.fk);
   }
 
-  /** World position of `side`'s articulator (the document's setting) in the last sample. */
-  articulator(doc: AppDocument, rig: Rig, side: Side, out: Vec3): Vec3 {
-    const a = rig.articulator(side, doc.arms[side].articulator);
+  /**
+   * The articulator `side`'s arm track uses at `time`: that of its last key at or before it (else
+   * its first key's), or the document's setting when the track has no keys.
+   */
+  articulatorAt(doc: AppDocument, rig: Rig, side: Side, time: number): Articulator {
+    const keys = playableProject(doc.project).project.animation.tracks[side === "left" ? "leftArm" : "rightArm"].keys;
+    let found: Articulator | null = null;
+    for (const k of keys) {
+      if (k.arm && (found === null || k.time <= time)) found = k.arm.articulator;
+      if (k.time > time && found !== null) break;
+    }
+    return found ?? rig.articulator(side, doc.arms[side].articulator);
+  }
+
+  /** World position of an articulator in the last sample. */
+  articulator(a: Articulator, out: Vec3): Vec3 {
     rotateVec3(out, this.fk.worldRotation[a.joint], a.offset);
     return add3(out, out, this.fk.worldPosition[a.joint]);
   }
