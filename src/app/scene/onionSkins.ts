@@ -43,7 +43,7 @@ export class OnionSkins {
   private posedOffsets: number[] | null = null;
 
   constructor(
-    private readonly model: BodyModel,
+    private model: BodyModel,
     private readonly store: DocumentStore,
     private readonly viewport: Viewport,
     /** The playhead (s) and the frame rate. */
@@ -86,6 +86,7 @@ export class OnionSkins {
     if (!this.on) return;
     const doc = this.store.doc;
     const time = this.clock.time();
+    if (this.store.model !== this.model) this.rebuildFor(this.store.model);
     if (doc.project === this.posedProject && time === this.posedTime && this.offsetList === this.posedOffsets) return;
     this.posedProject = doc.project;
     this.posedTime = time;
@@ -106,6 +107,20 @@ export class OnionSkins {
       if (inside) ghost.figure.update(this.sampler.sample(doc, Math.max(0, t)));
     }
     for (let i = this.offsetList.length; i < this.ghosts.length; i++) this.ghosts[i].figure.root.visible = false;
+  }
+
+  /** The body changed (an avatar was opened or closed): ghosts are built again on its proportions. */
+  private rebuildFor(model: BodyModel): void {
+    this.model = model;
+    for (const g of this.ghosts) {
+      this.group.remove(g.figure.root);
+      g.figure.root.traverse((o) => {
+        if (o instanceof THREE.Mesh) o.geometry.dispose();
+      });
+      g.material.dispose();
+    }
+    this.ghosts.length = 0;
+    this.posedProject = null;
   }
 
   /** The i-th ghost, built on first use, tinted for its offset and fainter behind `nearer` others on its side. */

@@ -18,11 +18,19 @@ import type { Rig } from "../state/rig.ts";
 import { playableProject } from "../timeline/playableProject.ts";
 
 export class PoseSampler {
-  readonly pose: Pose;
-  readonly fk: FkData;
+  pose: Pose;
+  fk: FkData;
   private readonly evaluators = new WeakMap<ProjectJson, AnimationEvaluator>();
 
-  constructor(private readonly model: BodyModel) {
+  constructor(private model: BodyModel) {
+    this.pose = createPose(model);
+    this.fk = createFkData(model);
+  }
+
+  /** Samples on `model` from now on (the project's body: it changes when an avatar is opened). */
+  private use(model: BodyModel): void {
+    if (model === this.model) return;
+    this.model = model;
     this.pose = createPose(model);
     this.fk = createFkData(model);
   }
@@ -45,6 +53,7 @@ export class PoseSampler {
       evaluator = createEvaluator(playable.project.model);
       this.evaluators.set(doc.project, evaluator);
     }
+    this.use(playable.project.model);
     copyPose(this.pose, doc.pose);
     evaluate(playable.project.animation, time, this.pose, evaluator);
     return forwardKinematics(this.model, this.pose, this.fk);
