@@ -24,7 +24,7 @@ import {
 } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
-import { hypot2 } from "./math/hypot.ts";
+import { hypot2, hypot3 } from "./math/hypot.ts";
 
 /** Below this a length counts as zero (metres) — far under any tolerance a user sees. */
 export const TINY = 1e-12;
@@ -33,6 +33,7 @@ const _q = quat();
 const _q2 = quat();
 const _v = vec3();
 const _hand = vec3();
+const _dirS = vec3(); // aimRotationScaled's direction (aimRotation uses _v)
 const Y_AXIS = vec3(0, 1, 0);
 
 /**
@@ -79,6 +80,23 @@ export function forearmVector(model: BodyModel, chain: ArmChain, pose: Pose, dat
 }
 
 /**
+ * `forearmVector` for the wrist the pose holds (the solve writes `ik.wrist` into the pose first;
+ * the recovery reads it from there): the wrist's rotation comes from FK's memo, so a wrist that
+ * FK (or the previous solve) has seen costs no trigonometry. Same value as `forearmVector`.
+ */
+export function forearmVectorPosed(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
+  articulatorInHand(model, pose, data, ik.articulator, chain.wrist, _hand);
+  const w = localRotation(model, pose, data, chain.wrist);
+  if (chain.mirrored) {
+    _hand[0] = -_hand[0];
+    mirrorQuat(_q, w); // the left wrist's own rotation in right-arm form: S·W·S
+  } else copyQuat(_q, w);
+  rotateVec3(out, _q, _hand);
+  add3(out, out, chain.forearm);
+  return rotateVec3(out, chain.childToCanonical, out);
+}
+
+/**
  * The local rotation of an arm joint in the right arm's form: S·q·S for the left arm, whose
  * axes are the mirror image of the right's (so the same angles give this rotation).
  */
@@ -107,6 +125,92 @@ export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
   ik.thetaS = Math.atan2(a0[0], h);
   rotationZQuat(out, ik.thetaS);
   return multiplyQuat(out, out, rotationXQuat(_q2, ik.phiS));
+}
+
+/**
+ * R_s = R_z(θs)·R_x(φs) as `alignRotation`, but without its trigonometry and up to a positive
+ * factor (its callers only use it in products whose scale they drop). `a0` holds A0 and, at
+ * index 3, |A0| (a scalar handed through the array: a double passed to a call V8 does not
+ * inline is boxed on the heap). The half-angle factors are
+ *   R_x(φs) ∝ (sin φs, 1 + cos φs)·h = (−A0z, h + A0y)   for A0y ≥ 0,
+ *   R_x(φs) ∝ ±(1 − cos φs, sin φs)·h = ±(h − A0y, −A0z)  for A0y < 0 (no cancellation near φs = π),
+ *   R_z(θs) ∝ (sin θs, 1 + cos θs)·|A0| = (A0x, |A0| + h)  (θs ∈ [−π/2, π/2], so cos θs ≥ 0),
+ * with h = |(A0y, A0z)|: exact to rounding everywhere. Fills φs, θs. Three calls: h, two atan2.
+ */
+export function alignRotationScaled(a0: Float64Array, ik: ArmIk, out: Quat): Quat {
+  const ax = a0[0], ay = a0[1], az = a0[2], len = a0[3];
+  const h = hypot2(ay, az);
+  let xs: number, xw: number;
+  if (h > TINY) {
+    ik.phiS = Math.atan2(-az, ay);
+    if (ay >= 0) {
+      xs = -az;
+      xw = h + ay;
+    } else {
+      xs = az <= 0 ? h - ay : ay - h; // the sign of sin(φs/2), so that cos(φs/2) ≥ 0 as in rotationXQuat
+      xw = Math.abs(az);
+    }
+  } else {
+    const half = 0.5 * ik.phiS; // A0 on the x axis: keep the previous φs
+    xs = Math.sin(half);
+    xw = Math.cos(half);
+  }
+  ik.thetaS = Math.atan2(ax, h);
+  let zs = ax, zw = len + h;
+  if (!(zw > 0)) {
+    zs = 0; // A0 = 0 (a pathological hand): θs = atan2(0, 0) = 0
+    zw = 1;
+  }
+  return setQuat(out, zw * xs, zs * xs, zs * xw, zw * xw);
+}
+
+/**
+ * `aimRotation` from the undivided canonical target: `t` holds t and, at index 3, d = |t|. In the
+ * swing mode without trigonometry beyond φa and θa: the minimal rotation from +y to t/d is
+ *   ∝ (ŷ × t, d + t_y)                       for t_y ≥ 0,
+ *   ∝ ((ŷ × t)·(d − t_y), |ŷ × t|²)           for t_y < 0,
+ * normalised — the second form keeps full precision up to the singular direction −y, where the
+ * plain half-angle form (1 + cos) loses half its digits. Four calls: ρ, φa, θa, the norm.
+ * The singular direction itself, a target at the shoulder and the spherical mode go through
+ * `aimRotation` as before.
+ */
+export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
+  const tx = t[0], ty = t[1], tz = t[2], d = t[3];
+  if (!(d > TINY)) {
+    rotateVec3(_dirS, ik.aim, Y_AXIS); // the target is at the shoulder: keep the previous aim
+    return aimRotation(_dirS, ik.mode, ik, out);
+  }
+  if (ik.mode === "spherical") {
+    _dirS[0] = tx / d;
+    _dirS[1] = ty / d;
+    _dirS[2] = tz / d;
+    return aimRotation(_dirS, ik.mode, ik, out);
+  }
+  let x: number, z: number, w: number;
+  if (ty >= 0) {
+    x = tz;
+    z = -tx;
+    w = d + ty;
+  } else {
+    const s2 = tx * tx + tz * tz;
+    if (!(s2 > 1e-200 * d * d)) {
+      _dirS[0] = tx / d; // (within 1e-100 rad of) straight behind the shoulder
+      _dirS[1] = ty / d;
+      _dirS[2] = tz / d;
+      return aimRotation(_dirS, ik.mode, ik, out);
+    }
+    const k = d - ty;
+    x = tz * k;
+    z = -tx * k;
+    w = s2;
+  }
+  const rho = hypot2(tx, ty);
+  ik.phiA = Math.atan2(tz, rho);
+  if (rho > TINY * d) ik.thetaA = Math.atan2(-tx, ty);
+  const n = hypot3(x, z, w);
+  setQuat(out, x / n, 0, z / n, w / n);
+  copyQuat(ik.aim, out);
+  return out;
 }
 
 /**

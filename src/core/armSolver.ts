@@ -10,11 +10,11 @@
  */
 import type { ArmChain } from "./armChain.ts";
 import type { ArmIk } from "./armIk.ts";
-import { TINY, aimRotation, alignRotation, articulatorAtRest, forearmVector, shoulderFrame, worldToCanonical } from "./armGeometry.ts";
+import { TINY, aimRotationScaled, alignRotationScaled, forearmVectorPosed, shoulderFrame, worldToCanonical } from "./armGeometry.ts";
 import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
 import { swingTwistAngles } from "./jointRotation.ts";
-import { multiplyQuat, quat, rotateVec3, rotationYQuat } from "./math/quat.ts";
+import { multiplyQuat, quat, setQuat } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { hypot2, hypot3 } from "./math/hypot.ts";
@@ -24,15 +24,15 @@ import { assertArmInput } from "./armInput.ts";
 export const REACH_TOLERANCE = 1e-9;
 
 const _shoulder = vec3();
-const _t = vec3();
-const _dir = vec3();
+/** The canonical target and, at index 3, its distance d (see aimRotationScaled). */
+const _t = new Float64Array(4);
 const _b = vec3();
-const _a0 = vec3();
+/** A0 and, at index 3, |A0| (see alignRotationScaled). */
+const _a0 = new Float64Array(4);
 const _rs = quat();
 const _rt = quat();
 const _ry = quat();
 const _m = quat();
-const Y_AXIS = vec3(0, 1, 0);
 
 /** Wraps an angle by whole turns into [lo, lo + 2π). */
 function wrapFrom(angle: number, lo: number): number {
@@ -82,52 +82,177 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
 }
 
 /**
+ * cos and sin of the last elbow flexion each arm's solve wrote (right, left: [γ, cos γ, sin γ]),
+ * so the next solve's "keep the current elbow" check costs no trigonometry during a drag.
+ * Keyed by the value of γ itself, so it is right for any figure.
+ */
+const _lastElbow = Float64Array.of(Number.NaN, 1, 0, Number.NaN, 1, 0);
+
+/**
  * Puts the articulator of `ik` on `ik.target` with elevation `ik.elevation` and wrist `ik.wrist`,
  * writing the shoulder, elbow and wrist angles of `pose`. Fills the derived fields of `ik`
  * (elbow, φs, θs, aim, status, distance). Never throws for a geometric case: an unreachable target
  * gives the closest reach pointing at it and `status: "unreachable"`. Throws a TypeError naming
  * the field for non-finite input. `data` is scratch for the torso and collar placement; its other
  * joints are left untouched (run `forwardKinematics` after for world positions).
+ *
+ * Rotations travel as quaternions built from the vectors' own components (the elbow's cos γ and
+ * sin γ from the reach equation, R_s and R_t by half-angle forms); angles are produced only where
+ * they are read: γ, φs, θs, φa, θa and the shoulder's swing–twist angles. Torso, collar, wrist
+ * and finger rotations come from FK's memo. A reachable solve in the swing mode with those memoised
+ * takes 15 calls of Math's transcendental functions and square root (bench/core-transcendentals).
  */
 export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk): ArmIk {
   assertArmInput(chain, ik, true);
 
+  const angles = pose.angles;
   const wristOffset = model.joints[chain.wrist].dofOffset;
-  pose.angles[wristOffset] = ik.wrist[0];
-  pose.angles[wristOffset + 1] = ik.wrist[1];
-  pose.angles[wristOffset + 2] = ik.wrist[2];
+  angles[wristOffset] = ik.wrist[0];
+  angles[wristOffset + 1] = ik.wrist[1];
+  angles[wristOffset + 2] = ik.wrist[2];
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
   const d = hypot3(_t[0], _t[1], _t[2]);
+  _t[3] = d;
 
-  forearmVector(model, chain, pose, data, ik, _b);
+  forearmVectorPosed(model, chain, pose, data, ik, _b);
+  const bx = _b[0], by = _b[1], bz = _b[2];
+  const L1 = chain.upperArm;
+  const lo = chain.elbowMin, hi = chain.elbowMax;
+  const c = (d * d - L1 * L1 - (bx * bx + by * by + bz * bz)) / (2 * L1);
   const elbowIndex = model.joints[chain.elbow].dofOffset;
-  const gamma = chooseElbow(chain, _b, d, pose.angles[elbowIndex]);
-  articulatorAtRest(chain, _b, gamma, _a0);
-  const reach = hypot3(_a0[0], _a0[1], _a0[2]);
+  const current = angles[elbowIndex];
 
-  alignRotation(_a0, ik, _rs);
-  if (d > TINY) {
-    _dir[0] = _t[0] / d;
-    _dir[1] = _t[1] / d;
-    _dir[2] = _t[2] / d;
-  } else {
-    rotateVec3(_dir, ik.aim, Y_AXIS); // the target is at the shoulder: keep the previous aim
+  // γ with b_z·cos γ − b_y·sin γ = c (|A0(γ)| = d), as chooseElbow picks it, with cos γ and sin γ.
+  let gamma = Number.NaN, cg = 1, sg = 0;
+  let exact = false; // γ solves the reach equation to rounding (so |A0| = d)
+  if (current >= lo && current <= hi) {
+    // Keep the current elbow when it already gives this reach (see chooseElbow).
+    const m = chain.mirrored ? 3 : 0;
+    let cc: number, sc: number;
+    if (current === _lastElbow[m]) {
+      cc = _lastElbow[m + 1];
+      sc = _lastElbow[m + 2];
+    } else if (data.localAngles[elbowIndex] === current && _elbowHalf(model, chain, data)) {
+      cc = _half[0];
+      sc = _half[1];
+    } else {
+      cc = Math.cos(current);
+      sc = Math.sin(current);
+    }
+    if (Math.abs(cc * bz - sc * by - c) <= 1e-14 * Math.max(1, L1)) {
+      gamma = current;
+      cg = cc;
+      sg = sc;
+      exact = true;
+    }
   }
-  aimRotation(_dir, ik.mode, ik, _rt);
-  rotationYQuat(_ry, -ik.elevation); // the internal δ is the negated user elevation (elbow up and out)
+  const r2 = by * by + bz * bz;
+  if (!exact && r2 > TINY * TINY && c * c <= r2) {
+    // (cos γ, sin γ) = (c·(b_z, −b_y) ± S·(b_y, b_z)) / r², S = √(r² − c²): the roots −α ± k.
+    const S = Math.sqrt(r2 - c * c);
+    const c1 = (c * bz + S * by) / r2, s1 = (S * bz - c * by) / r2;
+    const c2 = (c * bz - S * by) / r2, s2 = (-S * bz - c * by) / r2;
+    const g1 = wrapFrom(Math.atan2(s1, c1), lo - 1e-12);
+    const g2 = wrapFrom(Math.atan2(s2, c2), lo - 1e-12);
+    let best = Number.NaN, which = 0;
+    if (g1 <= hi + 1e-12) {
+      best = Math.min(hi, Math.max(lo, g1));
+      which = 1;
+    }
+    if (g2 <= hi + 1e-12) {
+      const clamped = Math.min(hi, Math.max(lo, g2));
+      const d1 = Math.abs(best - current), d2 = Math.abs(clamped - current);
+      if (Number.isNaN(best) || d2 < d1) {
+        best = clamped;
+        which = 2;
+      }
+      if (which !== 0 && Math.abs(d1 - d2) < 1e-9 && nearerRootIsSecond(chain, _b, c, current) !== (which === 2)) {
+        // Both roots (nearly) equally far from the current elbow: decide as chooseElbow's
+        // arithmetic does, so that the tie breaks the same way (rare, so its three calls do not count).
+        which = 3 - which;
+        best = which === 1 ? Math.min(hi, Math.max(lo, g1)) : clamped;
+      }
+    }
+    if (which !== 0) {
+      gamma = best;
+      if (which === 1 ? best === g1 : best === g2) {
+        cg = which === 1 ? c1 : c2;
+        sg = which === 1 ? s1 : s2;
+        exact = true;
+      } else {
+        cg = Math.cos(best); // clamped into the range by at most 1e-12
+        sg = Math.sin(best);
+      }
+    }
+  }
+  if (Number.isNaN(gamma)) {
+    gamma = chooseElbow(chain, _b, d, current); // unreachable: the closest reach (rare, so the plain route)
+    cg = Math.cos(gamma);
+    sg = Math.sin(gamma);
+  }
 
-  // M = R_t · R_y(δ) · R_s, then the shoulder's local rotation q = K · M · G.
+  // A0(γ) = L1·ẑ + R_x(−γ)·b, and |A0|: on an exact root |A0|² − d² is rounding, and
+  // |A0| − d = (|A0|² − d²) / (|A0| + d) to first order, without a square root.
+  const a0y = cg * by + sg * bz, a0z = L1 - sg * by + cg * bz;
+  _a0[0] = bx;
+  _a0[1] = a0y;
+  _a0[2] = a0z;
+  const reach2 = bx * bx + a0y * a0y + a0z * a0z;
+  const reach = exact && d > TINY ? d + (reach2 - d * d) / (2 * d) : Math.sqrt(reach2);
+  _a0[3] = reach;
+
+  alignRotationScaled(_a0, ik, _rs);
+  aimRotationScaled(_t, ik, _rt);
+  // R_y(δ), δ = −elevation (the internal δ is the negated user elevation: elbow up and out), up
+  // to a positive factor from τ = tan(δ/4): (sin δ/2, cos δ/2) ∝ (2τ, 1 − τ²). One call.
+  const tau = Math.tan(-0.25 * ik.elevation);
+  setQuat(_ry, 0, 2 * tau, 0, 1 - tau * tau);
+
+  // M = R_t · R_y(δ) · R_s, then the shoulder's local rotation q = K · M · G (unnormalised:
+  // swingTwistAngles does not depend on the length).
   multiplyQuat(_m, _rt, _ry);
   multiplyQuat(_m, _m, _rs);
   multiplyQuat(_m, chain.canonical, _m);
   multiplyQuat(_m, _m, chain.childToCanonical);
-  swingTwistAngles(pose.angles, chain.shoulderJoint, _m, model.joints[chain.shoulder].dofOffset);
-  pose.angles[elbowIndex] = gamma;
+  swingTwistAngles(angles, chain.shoulderJoint, _m, model.joints[chain.shoulder].dofOffset);
+  angles[elbowIndex] = gamma;
+  const m = chain.mirrored ? 3 : 0;
+  _lastElbow[m] = gamma;
+  _lastElbow[m + 1] = cg;
+  _lastElbow[m + 2] = sg;
 
   ik.elbow = gamma;
   ik.distance = Math.abs(d - reach);
   ik.status = ik.distance > REACH_TOLERANCE ? "unreachable" : "ok";
   return ik;
+}
+
+const _half = new Float64Array(2);
+
+/** Whether chooseElbow's roots −α ± k (in that order) pick the second as nearer to `current`. */
+function nearerRootIsSecond(chain: ArmChain, b: ReadonlyVec3, c: number, current: number): boolean {
+  const lo = chain.elbowMin, hi = chain.elbowMax;
+  const r = hypot2(b[1], b[2]);
+  const alpha = Math.atan2(b[1], b[2]);
+  const k = Math.acos(Math.max(-1, Math.min(1, c / r)));
+  const g1 = Math.min(hi, Math.max(lo, wrapFrom(-alpha + k, lo - 1e-12)));
+  const g2 = Math.min(hi, Math.max(lo, wrapFrom(-alpha - k, lo - 1e-12)));
+  return Math.abs(g2 - current) < Math.abs(g1 - current);
+}
+
+/**
+ * cos γ and sin γ of the elbow from FK's memoised local rotation (axis·sin(γ/2), cos(γ/2)) into
+ * `_half` (through an array: doubles returned from a call V8 does not inline are boxed). False if
+ * the elbow is not a one-axis joint.
+ */
+function _elbowHalf(model: BodyModel, chain: ArmChain, data: FkData): boolean {
+  const joint = model.joints[chain.elbow];
+  if (joint.dofs.length !== 1 || joint.rotation === "swingTwist") return false;
+  const q = data.localRotation[chain.elbow], a = joint.dofs[0].axis;
+  const s = q[0] * a[0] + q[1] * a[1] + q[2] * a[2], w = q[3];
+  _half[0] = w * w - s * s;
+  _half[1] = 2 * s * w;
+  return true;
 }

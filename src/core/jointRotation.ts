@@ -11,19 +11,21 @@ import {
   identityQuat,
   multiplyConjQuat,
   multiplyQuat,
+  normalizeQuat,
   quat,
   rotateVec3,
   swingQuat,
   toRotationVector,
 } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
-import { hypot2 } from "./math/hypot.ts";
+import { hypot2, hypot3 } from "./math/hypot.ts";
 
 const _q = quat();
 const _v = vec3();
 const _d = vec3();
 const _swing = quat();
 const _twist = quat();
+const _n = quat();
 
 /** Writes the local rotation of `joint` for the angles starting at `angles[offset]`. */
 export function jointRotation(out: Quat, joint: JointDef, angles: ArrayLike<number>, offset = joint.dofOffset): Quat {
@@ -47,10 +49,43 @@ export function jointRotation(out: Quat, joint: JointDef, angles: ArrayLike<numb
  * Swing–twist angles [swing about axis0, swing about axis1, twist about axis2] of rotation `q`,
  * for a `swingTwist` joint (axis0 and axis1 perpendicular to the twist axis). At the swing
  * singularity (the twist axis turned exactly around) it keeps `out`'s previous swing direction.
+ *
+ * `q` need not be normalised (the angles do not depend on its length). With q = (v, w) and
+ * p = v·t, the twist is T ∝ (p·t, w) and the swing S = q·T⁻¹ ∝ (w·v − p·w·t − p·(v × t), w² + p²),
+ * whose w part is positive: the shorter way, as the rotation-vector form takes it. So the twist
+ * angle is 2·atan2(p, w) and the swing angle 2·atan2(|S_v|, S_w) — three calls, no sin or cos.
+ * Within 1e-10 rad of the singular 180° swing it takes the geometric route below.
  */
 export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, q: ReadonlyQuat, outOffset = 0): void {
   const a0 = joint.dofs[0].axis, a1 = joint.dofs[1].axis, t = joint.dofs[2].axis;
-  rotateVec3(_d, q, t);
+  const vx = q[0], vy = q[1], vz = q[2], w = q[3];
+  const tx = t[0], ty = t[1], tz = t[2];
+  const p = vx * tx + vy * ty + vz * tz;
+  const m2 = p * p + w * w;
+  if (!(m2 > 1e-20 * (vx * vx + vy * vy + vz * vz + w * w))) {
+    swingTwistAnglesNearReversed(out, joint, q, outOffset);
+    return;
+  }
+  const cx = vy * tz - vz * ty, cy = vz * tx - vx * tz, cz = vx * ty - vy * tx; // v × t
+  const pw = p * w;
+  const sx = w * vx - pw * tx - p * cx;
+  const sy = w * vy - pw * ty - p * cy;
+  const sz = w * vz - pw * tz - p * cz;
+  const sn = hypot3(sx, sy, sz);
+  const k = sn > 0 ? (2 * Math.atan2(sn, m2)) / sn : 0;
+  out[outOffset] = k * (sx * a0[0] + sy * a0[1] + sz * a0[2]);
+  out[outOffset + 1] = k * (sx * a1[0] + sy * a1[1] + sz * a1[2]);
+  let a = 2 * Math.atan2(p, w);
+  if (a > Math.PI) a -= 2 * Math.PI;
+  else if (a <= -Math.PI) a += 2 * Math.PI;
+  out[outOffset + 2] = a;
+}
+
+/** The geometric decomposition (swing from the turned twist axis), for swings near 180°. */
+function swingTwistAnglesNearReversed(out: Float64Array | number[], joint: JointDef, q: ReadonlyQuat, outOffset: number): void {
+  const a0 = joint.dofs[0].axis, a1 = joint.dofs[1].axis, t = joint.dofs[2].axis;
+  normalizeQuat(_n, q);
+  rotateVec3(_d, _n, t);
   if (!swingQuat(_swing, t, _d)) {
     // Exactly reversed: a 180° swing about the previous swing direction (or axis0).
     const p0 = out[outOffset], p1 = out[outOffset + 1];
@@ -58,7 +93,7 @@ export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, 
     const u0 = n > 0 ? p0 / n : 1, u1 = n > 0 ? p1 / n : 0;
     fromRotationVector(_swing, Math.PI * (u0 * a0[0] + u1 * a1[0]), Math.PI * (u0 * a0[1] + u1 * a1[1]), Math.PI * (u0 * a0[2] + u1 * a1[2]));
   }
-  multiplyConjQuat(_twist, _swing, q); // twist = swing⁻¹ · q, a rotation about t
+  multiplyConjQuat(_twist, _swing, _n); // twist = swing⁻¹ · q, a rotation about t
   toRotationVector(_v, _swing); // the shorter way: swings stay below 180° wherever the arm can go
   out[outOffset] = dot3(_v, a0);
   out[outOffset + 1] = dot3(_v, a1);
