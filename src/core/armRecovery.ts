@@ -10,28 +10,33 @@
  */
 import type { ArmChain } from "./armChain.ts";
 import type { ArmIk } from "./armIk.ts";
-import { TINY, aimRotation, armLocalRotation, alignRotation, articulatorAtRest, canonicalToWorld, forearmVector, shoulderFrame } from "./armGeometry.ts";
+import { aimRotationScaled, alignRotationScaled, armLocalRotation, canonicalToWorld, forearmVectorPosed, shoulderFrame } from "./armGeometry.ts";
 import type { BodyModel } from "./bodyModel.ts";
-import type { FkData } from "./forwardKinematics.ts";
+import { type FkData, localRotation } from "./forwardKinematics.ts";
 import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/quat.ts";
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
-import { hypot2, hypot3 } from "./math/hypot.ts";
+import { hypot3 } from "./math/hypot.ts";
 import { assertArmSide } from "./armInput.ts";
 
 const _shoulder = vec3();
 const _b = vec3();
-const _a0 = vec3();
-const _t = vec3();
-const _dir = vec3();
+/** A0 and, at index 3, |A0| (see alignRotationScaled). */
+const _a0 = new Float64Array(4);
+/** t = M·A0 and, at index 3, its length (see aimRotationScaled). */
+const _t = new Float64Array(4);
 const _q = quat();
 const _m = quat();
 const _rs = quat();
 const _rt = quat();
 const _r = quat();
-const Y_AXIS = vec3(0, 1, 0);
 
-/** Fills every IK parameter of `ik` from `pose` (articulator and mode are kept). Allocation-free. */
+/**
+ * Fills every IK parameter of `ik` from `pose` (articulator and mode are kept). Allocation-free.
+ * As in the solve, rotations travel as quaternions: cos γ and sin γ come from FK's memoised
+ * elbow rotation, R_s and R_t from half-angle forms, and only φs, θs, φa, θa and δ are angles —
+ * 10 transcendental calls when FK has seen the pose (bench/core-transcendentals).
+ */
 export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk): ArmIk {
   assertArmSide(chain, ik);
   const angles = pose.angles;
@@ -43,9 +48,29 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   ik.elbow = gamma;
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
-  forearmVector(model, chain, pose, data, ik, _b);
-  articulatorAtRest(chain, _b, gamma, _a0);
-  alignRotation(_a0, ik, _rs);
+  forearmVectorPosed(model, chain, pose, data, ik, _b);
+
+  // cos γ, sin γ from the elbow's local rotation (axis·sin(γ/2), cos(γ/2)), memoised by FK.
+  const elbowJoint = model.joints[chain.elbow];
+  let cg: number, sg: number;
+  if (elbowJoint.dofs.length === 1 && elbowJoint.rotation !== "swingTwist") {
+    const q = localRotation(model, pose, data, chain.elbow), a = elbowJoint.dofs[0].axis;
+    const sh = q[0] * a[0] + q[1] * a[1] + q[2] * a[2], ch = q[3];
+    cg = ch * ch - sh * sh;
+    sg = 2 * sh * ch;
+  } else {
+    cg = Math.cos(gamma);
+    sg = Math.sin(gamma);
+  }
+  const bx = _b[0], by = _b[1], bz = _b[2];
+  const a0y = cg * by + sg * bz, a0z = chain.upperArm - sg * by + cg * bz;
+  _a0[0] = bx;
+  _a0[1] = a0y;
+  _a0[2] = a0z;
+  // |t| = |M·A0| = |A0|: one square root for both.
+  const d = hypot3(bx, a0y, a0z);
+  _a0[3] = d;
+  alignRotationScaled(_a0, ik, _rs);
 
   // M = K⁻¹ · q · G⁻¹ from the shoulder's own rotation q.
   armLocalRotation(model, chain, pose, data, chain.shoulder, _q);
@@ -53,27 +78,22 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   multiplyQuatConj(_m, _m, chain.childToCanonical);
 
   rotateVec3(_t, _m, _a0); // t = M · A0
-  const d = hypot3(_t[0], _t[1], _t[2]);
-  if (d > TINY) {
-    _dir[0] = _t[0] / d;
-    _dir[1] = _t[1] / d;
-    _dir[2] = _t[2] / d;
-  } else {
-    rotateVec3(_dir, ik.aim, Y_AXIS); // articulator at the shoulder: the aim is free, keep it
-  }
-  aimRotation(_dir, ik.mode, ik, _rt);
+  _t[3] = d;
+  aimRotationScaled(_t, ik, _rt);
 
-  // R_y(δ) = R_t⁻¹ · M · R_s⁻¹
+  // R_y(δ) = R_t⁻¹ · M · R_s⁻¹, up to the positive factor R_s carries (δ and the residual do not
+  // depend on it).
   multiplyConjQuat(_r, _rt, _m);
   multiplyQuatConj(_r, _r, _rs);
-  const sign = _r[3] < 0 ? -1 : 1;
-  const delta = 2 * Math.atan2(sign * _r[1], sign * _r[3]);
+  const rx = _r[0], ry = _r[1], rz = _r[2], rw = _r[3];
+  const sign = rw < 0 ? -1 : 1;
+  const delta = 2 * Math.atan2(sign * ry, sign * rw);
   ik.elevation = -delta;
-  ik.elevationResidual = hypot2(_r[0], _r[2]);
+  const off2 = rx * rx + rz * rz, all2 = off2 + ry * ry + rw * rw;
+  ik.elevationResidual = all2 > 0 ? Math.sqrt(off2 / all2) : 0;
 
   canonicalToWorld(chain, collarRotation, _shoulder, _t, ik.target);
   ik.status = "ok";
   ik.distance = 0;
   return ik;
 }
-
