@@ -24,7 +24,7 @@ import {
 } from "./math/quat.ts";
 import { type ReadonlyVec3, type Vec3, add3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
-import { hypot2, hypot3 } from "./math/hypot.ts";
+import { hypot2 } from "./math/hypot.ts";
 
 /** Below this a length counts as zero (metres) — far under any tolerance a user sees. */
 export const TINY = 1e-12;
@@ -139,7 +139,8 @@ export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
  */
 export function alignRotationScaled(a0: Float64Array, ik: ArmIk, out: Quat): Quat {
   const ax = a0[0], ay = a0[1], az = a0[2], len = a0[3];
-  const h = hypot2(ay, az);
+  const hh = ay * ay + az * az;
+  const h = hh > 1e-280 && hh < 1e280 ? Math.sqrt(hh) : Math.hypot(ay, az); // hypot2, written out
   let xs: number, xw: number;
   if (h > TINY) {
     ik.phiS = Math.atan2(-az, ay);
@@ -161,7 +162,11 @@ export function alignRotationScaled(a0: Float64Array, ik: ArmIk, out: Quat): Qua
     zs = 0; // A0 = 0 (a pathological hand): θs = atan2(0, 0) = 0
     zw = 1;
   }
-  return setQuat(out, zw * xs, zs * xs, zs * xw, zw * xw);
+  out[0] = zw * xs;
+  out[1] = zs * xs;
+  out[2] = zs * xw;
+  out[3] = zw * xw;
+  return out;
 }
 
 /**
@@ -204,11 +209,16 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     z = -tx * k;
     w = s2;
   }
-  const rho = hypot2(tx, ty);
+  const rr = tx * tx + ty * ty;
+  const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(tx, ty); // hypot2, written out
   ik.phiA = Math.atan2(tz, rho);
   if (rho > TINY * d) ik.thetaA = Math.atan2(-tx, ty);
-  const n = hypot3(x, z, w);
-  setQuat(out, x / n, 0, z / n, w / n);
+  const nn = x * x + z * z + w * w;
+  const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : Math.hypot(x, z, w); // hypot3, written out
+  out[0] = x / n;
+  out[1] = 0;
+  out[2] = z / n;
+  out[3] = w / n;
   copyQuat(ik.aim, out);
   return out;
 }

@@ -16,7 +16,6 @@ import { type FkData, localRotation } from "./forwardKinematics.ts";
 import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/quat.ts";
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
-import { hypot3 } from "./math/hypot.ts";
 import { assertArmSide } from "./armInput.ts";
 
 const _shoulder = vec3();
@@ -68,7 +67,8 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   _a0[1] = a0y;
   _a0[2] = a0z;
   // |t| = |M·A0| = |A0|: one square root for both.
-  const d = hypot3(bx, a0y, a0z);
+  const dd = bx * bx + a0y * a0y + a0z * a0z;
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(bx, a0y, a0z); // hypot3, written out: no boxed doubles
   _a0[3] = d;
   alignRotationScaled(_a0, ik, _rs);
 

@@ -14,10 +14,10 @@ import { TINY, aimRotationScaled, alignRotationScaled, forearmVectorPosed, shoul
 import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
 import { swingTwistAngles } from "./jointRotation.ts";
-import { multiplyQuat, quat, setQuat } from "./math/quat.ts";
+import { multiplyQuat, quat } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
-import { hypot2, hypot3 } from "./math/hypot.ts";
+import { hypot2 } from "./math/hypot.ts";
 import { assertArmInput } from "./armInput.ts";
 
 /** A solve lands within this of the target or reports `unreachable` (metres). */
@@ -45,6 +45,21 @@ function wrapFrom(angle: number, lo: number): number {
  * With no root in range, the γ whose reach is closest to d (the arm then points at the target).
  */
 export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current: number): number {
+  _elbowIo[0] = d;
+  _elbowIo[1] = current;
+  chooseElbowInto(chain, b, _elbowIo);
+  return _elbowIo[2];
+}
+
+const _elbowIo = new Float64Array(3);
+
+/**
+ * `chooseElbow` with its scalars in `io` ([d, current] in, γ at index 2 out): the solve calls it
+ * on its unreachable path, where a double passed to or returned from a call V8 does not inline
+ * would be boxed on the heap.
+ */
+function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Array): void {
+  const d = io[0], current = io[1];
   const L1 = chain.upperArm;
   const lo = chain.elbowMin, hi = chain.elbowMax;
   const r = hypot2(b[1], b[2]);
@@ -52,7 +67,10 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
   const c = (d * d - L1 * L1 - dot3(b, b)) / (2 * L1);
   // Keep the current elbow when it already gives this reach: the root it is is ill-conditioned
   // near a straight arm (acos near ±1), and keeping it makes recover → solve exact.
-  if (current >= lo && current <= hi && Math.abs(r * Math.cos(current + alpha) - c) <= 1e-14 * Math.max(1, L1)) return current;
+  if (current >= lo && current <= hi && Math.abs(r * Math.cos(current + alpha) - c) <= 1e-14 * Math.max(1, L1)) {
+    io[2] = current;
+    return;
+  }
   if (r > TINY && Math.abs(c) <= r) {
     const k = Math.acos(Math.max(-1, Math.min(1, c / r)));
     let best = Number.NaN;
@@ -63,7 +81,10 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
       const clamped = Math.min(hi, Math.max(lo, g));
       if (Number.isNaN(best) || Math.abs(clamped - current) < Math.abs(best - current)) best = clamped;
     }
-    if (!Number.isNaN(best)) return best;
+    if (!Number.isNaN(best)) {
+      io[2] = best;
+      return;
+    }
   }
   // Unreachable: |A0(γ)|² = L1² + |b|² + 2·L1·r·cos(γ + α) is extremal at γ = −α, π − α.
   let best = lo;
@@ -78,7 +99,7 @@ export function chooseElbow(chain: ArmChain, b: ReadonlyVec3, d: number, current
       best = candidate;
     }
   }
-  return best;
+  io[2] = best;
 }
 
 /**
@@ -113,7 +134,11 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  const d = hypot3(_t[0], _t[1], _t[2]);
+  // (hypot3 written out, as every call below that would take or give a double: such a call,
+  // when V8 does not inline it, boxes the double on the heap — the solve allocates nothing.)
+  const t0 = _t[0], t1 = _t[1], t2 = _t[2];
+  const dd = t0 * t0 + t1 * t1 + t2 * t2;
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(t0, t1, t2);
   _t[3] = d;
 
   forearmVectorPosed(model, chain, pose, data, ik, _b);
@@ -154,8 +179,11 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
     const S = Math.sqrt(r2 - c * c);
     const c1 = (c * bz + S * by) / r2, s1 = (S * bz - c * by) / r2;
     const c2 = (c * bz - S * by) / r2, s2 = (-S * bz - c * by) / r2;
-    const g1 = wrapFrom(Math.atan2(s1, c1), lo - 1e-12);
-    const g2 = wrapFrom(Math.atan2(s2, c2), lo - 1e-12);
+    // wrapFrom(·, lo − 1e-12), written out
+    const turn = 2 * Math.PI, from = lo - 1e-12;
+    const r1 = Math.atan2(s1, c1), r2r = Math.atan2(s2, c2);
+    const g1 = r1 - turn * Math.floor((r1 - from) / turn);
+    const g2 = r2r - turn * Math.floor((r2r - from) / turn);
     let best = Number.NaN, which = 0;
     if (g1 <= hi + 1e-12) {
       best = Math.min(hi, Math.max(lo, g1));
@@ -188,7 +216,10 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
     }
   }
   if (Number.isNaN(gamma)) {
-    gamma = chooseElbow(chain, _b, d, current); // unreachable: the closest reach (rare, so the plain route)
+    _elbowIo[0] = d; // unreachable: the closest reach (rare, so the plain route)
+    _elbowIo[1] = current;
+    chooseElbowInto(chain, _b, _elbowIo);
+    gamma = _elbowIo[2];
     cg = Math.cos(gamma);
     sg = Math.sin(gamma);
   }
@@ -208,7 +239,10 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
   // R_y(δ), δ = −elevation (the internal δ is the negated user elevation: elbow up and out), up
   // to a positive factor from τ = tan(δ/4): (sin δ/2, cos δ/2) ∝ (2τ, 1 − τ²). One call.
   const tau = Math.tan(-0.25 * ik.elevation);
-  setQuat(_ry, 0, 2 * tau, 0, 1 - tau * tau);
+  _ry[0] = 0;
+  _ry[1] = 2 * tau;
+  _ry[2] = 0;
+  _ry[3] = 1 - tau * tau;
 
   // M = R_t · R_y(δ) · R_s, then the shoulder's local rotation q = K · M · G (unnormalised:
   // swingTwistAngles does not depend on the length).

@@ -6,11 +6,8 @@ import type { JointDef } from "./bodyModel.ts";
 import {
   type Quat,
   type ReadonlyQuat,
-  axisAngleQuat,
   fromRotationVector,
-  identityQuat,
   multiplyConjQuat,
-  multiplyQuat,
   normalizeQuat,
   quat,
   rotateVec3,
@@ -18,30 +15,64 @@ import {
   toRotationVector,
 } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
-import { hypot2, hypot3 } from "./math/hypot.ts";
+import { hypot2 } from "./math/hypot.ts";
 
-const _q = quat();
 const _v = vec3();
 const _d = vec3();
 const _swing = quat();
 const _twist = quat();
 const _n = quat();
 
-/** Writes the local rotation of `joint` for the angles starting at `angles[offset]`. */
+/**
+ * Writes the local rotation of `joint` for the angles starting at `angles[offset]`. The
+ * quaternion factors and their products are written out here rather than called
+ * (axisAngleQuat, fromRotationVector, multiplyQuat): a double handed to a call V8 does not
+ * inline is boxed on the heap, and this runs for every joint FK has not memoised. Same
+ * arithmetic, so the same values.
+ */
 export function jointRotation(out: Quat, joint: JointDef, angles: ArrayLike<number>, offset = joint.dofOffset): Quat {
   const dofs = joint.dofs;
+  let ox: number, oy: number, oz: number, ow: number;
+  let first: number;
   if (joint.rotation === "swingTwist") {
     const a0 = dofs[0].axis, a1 = dofs[1].axis;
     const s0 = angles[offset], s1 = angles[offset + 1];
-    fromRotationVector(out, s0 * a0[0] + s1 * a1[0], s0 * a0[1] + s1 * a1[1], s0 * a0[2] + s1 * a1[2]);
-    axisAngleQuat(_q, dofs[2].axis, angles[offset + 2]);
-    return multiplyQuat(out, out, _q);
+    const vx = s0 * a0[0] + s1 * a1[0], vy = s0 * a0[1] + s1 * a1[1], vz = s0 * a0[2] + s1 * a1[2];
+    // fromRotationVector: sin(h)/angle, written so that it stays exact as angle → 0.
+    const ss = vx * vx + vy * vy + vz * vz;
+    const angle = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : Math.hypot(vx, vy, vz);
+    const h = 0.5 * angle;
+    const k = angle > 1e-8 ? Math.sin(h) / angle : 0.5 - (angle * angle) / 48;
+    ox = vx * k;
+    oy = vy * k;
+    oz = vz * k;
+    ow = Math.cos(h);
+    first = 2;
+  } else {
+    ox = 0;
+    oy = 0;
+    oz = 0;
+    ow = 1;
+    first = 0;
   }
-  identityQuat(out);
-  for (let k = 0; k < dofs.length; k++) {
-    axisAngleQuat(_q, dofs[k].axis, angles[offset + k]);
-    multiplyQuat(out, out, _q);
+  for (let k = first; k < dofs.length; k++) {
+    const axis = dofs[k].axis;
+    const h = 0.5 * angles[offset + k];
+    const sn = Math.sin(h);
+    const bx = axis[0] * sn, by = axis[1] * sn, bz = axis[2] * sn, bw = Math.cos(h);
+    const x = ow * bx + ox * bw + oy * bz - oz * by;
+    const y = ow * by - ox * bz + oy * bw + oz * bx;
+    const z = ow * bz + ox * by - oy * bx + oz * bw;
+    const w = ow * bw - ox * bx - oy * by - oz * bz;
+    ox = x;
+    oy = y;
+    oz = z;
+    ow = w;
   }
+  out[0] = ox;
+  out[1] = oy;
+  out[2] = oz;
+  out[3] = ow;
   return out;
 }
 
@@ -71,7 +102,8 @@ export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, 
   const sx = w * vx - pw * tx - p * cx;
   const sy = w * vy - pw * ty - p * cy;
   const sz = w * vz - pw * tz - p * cz;
-  const sn = hypot3(sx, sy, sz);
+  const ss = sx * sx + sy * sy + sz * sz;
+  const sn = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : Math.hypot(sx, sy, sz); // hypot3, written out
   const k = sn > 0 ? (2 * Math.atan2(sn, m2)) / sn : 0;
   out[outOffset] = k * (sx * a0[0] + sy * a0[1] + sz * a0[2]);
   out[outOffset + 1] = k * (sx * a1[0] + sy * a1[1] + sz * a1[2]);
