@@ -20,10 +20,13 @@ import {
   solveArm,
 } from "../src/core/index.ts";
 import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
 import { type Cell, report } from "./harness.ts";
 import { type MathCounts, COUNTED_MATH, countMathCalls, totalCalls, zeroCounts } from "./mathCounter.ts";
 
 interface CountedCase {
+  /** "today" or "before issue 17" (bench/baselines/preIssue17.ts, the frozen pre-optimisation code). */
+  readonly code?: string;
   readonly operation: string;
   readonly set: "bench" | "posed";
   readonly mode: ElevationMode | "—";
@@ -56,8 +59,9 @@ function countCase(c: CountedCase): { mean: MathCounts; maxTotal: number; failed
   return { mean, maxTotal, failed };
 }
 
-function benchSolve(mode: ElevationMode, n: number): CountedCase {
+function benchSolve(mode: ElevationMode, n: number, impl: Impl = TODAY): CountedCase {
   const f = armFixture("right", mode);
+  const data = impl.data(f);
   const targets = reachableTargets(f, n, 11, f.ik.wrist);
   const elevations = Float64Array.from({ length: n }, (_, i) => -1 + (2 * i) / n);
   countUnreachable(f, targets, `transcendentals: solveArm, bench, ${mode}`, f.ik.wrist);
@@ -70,15 +74,17 @@ function benchSolve(mode: ElevationMode, n: number): CountedCase {
       f.ik.target.set(targets.subarray(3 * k, 3 * k + 3));
       f.ik.elevation = elevations[(k * 7) % n];
     },
-    run: () => solveArm(f.model, f.chain, f.pose, f.data, f.ik),
+    run: () => impl.solve(f.model, f.chain, f.pose, data, f.ik),
     failed: () => f.ik.status !== "ok",
+    code: impl.code,
   };
 }
 
 /** `fkFirst`: FK runs on the request's pose before the (counted) solve, so its memo is warm. */
-function posedSolve(mode: ElevationMode, n: number, fkFirst = false): CountedCase {
+function posedSolve(mode: ElevationMode, n: number, fkFirst = false, impl: Impl = TODAY): CountedCase {
   const right = armFixture("right", mode);
   const left = armFixture("left", mode, right.model);
+  const datas = new Map([right, left].map((x) => [x, impl.data(x)]));
   const r = posedRequests(right.model, n, 21);
   let f = right;
   return {
@@ -89,38 +95,43 @@ function posedSolve(mode: ElevationMode, n: number, fkFirst = false): CountedCas
     prepare: (k) => {
       f = r.sides[k] === "right" ? right : left;
       copyPose(f.pose, r.poses[k]);
-      if (fkFirst) forwardKinematics(f.model, f.pose, f.data);
+      if (fkFirst) impl.fk(f.model, f.pose, datas.get(f)!);
       f.ik.target.set(r.targets.subarray(3 * k, 3 * k + 3));
       f.ik.wrist.set(r.wrists.subarray(3 * k, 3 * k + 3));
       f.ik.elevation = r.elevations[k];
     },
-    run: () => solveArm(f.model, f.chain, f.pose, f.data, f.ik),
+    run: () => impl.solve(f.model, f.chain, f.pose, datas.get(f)!, f.ik),
     failed: () => f.ik.status !== "ok",
+    code: impl.code,
   };
 }
 
-function recoverCase(set: "bench" | "posed", mode: ElevationMode, n: number): CountedCase {
+function recoverCase(set: "bench" | "posed", mode: ElevationMode, n: number, fkFirst = false, impl: Impl = TODAY): CountedCase {
   const right = armFixture("right", mode);
   const left = armFixture("left", mode, right.model);
+  const datas = new Map([right, left].map((x) => [x, impl.data(x)]));
   const sample = poseSampler(right.model, set === "bench" ? 12 : 22);
   const poses: Pose[] = Array.from({ length: n }, () => sample(createPose(right.model), set === "bench" ? "arm" : "all"));
   const sideOf = (k: number) => (set === "bench" || k % 2 === 0 ? right : left);
   let f = right;
   return {
-    operation: "recoverArm",
+    operation: fkFirst ? "recoverArm after FK" : "recoverArm",
     set,
     mode,
     calls: n,
     prepare: (k) => {
       f = sideOf(k);
       copyPose(f.pose, poses[k]);
+      if (fkFirst) impl.fk(f.model, f.pose, datas.get(f)!);
     },
-    run: () => recoverArm(f.model, f.chain, f.pose, f.data, f.ik),
+    run: () => impl.recover(f.model, f.chain, f.pose, datas.get(f)!, f.ik),
+    code: impl.code,
   };
 }
 
-function fkCase(n: number): CountedCase {
+function fkCase(n: number, impl: Impl = TODAY): CountedCase {
   const f = armFixture("right");
+  const data = impl.data(f);
   const sample = poseSampler(f.model, 23);
   const poses = Array.from({ length: n }, () => sample(createPose(f.model)));
   return {
@@ -129,9 +140,27 @@ function fkCase(n: number): CountedCase {
     mode: "—",
     calls: n,
     prepare: () => {},
-    run: (k) => forwardKinematics(f.model, poses[k], f.data as FkData),
+    run: (k) => impl.fk(f.model, poses[k], data),
+    code: impl.code,
   };
 }
+
+interface Impl {
+  readonly code: string;
+  readonly solve: typeof solveArm;
+  readonly recover: typeof recoverArm;
+  readonly fk: typeof forwardKinematics;
+  /** FkData for this code (the old FK keeps its own memo). */
+  readonly data: (f: { model: Parameters<typeof createPreIssue17FkData>[0]; data: FkData }) => FkData;
+}
+const TODAY: Impl = { code: "today", solve: solveArm, recover: recoverArm, fk: forwardKinematics, data: (f) => f.data };
+const BEFORE: Impl = {
+  code: "before issue 17",
+  solve: preIssue17SolveArm as typeof solveArm,
+  recover: preIssue17RecoverArm as typeof recoverArm,
+  fk: preIssue17ForwardKinematics as typeof forwardKinematics,
+  data: (f) => createPreIssue17FkData(f.model) as FkData,
+};
 
 report({
   id: "core-transcendentals",
@@ -148,7 +177,16 @@ report({
       recoverCase("bench", "swing", n),
       recoverCase("posed", "swing", n),
       recoverCase("posed", "spherical", n),
+      recoverCase("posed", "swing", n, true),
       fkCase(n),
+      // The same on the pre-optimisation code (bench/baselines/preIssue17.ts), for comparison.
+      benchSolve("swing", n, BEFORE),
+      posedSolve("swing", n, false, BEFORE),
+      posedSolve("swing", n, true, BEFORE),
+      recoverCase("bench", "swing", n, false, BEFORE),
+      recoverCase("posed", "swing", n, false, BEFORE),
+      recoverCase("posed", "swing", n, true, BEFORE),
+      fkCase(n, BEFORE),
     ];
     const results = cases.map((c) => ({ c, ...countCase(c) }));
     // Only the functions some case calls get a column.
@@ -156,6 +194,7 @@ report({
     // Two decimals, but a rare call (a fallback taken once in thousands) stays visible.
     const fmt = (x: number): number => (x > 0 && x < 0.005 ? Number(x.toPrecision(2)) : Number(x.toFixed(2)));
     const rows: Cell[][] = results.map(({ c, mean, maxTotal, failed }) => [
+      c.code ?? "today",
       c.operation,
       c.set,
       c.mode,
@@ -166,17 +205,21 @@ report({
       c.failed ? failed : null,
     ]);
     const headline: Record<string, number> = {};
-    for (const { c, mean } of results) if (c.mode !== "spherical") headline[`${c.operation} ${c.set} calls`] = fmt(totalCalls(mean));
+    for (const { c, mean } of results) {
+      if (c.mode === "spherical") continue;
+      headline[`${c.operation} ${c.set} calls${c.code === "before issue 17" ? " (before issue 17)" : ""}`] = fmt(totalCalls(mean));
+    }
     return {
       tables: [
         {
           title: "Mean calls per call of the operation (Math functions counted; unlisted ones are never called)",
-          columns: ["operation", "set", "mode", "calls", ...used, "total", "max in one call", "not ok"],
+          columns: ["code", "operation", "set", "mode", "calls", ...used, "total", "max in one call", "not ok"],
           rows,
           notes: [
             "bench: right arm, torso, collar, fingers and wrist at rest (the core.bench inputs); posed: random torso, collar, wrists and fingers, both arms.",
             "Each set runs once uncounted first, so FK's memoised joint rotations are in steady state; pose copies are not counted.",
-            "solveArm after FK: FK runs (uncounted) on the request's pose first, as in the app after an FK edit, so the torso, collar and finger rotations are memoised and only the arm's own trigonometry is left.",
+            "solveArm / recoverArm after FK: FK runs (uncounted) on the request's pose first, as in the app after an FK edit, so the torso, collar, arm and finger rotations are memoised and only the arm's own trigonometry is left.",
+            "code: today's, or the pre-optimisation code frozen in test/oracle (bench/baselines/preIssue17.ts), counted the same way in the same run.",
           ],
         },
       ],

@@ -1,42 +1,70 @@
 /**
  * The core's hot paths (issue 2): one arm's solve and recovery, and full-body FK, each cycling
  * through 1024 prepared random inputs so that branch prediction cannot learn a single case.
+ * Issue 17: each main case also runs on the pre-optimisation code ("before issue 17",
+ * bench/baselines/preIssue17.ts) in the same run, so the old figures stand beside the new.
  */
-import { copyPose, createPose, forwardKinematics, recoverArm, solveArm } from "../src/core/index.ts";
+import {
+  type ArmChain,
+  type ArmIk,
+  type BodyModel,
+  type FkData,
+  type Pose,
+  copyPose,
+  createPose,
+  forwardKinematics,
+  jointRotation,
+  recoverArm,
+  solveArm,
+  swingTwistAngles,
+} from "../src/core/index.ts";
 import { bench } from "./harness.ts";
 import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
+
+type ArmOp = (model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk) => ArmIk;
+/** Today's code, and the same case on the pre-issue-17 code (bench/baselines/preIssue17.ts) beside it. */
+const VERSIONS = [
+  { suffix: "", solve: solveArm as ArmOp, recover: recoverArm as ArmOp, fk: forwardKinematics, fkData: false },
+  { suffix: " (before issue 17)", solve: preIssue17SolveArm as ArmOp, recover: preIssue17RecoverArm as ArmOp, fk: preIssue17ForwardKinematics as typeof forwardKinematics, fkData: true },
+] as const;
 
 const N = 1024;
 const MASK = N - 1;
 
-for (const mode of ["swing", "spherical"] as const) {
+for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
+  if (v.fkData && mode === "spherical") continue;
   const f = armFixture("right", mode);
+  const data = v.fkData ? (createPreIssue17FkData(f.model) as FkData) : f.data;
+  const solve = v.solve;
   // The solve holds the wrist at rest (f.ik.wrist stays 0), so the targets are made with it at rest.
   const targets = reachableTargets(f, N, 11, f.ik.wrist);
   const elevations = Float64Array.from({ length: N }, (_, i) => -1 + (2 * i) / N);
   const unreachable = countUnreachable(f, targets, `solveArm, ${mode}`, f.ik.wrist, (k) => elevations[(k * 7) & MASK]);
   bench(
-    `solveArm, ${mode}`,
+    `solveArm, ${mode}${v.suffix}`,
     (i) => {
       const k = i & MASK;
       f.ik.target[0] = targets[3 * k];
       f.ik.target[1] = targets[3 * k + 1];
       f.ik.target[2] = targets[3 * k + 2];
       f.ik.elevation = elevations[(k * 7) & MASK];
-      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
+      solve(f.model, f.chain, f.pose, data, f.ik);
     },
     { group: "core", note: `one arm, index fingertip, random reachable target (wrist at rest; ${unreachable} of ${N} unreachable)` },
   );
 }
 
-{
+for (const v of VERSIONS) {
   // Issue 17's `posed` set: random torso, collar, wrists and fingers, both arms, each request
   // solved in its own pose (so FK's memoised torso and collar rotations change every call).
   const right = armFixture("right");
   const left = armFixture("left", "swing", right.model);
+  if (v.fkData) for (const f of [right, left]) (f as { data: FkData }).data = createPreIssue17FkData(f.model) as FkData;
   const r = posedRequests(right.model, N, 21);
+  const solve = v.solve;
   bench(
-    "solveArm, swing, posed",
+    `solveArm, swing, posed${v.suffix}`,
     (i) => {
       const k = i & MASK;
       const f = r.sides[k] === "right" ? right : left;
@@ -49,21 +77,24 @@ for (const mode of ["swing", "spherical"] as const) {
       w[1] = r.wrists[o + 1];
       w[2] = r.wrists[o + 2];
       f.ik.elevation = r.elevations[k];
-      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
+      solve(f.model, f.chain, f.pose, f.data, f.ik);
     },
     { group: "core", note: "random torso, collar, wrists, fingers, both arms (includes a pose copy)" },
   );
 }
 
-for (const mode of ["swing", "spherical"] as const) {
+for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
+  if (v.fkData && mode === "spherical") continue;
   const f = armFixture("right", mode);
+  const data = v.fkData ? (createPreIssue17FkData(f.model) as FkData) : f.data;
+  const recover = v.recover;
   const sample = poseSampler(f.model, 12);
   const poses = Array.from({ length: N }, () => sample(createPose(f.model)));
   bench(
-    `recoverArm, ${mode}`,
+    `recoverArm, ${mode}${v.suffix}`,
     (i) => {
       copyPose(f.pose, poses[i & MASK]);
-      recoverArm(f.model, f.chain, f.pose, f.data, f.ik);
+      recover(f.model, f.chain, f.pose, data, f.ik);
     },
     { group: "core", note: "one arm, random full-body pose (includes a pose copy)" },
   );
@@ -80,12 +111,82 @@ for (const mode of ["swing", "spherical"] as const) {
     },
     { group: "core", note: "the copy the recovery case includes" },
   );
+  for (const v of VERSIONS) {
+    const data = v.fkData ? (createPreIssue17FkData(f.model) as FkData) : f.data;
+    const fk = v.fk;
+    bench(
+      `forwardKinematics${v.suffix}`,
+      (i) => {
+        fk(f.model, poses[i & MASK], data);
+      },
+      { group: "core", note: `full body: ${f.model.joints.length} joints, ${f.model.landmarks.length} landmarks` },
+    );
+  }
+}
+
+{
+  // Issue 17: the solve's and the recovery's hot pieces on their own. A solve after FK (the app's
+  // case after an FK edit: torso, collar, wrist and finger rotations memoised), and the two
+  // rotation ↔ angle conversions every solve and every FK miss run.
+  const right = armFixture("right");
+  const left = armFixture("left", "swing", right.model);
+  const r = posedRequests(right.model, N, 21);
+  const sideOf = r.sides.map((side) => (side === "right" ? right : left));
+  for (const v of VERSIONS) {
+    const solve = v.solve, recover = v.recover;
+    const datas = v.fkData ? [createPreIssue17FkData(right.model) as FkData, createPreIssue17FkData(right.model) as FkData] : [right.data, left.data];
+    const fk = v.fk;
+    // Calls alternate on each request: a pose copy, FK and recoverArm (an FK edit as the app
+    // follows it), then solveArm in that pose with a new elevation (the IK edit after it), which
+    // finds the torso, collar, wrist and finger rotations memoised.
+    bench(
+      `solveArm, swing, posed, memo warm${v.suffix}`,
+      (i) => {
+        const k = (i >> 1) & MASK;
+        const f = sideOf[k];
+        const data = datas[f === right ? 0 : 1];
+        if ((i & 1) === 0) {
+          copyPose(f.pose, r.poses[k]);
+          fk(f.model, f.pose, data);
+        }
+        const t = f.ik.target, w = f.ik.wrist, o = 3 * k;
+        t[0] = r.targets[o];
+        t[1] = r.targets[o + 1];
+        t[2] = r.targets[o + 2];
+        w[0] = r.wrists[o];
+        w[1] = r.wrists[o + 1];
+        w[2] = r.wrists[o + 2];
+        f.ik.elevation = r.elevations[k] + 0.25 * (i & 1);
+        if ((i & 1) === 1) solve(f.model, f.chain, f.pose, data, f.ik);
+        else recover(f.model, f.chain, f.pose, data, f.ik);
+      },
+      { group: "core", note: "posed requests; calls alternate: pose copy + FK + recoverArm, then solveArm on that pose (the app after an FK edit) — time per call is the mean of the two" },
+    );
+  }
+  const q = new Float64Array(4);
+  const shoulder = right.chain.shoulderJoint;
+  const angles = new Float64Array(3);
+  const rotations = Float64Array.from({ length: 4 * N }, (_, i) => Math.sin(1.7 * i + 0.3));
   bench(
-    "forwardKinematics",
+    "swingTwistAngles",
     (i) => {
-      forwardKinematics(f.model, poses[i & MASK], f.data);
+      const o = 4 * (i & MASK);
+      q[0] = rotations[o];
+      q[1] = rotations[o + 1];
+      q[2] = rotations[o + 2];
+      q[3] = rotations[o + 3];
+      swingTwistAngles(angles, shoulder, q, 0);
     },
-    { group: "core", note: `full body: ${f.model.joints.length} joints, ${f.model.landmarks.length} landmarks` },
+    { group: "core", note: "the shoulder's angles from a rotation (unnormalised, as the solve hands it)" },
+  );
+  const wristJoint = right.model.joints[right.chain.wrist];
+  const wristAngles = Float64Array.from({ length: 3 * N }, (_, i) => Math.sin(2.3 * i));
+  bench(
+    "jointRotation (wrist, 3 DOF)",
+    (i) => {
+      jointRotation(q, wristJoint, wristAngles, 3 * (i & MASK));
+    },
+    { group: "core", note: "what an FK memo miss costs per joint" },
   );
 }
 
