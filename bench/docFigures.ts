@@ -60,12 +60,16 @@ export function docFigures(results: Results): Record<string, string> {
   const getPose = bench(results, "three.js adapter (A-pose character)", "getPose");
   const when = `${results.date.slice(0, 10)}, ${m.cores} cores, Node ${m.node}, load average ${m.loadAverage} at the start`;
   return {
-    "readme-allocation":
-      `The core (\`src/core\`) is strict TypeScript with no DOM and no three.js; solve, recover and FK ` +
-      `create no objects per call (their scratch is module-level), but the benchmark harness measures ` +
-      `${bytes(solve.bytesPerCall)}, ${bytes(recover.bytesPerCall)} and ${bytes(fk.bytesPerCall)} bytes of heap per call ` +
-      `(\`solveArm\`, \`recoverArm\`, \`forwardKinematics\`; V8 boxing doubles across calls it does not inline; ` +
-      `[docs/benchmarks.md](docs/benchmarks.md)).`,
+    "readme-allocation": [solve, recover, fk].every((b) => b.bytesPerCall !== null && Math.round(b.bytesPerCall) === 0)
+      ? `The core (\`src/core\`) is strict TypeScript with no DOM and no three.js; solve, recover and FK ` +
+        `allocate nothing per call: the benchmark harness measures 0 bytes of heap per call for \`solveArm\`, ` +
+        `\`recoverArm\` and \`forwardKinematics\` (scratch is module-level, and no double crosses a call V8 might ` +
+        `not inline; [docs/benchmarks.md](docs/benchmarks.md)).`
+      : `The core (\`src/core\`) is strict TypeScript with no DOM and no three.js; solve, recover and FK ` +
+        `create no objects per call (their scratch is module-level), but the benchmark harness measures ` +
+        `${bytes(solve.bytesPerCall)}, ${bytes(recover.bytesPerCall)} and ${bytes(fk.bytesPerCall)} bytes of heap per call ` +
+        `(\`solveArm\`, \`recoverArm\`, \`forwardKinematics\`; V8 boxing doubles across calls it does not inline; ` +
+        `[docs/benchmarks.md](docs/benchmarks.md)).`,
     "readme-measured": [
       `From [docs/benchmarks.md](docs/benchmarks.md) (\`npm run bench -- --docs\`; ${when}), same arm, same seeded targets:`,
       "",
