@@ -11,7 +11,8 @@ export function assertArmInput(chain: ArmChain, ik: ArmIk, withElevation: boolea
   assertArmSide(chain, ik);
   assertFiniteVec3(ik.target, "target");
   assertFiniteVec3(ik.wrist, "wrist");
-  if (withElevation) assertFiniteNumber(ik.elevation, "elevation");
+  // Checked here first, so that the double reaches the call (where V8 may box it) only to fail.
+  if (withElevation && !Number.isFinite(ik.elevation)) assertFiniteNumber(ik.elevation, "elevation");
 }
 
 /** Throws a FieldError on `ik.side` unless the IK state is for the chain's arm. */
