@@ -45,7 +45,7 @@ interface Placement {
 }
 
 /** One sign being built: a project, the arms' articulators, and the signing posture keys start from. */
-class Sign {
+export class Sign {
   readonly project: Project = createProject();
   readonly model = this.project.model;
   private readonly fk = createFkData(this.model);
@@ -167,7 +167,7 @@ function ms(seconds: number): number {
 }
 
 /** Taps: away, touch, away, touch, away — `tap` seconds per touch-and-back, from `start` seconds. */
-function taps(sign: Sign, touch: Placement, away: Placement, tap: number, start = 0): Sign {
+export function taps(sign: Sign, touch: Placement, away: Placement, tap: number, start = 0): Sign {
   const seg = { mode: "joint" as const, ease: "inOut" as const };
   for (let n = 0; n <= 4; n++) sign.key(ms(start + (n * tap) / 2), { right: { ...(n % 2 === 1 ? touch : away), segment: seg } });
   return sign;
@@ -175,7 +175,8 @@ function taps(sign: Sign, touch: Placement, away: Placement, tap: number, start 
 
 /** FOOD's hand: flat O, fingertips to the lips, two taps of ≈0.4 s from `start`. */
 function foodTaps(sign: Sign, start: number): Sign {
-  const wrist = [40, 0, 0] as const;
+  // The wrist deviated so that the curled index and ring fingers stay off the lips and cheek.
+  const wrist = [30, 0, 20] as const;
   return taps(
     sign,
     { at: sign.near("mouth"), wrist, elevation: -20, contact: sign.on("mouth") },
@@ -199,7 +200,7 @@ function yesNoQuestion(): void {
   // "FOOD?" (is it food?): FOOD's two taps, the last sign held, under the yes/no-question marker —
   // brows raised, eyes wide and the head forward from just before the first sign to the end of the held one.
   const sign = foodTaps(new Sign({ right: { handshape: "flat O", articulator: "rightMiddleTip" } }), 0.2);
-  const held = { at: sign.near("mouth", [0, -0.02, 0.07]), wrist: [40, 0, 0] as const, elevation: -20 };
+  const held = { at: sign.near("mouth", [0, -0.02, 0.07]), wrist: [30, 0, 20] as const, elevation: -20 };
   sign.key(1.3, { right: held }).marker("yesNoQuestion", 0.15, 1.3).lookAtViewer(0).save("yes-no-question");
 }
 
@@ -226,11 +227,12 @@ function idea(): void {
 
 function clothes(): void {
   // Both 5 hands, palms to the body: thumb tips brush down the upper chest, lift on a curve with a
-  // wrist twist, brush down again (≈1.1 s).
+  // wrist twist, brush down again (≈1.1 s). The thumbs 2 cm out from the upper-chest landmarks and the
+  // wrists turned so that the two spread hands pass beside each other, not through.
   const sign = new Sign({ left: { handshape: "5", articulator: "leftThumbTip" }, right: { handshape: "5", articulator: "rightThumbTip" } });
-  const high = sign.near("rightUpperChest", [0.01, 0.03, 0.002]);
-  const low = sign.near("rightUpperChest", [0.02, -0.05, 0.01]);
-  const lifted = sign.near("rightUpperChest", [-0.01, 0.08, 0.07]);
+  const high = sign.near("rightUpperChest", [-0.01, 0.03, 0.002]);
+  const low = sign.near("rightUpperChest", [0, -0.05, 0.01]);
+  const lifted = sign.near("rightUpperChest", [-0.03, 0.08, 0.07]);
   const brush = { mode: "path", curve: "line", ease: "inOut" } as const;
   const lift = { mode: "path", curve: "spline", ease: "inOut" } as const;
   const both = (p: Float64Array, wrist: Offset, contact: boolean, segment: Partial<Interpolation>) => ({
@@ -238,11 +240,11 @@ function clothes(): void {
     left: { at: mirrored(p), wrist, elevation: -15, contact: contact ? sign.pointOn("upperChest", mirrored(p)) : undefined, segment },
   });
   sign
-    .key(0, both(high, [-60, 20, -30], true, brush))
-    .key(0.3, both(low, [-50, 20, -30], true, lift))
-    .key(0.55, both(lifted, [-75, 20, -30], false, lift))
-    .key(0.8, both(high, [-60, 20, -30], true, brush))
-    .key(1.1, both(low, [-50, 20, -30], true, brush))
+    .key(0, both(high, [-40, 20, -50], true, brush))
+    .key(0.3, both(low, [-30, 20, -50], true, lift))
+    .key(0.55, both(lifted, [-55, 20, -50], false, lift))
+    .key(0.8, both(high, [-40, 20, -50], true, brush))
+    .key(1.1, both(low, [-30, 20, -50], true, brush))
     .save("clothes");
 }
 
@@ -274,7 +276,7 @@ export function buildSigns(): { name: string; project: Project }[] {
   food();
   idea();
   clothes();
-  thumbTaps("mother", "chin", [70, 0, 0], -10);
+  thumbTaps("mother", "chin", [70, 0, -10], -20); // deviated and lowered so the spread index stays off the cheek
   thumbTaps("father", "forehead", [70, 0, 0], -10);
   thankYou();
   yesNoQuestion();

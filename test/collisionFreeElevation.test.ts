@@ -16,6 +16,7 @@ import {
   capsuleDepth,
   collisionModelOf,
   createCapsulePlacement,
+  articulatorCapsule,
   feasibleElevationOutside,
   placeCapsules,
 } from "../src/core/collision/index.ts";
@@ -38,11 +39,12 @@ function nearEnd(set: ElevationIntervals, e: number, tolerance: number): boolean
 }
 
 /** Brute force: the solved pose's upper arm or forearm capsule intersects a torso, neck or head capsule. */
-function armInBody(pose: Pose, side: Side): boolean {
+function armInBody(pose: Pose, side: Side, hand: { excused: number } | null = null): boolean {
   forwardKinematics(model, pose, rig.data);
   placeCapsules(collision, rig.data, placement);
   const arm = collision.arms[side];
-  for (const i of [arm.upperArm, arm.forearm]) for (const j of collision.body) if (capsuleDepth(collision, placement, i, j) > 0) return true;
+  const capsules = hand ? [arm.upperArm, arm.forearm, ...arm.hand].filter((i) => i !== hand.excused) : [arm.upperArm, arm.forearm];
+  for (const i of capsules) for (const j of collision.body) if (capsuleDepth(collision, placement, i, j) > 0) return true;
   return false;
 }
 
@@ -71,7 +73,7 @@ const scenarioArb: fc.Arbitrary<Scenario> = fc
   .chain((s) => articulatorArb(model, s.side).map((articulator) => ({ ...s, articulator })));
 
 /** Every 0.01° of elevation classified by solving, FK and the capsule test, against the intervals. */
-function compare(s: Scenario, limits: boolean) {
+function compare(s: Scenario, limits: boolean, withHand = false, stepDeg = 0.01, requested = 0) {
   const art = createArticulator(model, s.side, s.articulator);
   const ik = createArmIk(s.side, art, s.mode);
   const chain = rig.chains[s.side];
@@ -91,22 +93,26 @@ function compare(s: Scenario, limits: boolean) {
   ik.wrist.set(s.source.angles.subarray(w, w + 3));
   const pose = clonePose(s.torso);
   const set = createElevationIntervals();
-  feasibleElevationOutside(model, chain, pose, rig.data, ik, set, { limits });
-  let mismatches = 0, free = 0, firstMismatch = Number.NaN;
-  const steps = 36000;
+  const hand = withHand ? { excused: articulatorCapsule(collision, s.side, art) } : null;
+  // With the hand, the request's own elevation (where the hand is placed by FK) is anywhere on the circle.
+  ik.elevation = requested;
+  feasibleElevationOutside(model, chain, pose, rig.data, ik, set, { limits, hand: hand ?? undefined });
+  let mismatches = 0, free = 0, firstMismatch = Number.NaN, handOnly = 0;
+  const steps = Math.round(360 / stepDeg);
   for (let k = 0; k < steps; k++) {
-    const e = (-180 + 0.01 * k) * deg;
+    const e = (-180 + stepDeg * k) * deg;
     if (nearEnd(set, e, 1e-6)) continue;
     ik.elevation = e;
     solveArm(model, chain, pose, rig.data, ik);
-    const ok = !armInBody(pose, s.side) && (!limits || armWithinLimits(rig, limitModel, pose, s.side));
+    const ok = !armInBody(pose, s.side, hand) && (!limits || armWithinLimits(rig, limitModel, pose, s.side));
     if (ok) free++;
+    if (hand && !ok && !armInBody(pose, s.side)) handOnly++;
     if (ok !== intervalsContain(set, e)) {
       if (mismatches === 0) firstMismatch = e;
       mismatches++;
     }
   }
-  return { mismatches, firstMismatch, freeFraction: free / steps, set };
+  return { mismatches, firstMismatch, freeFraction: free / steps, set, handOnly };
 }
 
 describe("collision-free elevation", () => {
@@ -138,5 +144,22 @@ describe("collision-free elevation", () => {
       { seed: 164, numRuns: runs },
     );
     expect(partial).toBeGreaterThan(runs / 4);
+  });
+
+  it("with the hand (palm and finger bones, the articulator's own capsule excused as on a contact), agrees with a 0.02° grid except within 1e-6 rad of the ends (seed 168)", () => {
+    let partial = 0, handOnly = 0;
+    const runs = 10;
+    fc.assert(
+      fc.property(scenarioArb, fc.integer({ min: -3141, max: 3141 }).map((m) => m / 1000), (s, requested) => {
+        const r = compare(s, false, true, 0.02, requested);
+        if (r.freeFraction > 0 && r.freeFraction < 1) partial++;
+        handOnly += r.handOnly;
+        expect(r.mismatches, `first at ${r.firstMismatch}`).toBe(0);
+      }),
+      { seed: 168, numRuns: runs, endOnFailure: true },
+    );
+    expect(partial).toBeGreaterThan(runs / 3);
+    expect(handOnly).toBeGreaterThan(1000); // grid points where only the hand is in the body: the hand check matters
+    console.log(`collision-free grid with the hand: ${partial} of ${runs} cases partly free, ${handOnly} points blocked by the hand alone`);
   });
 });

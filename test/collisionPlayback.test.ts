@@ -17,13 +17,16 @@ const deg = Math.PI / 180;
 /** a wrapped into (−π, π]. */
 const signed = (a: number) => Math.atan2(Math.sin(a), Math.cos(a));
 
-/** Deepest upper-arm or forearm penetration of the torso, neck or head (metres, by FK). */
-function armDepth(pose: ReturnType<typeof createPose>, side: "left" | "right"): number {
+/** Deepest penetration of the torso, neck or head by the arm's upper arm, forearm and hand capsules, all but `resting` (metres, by FK). */
+function armDepth(pose: ReturnType<typeof createPose>, side: "left" | "right", resting = -1): number {
   forwardKinematics(model, pose, fk);
   placeCapsules(collision, fk, placement);
   const arm = collision.arms[side];
   let worst = 0;
-  for (const i of [arm.upperArm, arm.forearm]) for (const j of collision.body) worst = Math.max(worst, capsuleDepth(collision, placement, i, j));
+  for (const i of [arm.upperArm, arm.forearm, ...arm.hand]) {
+    if (i === resting) continue;
+    for (const j of collision.body) worst = Math.max(worst, capsuleDepth(collision, placement, i, j));
+  }
   return worst;
 }
 
@@ -95,7 +98,7 @@ describe("playback with collision avoidance", () => {
 describe("the six example signs with skin contacts and avoidance", () => {
   const FPS = 120;
   for (const name of ["food", "idea", "clothes", "mother", "father", "thank-you"]) {
-    it(`${name}: the upper arms and forearms stay out of the body (≤ 2 mm) and the contacts hold on the skin (≤ 1 mm)`, () => {
+    it(`${name}: no penetration at any frame — arms, hands (the capsule resting on a contact excepted) and the two hands against each other: measured ≤ 0.12 mm (FOOD, a joint-mode frame just off the lips), asserted ≤ 0.15 mm (aim ≤ 2 mm) — and the contacts hold on the skin (≤ 1 mm)`, () => {
       const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
       const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid" });
       const pose = createPose(p.model);
@@ -106,8 +109,9 @@ describe("the six example signs with skin contacts and avoidance", () => {
       for (let f = 0; f <= Math.round(end * FPS); f++) {
         const t = Math.min(end, f / FPS);
         evaluate(p.animation, t, pose, ev);
-        for (const side of ["left", "right"] as const) armWorst = Math.max(armWorst, armDepth(pose, side));
-        for (const q of penetrations(p.model, pose, data)) handWorst = Math.max(handWorst, q.depth);
+        for (const side of ["left", "right"] as const) armWorst = Math.max(armWorst, armDepth(pose, side, ev.avoidance.excused[side]));
+        const resting = [ev.avoidance.excused.left, ev.avoidance.excused.right].filter((i) => i >= 0);
+        for (const q of penetrations(p.model, pose, data, undefined, resting)) handWorst = Math.max(handWorst, q.depth);
       }
       // At every contact key the articulator is on its skin target (and so its skin on the body's).
       for (const side of ["left", "right"] as const) {
@@ -124,8 +128,9 @@ describe("the six example signs with skin contacts and avoidance", () => {
           contactFrames++;
         }
       }
-      console.log(`${name}: arm ${(armWorst * 1000).toFixed(2)} mm, deepest of all pairs (hands too) ${handWorst.toFixed(1)} mm, contact ${(contactWorst * 1000).toFixed(4)} mm over ${contactFrames} contact keys`);
-      expect(armWorst).toBeLessThanOrEqual(0.002);
+      console.log(`${name}: arm and hand ${(armWorst * 1000).toFixed(2)} mm, deepest of all pairs (hands against each other too) ${handWorst.toFixed(2)} mm, contact ${(contactWorst * 1000).toFixed(4)} mm over ${contactFrames} contact keys`);
+      expect(armWorst).toBeLessThanOrEqual(0.00015);
+      expect(handWorst).toBeLessThanOrEqual(0.15);
       expect(contactWorst).toBeLessThanOrEqual(0.001);
       expect(contactFrames).toBeGreaterThan(0);
     });

@@ -24,6 +24,7 @@ import { contactPoint, sameContact } from "./contact.ts";
 import { contactTarget } from "./skinContact.ts";
 import { collisionModelOf } from "../core/collision/bodyCollisionModel.ts";
 import { avoidingElevation } from "../core/collision/avoidingElevation.ts";
+import { articulatorCapsule } from "../core/collision/skinContact.ts";
 import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
 import { catmullRomPoint, linePoint } from "./pathCurve.ts";
@@ -51,7 +52,13 @@ export interface AnimationEvaluator {
   readonly after: Vec3;
   readonly options: EvaluatorOptions;
   /** Collision avoidance: the elevation each arm was solved at, the time of that frame, and the depth left (metres). */
-  readonly avoidance: { readonly elevation: Record<Side, number>; readonly time: Record<Side, number>; readonly depth: Record<Side, number> };
+  readonly avoidance: {
+    readonly elevation: Record<Side, number>;
+    readonly time: Record<Side, number>;
+    readonly depth: Record<Side, number>;
+    /** The hand capsule resting on a contact at that frame (left out of the check), −1 for none. */
+    readonly excused: Record<Side, number>;
+  };
   /** The time being evaluated. */
   time: number;
 }
@@ -94,7 +101,7 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     before: vec3(),
     after: vec3(),
     options: { ...options },
-    avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 } },
+    avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 }, excused: { left: -1, right: -1 } },
     time: 0,
   };
 }
@@ -167,8 +174,11 @@ function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 
 
 const _choice = new Float64Array(2);
 
-/** Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in `ev.ik[side]`). */
-function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3): void {
+/**
+ * Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in
+ * `ev.ik[side]`); `onContact`: the target is a contact (the articulator's capsule rests on the body).
+ */
+function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, onContact: boolean): void {
   const ik = ev.ik[side];
   const arm = k.arm!;
   ik.articulator = arm.articulator;
@@ -177,7 +187,10 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   if (ev.options.collisions === "avoid") {
     const a = ev.avoidance;
     const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
-    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collisionModelOf(ev.model), previous, _choice);
+    const collision = collisionModelOf(ev.model);
+    const excused = onContact ? articulatorCapsule(collision, side, arm.articulator) : -1;
+    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, excused);
+    a.excused[side] = excused;
     ik.elevation = _choice[0];
     a.elevation[side] = _choice[0];
     a.time[side] = ev.time;
@@ -195,13 +208,14 @@ function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   // With avoidance a key on its own is placed by its IK parameters too, so a path ends where it arrived.
   ev.ik[side].wrist.set(arm.wrist);
   ev.ik[side].elevation = arm.elevation;
-  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA));
+  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null);
 }
 
 function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
   const keys = track.keys;
   if (keys.length === 0) return;
   ev.status[side] = "fk";
+  ev.avoidance.excused[side] = -1;
   const i = keyIndexAt(keys, time);
   const a = keys[Math.max(0, i)];
   if (i < 0 || i === keys.length - 1 || a.interpolation.mode === "hold") {
@@ -231,7 +245,7 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
     ev.ik[side].elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
-    solveWith(ev, side, pose, a, target);
+    solveWith(ev, side, pose, a, target, pinned);
     return;
   }
   if (!armA.contact && !armB.contact) return;
@@ -241,6 +255,9 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
   placeEnd(ev, side, pose, track.dofs, a, ev.endA);
   placeEnd(ev, side, pose, track.dofs, b, ev.endB);
   writeMix(pose, track.dofs, ev.endA, ev.endB);
+  // Between the ends the mix is on neither contact: nothing of the hand rests on the body.
+  const on = s === 0 ? armA : s === 1 ? armB : null;
+  ev.avoidance.excused[side] = on?.contact && ev.options.collisions === "avoid" ? articulatorCapsule(collisionModelOf(ev.model), side, on.articulator) : -1;
 }
 
 /** Key `k`'s arm below the collar (the collar keeps this frame's value), solved onto its contact if any; copied to `out`. */
@@ -251,7 +268,7 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   if (arm.contact) {
     ev.ik[side].wrist.set(arm.wrist);
     ev.ik[side].elevation = arm.elevation;
-    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA));
+    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), true);
   }
   for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];
 }

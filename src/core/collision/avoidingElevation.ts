@@ -15,13 +15,14 @@ import { createArcSet, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
 import { createShoulderFamily, feasibleDeltaArcs } from "../limits/feasibleElevation.ts";
 import { limitModelOf } from "../limits/limitModel.ts";
 import type { CollisionModel } from "./bodyCollisionModel.ts";
-import { collisionFreeDeltaArcs, leastPenetratingDelta } from "./collisionFreeElevation.ts";
+import { type HandCheck, collisionFreeDeltaArcs, leastPenetratingDelta } from "./collisionFreeElevation.ts";
 
 const TURN = 2 * Math.PI;
 const _family = createShoulderFamily();
 const _limits = createArcSet();
 const _free = createArcSet();
 const _least = new Float64Array(2);
+const _hand: { ik: ArmIk; excused: number } = { ik: null as unknown as ArmIk, excused: -1 };
 
 /** Circular distance of two angles. */
 function apart(a: number, b: number): number {
@@ -32,8 +33,10 @@ function apart(a: number, b: number): number {
 /**
  * Writes to `out` [elevation (user convention, within π of `ik.elevation`), depth (metres, 0 when
  * outside)] for the solve of `ik` (its target, articulator, wrist and requested elevation).
- * `previous`: the elevation chosen at the previous frame, NaN for none. Leaves `ik` and the pose's
- * angles untouched. Allocation-free.
+ * `previous`: the elevation chosen at the previous frame, NaN for none. `excused`: with a number,
+ * the hand's capsules are kept outside too (placed by FK of the solve at the requested elevation),
+ * all but that one (a capsule index: the one resting on a contact; −1 for none); without, only the
+ * upper arm and forearm. Leaves `ik` and the pose's angles untouched. Allocation-free.
  */
 export function avoidingElevation(
   model: BodyModel,
@@ -44,9 +47,16 @@ export function avoidingElevation(
   collision: CollisionModel,
   previous: number,
   out: Float64Array,
+  excused?: number,
 ): Float64Array {
   feasibleDeltaArcs(model, chain, pose, data, ik, limitModelOf(model), _family, _limits);
-  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free);
+  let hand: HandCheck | null = null;
+  if (excused !== undefined) {
+    _hand.ik = ik;
+    _hand.excused = excused;
+    hand = _hand;
+  }
+  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free, hand);
   const requested = -ik.elevation;
   if (_free.count === 0) {
     leastPenetratingDelta(setFullCircle(_limits), requested, _least);

@@ -43,6 +43,8 @@ export interface ArmCapsules {
   readonly palm: number;
   /** Every capsule of the hand (palm and fingers). */
   readonly hand: Int32Array;
+  /** The joints this arm's capsules hang on and their parents, parent-first (what FK places for them). */
+  readonly joints: Int32Array;
 }
 
 export interface CollisionModel {
@@ -169,7 +171,7 @@ export function createCollisionModel(model: BodyModel): CollisionModel {
         add(`${side}${finger}${bones[k]}`, "finger", side, J(bone), R(bone), next, radius);
       }
     }
-    arms[side] = { upperArm, forearm, palm, hand: Int32Array.from(hand) };
+    arms[side] = { upperArm, forearm, palm, hand: Int32Array.from(hand), joints: new Int32Array(0) };
   }
 
   // Pairs: every arm capsule against the torso, neck and head, and the two arms against each other.
@@ -185,6 +187,7 @@ export function createCollisionModel(model: BodyModel): CollisionModel {
     for (const c of list) for (let j = c.joint; j >= 0; j = model.joints[j].parent) used.add(j);
     return Int32Array.from([...used].sort((x, y) => x - y));
   };
+  for (const side of ["right", "left"] as const) arms[side] = { ...arms[side], joints: pathOf(capsules.filter((c) => c.side === side)) };
   return {
     capsules,
     body: Int32Array.from(body),

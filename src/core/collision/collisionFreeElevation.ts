@@ -22,7 +22,8 @@
  * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see.
  */
 import type { ArmChain } from "../armChain.ts";
-import type { ArmIk } from "../armIk.ts";
+import { type ArmIk, copyArmIk, createArmIk } from "../armIk.ts";
+import { solveArm } from "../armSolver.ts";
 import { shoulderFrame } from "../armGeometry.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import { type FkData, updateJointPath } from "../forwardKinematics.ts";
@@ -51,9 +52,14 @@ const START_PIECES = 8;
  * The circles of the arm's capsule ends for the last `armCircles` call: for capsule end k
  * (0, 1: upper arm a, b; 2, 3: forearm a, b) O at [9k, 9k + 3), U at [9k + 3, …), V at [9k + 6, …).
  */
-const _circles = new Float64Array(36);
-const _rho = new Float64Array(4);
-const _armRadius = new Float64Array(2);
+/** Most hand capsules one check takes (the palm and 15 finger bones, with room to spare). */
+const MAX_HAND = 30;
+const MAX_SEGMENTS = 2 + MAX_HAND;
+const _circles = new Float64Array(18 * MAX_SEGMENTS);
+const _rho = new Float64Array(2 * MAX_SEGMENTS);
+const _armRadius = new Float64Array(MAX_SEGMENTS);
+/** Arm segments of the current check: 2 (upper arm, forearm) and, with the hand, its capsules after them. */
+let _segments = 2;
 const _elbow: Quat = quat();
 const _p: Vec3 = vec3();
 const _c: Vec3 = vec3();
@@ -375,7 +381,7 @@ function gap(lo1: number, hi1: number, lo2: number, hi2: number): number {
 
 // The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
 const _n = vec3();
-const _h = new Float64Array(4);
+const _h = new Float64Array(2 * MAX_SEGMENTS);
 const _perp = new Float64Array(6);
 let _axisKnown = false;
 
@@ -400,6 +406,45 @@ function axisOfCircles(): void {
   for (let i = 0; i < 4; i++) {
     const p = 9 * i;
     _h[i] = (C[p] - _shoulder[0]) * _n[0] + (C[p + 1] - _shoulder[1]) * _n[1] + (C[p + 2] - _shoulder[2]) * _n[2];
+  }
+}
+
+/**
+ * The hand's capsules as further arm segments: their ends, placed in the world by FK of the solve
+ * at δ₀ (in `placement`), turn rigidly about the same axis as the upper arm and forearm, so
+ * p(δ) = S + h·n + cos(δ − δ₀)·p⊥ + sin(δ − δ₀)·(n × p⊥) — in the O + cos δ·U + sin δ·V form with
+ * U = cos δ₀·p⊥ − sin δ₀·(n × p⊥), V = sin δ₀·p⊥ + cos δ₀·(n × p⊥). `excused`: a capsule left out
+ * (the one resting on a contact), −1 for none.
+ */
+function handCircles(collision: CollisionModel, placement: CapsulePlacement, hand: Int32Array, excused: number, delta0: number): void {
+  _segments = 2;
+  if (!_axisKnown) return;
+  const c0 = Math.cos(delta0), s0 = Math.sin(delta0);
+  const C = _circles, e = placement.ends;
+  const nx = _n[0], ny = _n[1], nz = _n[2];
+  for (let i = 0; i < hand.length && _segments < MAX_SEGMENTS; i++) {
+    const cap = hand[i];
+    if (cap === excused) continue;
+    const seg = _segments++;
+    _armRadius[seg] = collision.capsules[cap].radius;
+    for (let end = 0; end < 2; end++) {
+      const k = 2 * seg + end, o = 9 * k, q = 6 * cap + 3 * end;
+      const rx = e[q] - _shoulder[0], ry = e[q + 1] - _shoulder[1], rz = e[q + 2] - _shoulder[2];
+      const h = rx * nx + ry * ny + rz * nz;
+      const px = rx - h * nx, py = ry - h * ny, pz = rz - h * nz;
+      const wx = ny * pz - nz * py, wy = nz * px - nx * pz, wz = nx * py - ny * px;
+      C[o] = _shoulder[0] + h * nx;
+      C[o + 1] = _shoulder[1] + h * ny;
+      C[o + 2] = _shoulder[2] + h * nz;
+      C[o + 3] = c0 * px - s0 * wx;
+      C[o + 4] = c0 * py - s0 * wy;
+      C[o + 5] = c0 * pz - s0 * wz;
+      C[o + 6] = s0 * px + c0 * wx;
+      C[o + 7] = s0 * py + c0 * wy;
+      C[o + 8] = s0 * pz + c0 * wz;
+      _rho[k] = Math.sqrt(px * px + py * py + pz * pz);
+      _h[k] = h;
+    }
   }
 }
 
@@ -435,6 +480,48 @@ function pairApart(): boolean {
 
 let _lastCollision: CollisionModel | null = null;
 
+/** The hand in a collision-free check: the request it is placed by, and the capsule resting on a contact. */
+export interface HandCheck {
+  /** The solve (target, articulator, wrist, mode); its elevation is where the hand is placed by FK, δ₀ = −elevation. */
+  readonly ik: ArmIk;
+  /** A hand capsule left out of the check (the one that carries a contact's articulator), −1 for none. */
+  readonly excused: number;
+}
+
+const _handIk = { left: createArmIk("left", { joint: 0, offset: vec3() }), right: createArmIk("right", { joint: 0, offset: vec3() }) };
+const _savedAngles = new Float64Array(16);
+
+/**
+ * Places the hand's capsules (in `placement`) by FK of the solve of `ik` at its own elevation;
+ * the pose's angles are restored afterwards (FK scratch in `data` keeps the solved arm). False when
+ * the target is out of reach (no hand circles then).
+ */
+function placeHand(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, collision: CollisionModel, placement: CapsulePlacement): boolean {
+  const scratch = _handIk[chain.side];
+  copyArmIk(scratch, ik);
+  const joints = model.joints;
+  let n = 0;
+  for (let k = 0; k < 3; k++) {
+    const j = k === 0 ? chain.shoulder : k === 1 ? chain.elbow : chain.wrist;
+    const o = joints[j].dofOffset;
+    for (let d = 0; d < joints[j].dofs.length; d++) _savedAngles[n++] = pose.angles[o + d];
+  }
+  solveArm(model, chain, pose, data, scratch);
+  const ok = scratch.status === "ok";
+  if (ok) {
+    const arm = collision.arms[chain.side];
+    updateJointPath(model, pose, data, arm.joints);
+    for (let i = 0; i < arm.hand.length; i++) placeCapsule(collision, arm.hand[i], data, placement);
+  }
+  n = 0;
+  for (let k = 0; k < 3; k++) {
+    const j = k === 0 ? chain.shoulder : k === 1 ? chain.elbow : chain.wrist;
+    const o = joints[j].dofOffset;
+    for (let d = 0; d < joints[j].dofs.length; d++) pose.angles[o + d] = _savedAngles[n++];
+  }
+  return ok;
+}
+
 /**
  * The δ arcs (internal elevation, −ik.elevation) at which the upper arm and the forearm of the
  * solve described by `family` stay outside every torso, neck and head capsule, written to `out`.
@@ -449,6 +536,7 @@ export function collisionFreeDeltaArcs(
   family: ShoulderFamily,
   collision: CollisionModel,
   out: ArcSet,
+  hand?: HandCheck | null,
 ): ArcSet {
   updateJointPath(model, pose, data, collision.bodyJoints);
   const placement = placementOf(collision);
@@ -458,7 +546,9 @@ export function collisionFreeDeltaArcs(
   axisOfCircles();
   _lastCollision = collision;
   setFullCircle(out);
-  for (let segment = 0; segment < 2; segment++) {
+  _segments = 2;
+  if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused, -hand.ik.elevation);
+  for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < body.length; i++) {
       const L = selectPair(collision, placement.ends, segment, body[i]);
       if (pairApart()) continue;
@@ -478,7 +568,7 @@ export function armBodyDepthAt(delta: number): number {
   if (!collision) return 0;
   const placement = placementOf(collision);
   let worst = 0;
-  for (let segment = 0; segment < 2; segment++) {
+  for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < collision.body.length; i++) {
       selectPair(collision, placement.ends, segment, collision.body[i]);
       worst = Math.max(worst, -clearanceAt(delta));
@@ -492,6 +582,7 @@ const _limitArcs = createArcSet();
 const _free = createArcSet();
 const _both = createArcSet();
 const _copy = createArcSet();
+const _outsideHand: { ik: ArmIk; excused: number } = { ik: _handIk.right, excused: -1 };
 
 /** out = a ∩ b (arc sets). `out` may not alias `a` or `b`. */
 export function intersectArcSets(a: ArcSet, b: ArcSet, out: ArcSet): ArcSet {
@@ -516,6 +607,12 @@ export interface OutsideElevationOptions {
   readonly limits?: boolean;
   readonly limitModel?: LimitModel;
   readonly collisionModel?: CollisionModel;
+  /**
+   * Keep the hand's capsules (palm, finger bones) outside the torso, neck and head too, all but
+   * this one (a capsule index: the one resting on a contact; −1 for none). Default: only the
+   * upper arm and forearm.
+   */
+  readonly hand?: { readonly excused: number };
 }
 
 /**
@@ -536,7 +633,13 @@ export function feasibleElevationOutside(
   const limits = options.limitModel ?? limitModelOf(model);
   const collision = options.collisionModel ?? collisionModelOf(model);
   feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _limitArcs);
-  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free);
+  let hand: HandCheck | null = null;
+  if (options.hand) {
+    _outsideHand.ik = ik;
+    _outsideHand.excused = options.hand.excused;
+    hand = _outsideHand;
+  }
+  collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free, hand);
   if (options.limits === false) return arcsToElevationIntervals(_free, out);
   return arcsToElevationIntervals(intersectArcSets(_free, _limitArcs, _both), out);
 }

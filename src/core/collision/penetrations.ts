@@ -59,13 +59,27 @@ function spheresApart(i: number, j: number): boolean {
   return dx * dx + dy * dy + dz * dz > r * r;
 }
 
-/** Every checked pair deeper than `PENETRATION_TOLERANCE`, from placed capsules. Allocation-free after the first call. */
-export function findPenetrations(collision: CollisionModel, placement: CapsulePlacement, out: PenetrationList): PenetrationList {
+/** Whether capsule i is one of `resting` (capsules on a contact, checked against the other arm only). */
+function rests(resting: ArrayLike<number> | undefined, i: number): boolean {
+  if (!resting) return false;
+  for (let k = 0; k < resting.length; k++) if (resting[k] === i) return true;
+  return false;
+}
+
+/**
+ * Every checked pair deeper than `PENETRATION_TOLERANCE`, from placed capsules. `resting`: hand
+ * capsules that rest on a contact — a fingertip on the lips is not a penetration — so their pairs
+ * with the torso, neck and head are left out (the rest of the hand is checked). Allocation-free
+ * after the first call.
+ */
+export function findPenetrations(collision: CollisionModel, placement: CapsulePlacement, out: PenetrationList, resting?: ArrayLike<number>): PenetrationList {
   const pairs = collision.pairs;
+  const caps = collision.capsules;
   out.count = 0;
   boundCapsules(collision, placement);
   for (let k = 0; k < pairs.length; k += 2) {
     if (spheresApart(pairs[k], pairs[k + 1])) continue;
+    if (caps[pairs[k + 1]].side === "center" && rests(resting, pairs[k])) continue;
     const depth = capsuleDepth(collision, placement, pairs[k], pairs[k + 1]);
     if (depth > PENETRATION_TOLERANCE) {
       out.first[out.count] = pairs[k];
@@ -88,16 +102,17 @@ const placements = new WeakMap<CollisionModel, { placement: CapsulePlacement; li
 
 /**
  * The penetrations of `pose` (places the capsules' joints through FK in `data`), deepest first,
- * depth in millimetres — the report the CLI and the app show. Allocates its result.
+ * depth in millimetres — the report the CLI and the app show. `resting`: capsules on a contact
+ * (`findPenetrations`). Allocates its result.
  */
-export function penetrations(model: BodyModel, pose: Pose, data: FkData, collision: CollisionModel = collisionModelOf(model)): Penetration[] {
+export function penetrations(model: BodyModel, pose: Pose, data: FkData, collision: CollisionModel = collisionModelOf(model), resting?: ArrayLike<number>): Penetration[] {
   let s = placements.get(collision);
   if (!s) {
     s = { placement: createCapsulePlacement(collision), list: createPenetrationList(collision) };
     placements.set(collision, s);
   }
   placeCapsulesFromPose(model, collision, pose, data, s.placement);
-  findPenetrations(collision, s.placement, s.list);
+  findPenetrations(collision, s.placement, s.list, resting);
   const out: Penetration[] = [];
   for (let k = 0; k < s.list.count; k++) {
     out.push({ a: collision.capsules[s.list.first[k]].name, b: collision.capsules[s.list.second[k]].name, depth: s.list.depth[k] * 1000 });

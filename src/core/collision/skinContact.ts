@@ -47,6 +47,32 @@ export function articulatorSkinRadius(collision: CollisionModel, side: Side, art
   return depth;
 }
 
+/**
+ * The hand capsule that carries the articulator (of its joint, the one it lies deepest in, or, if
+ * outside all of them, the nearest): what rests on the body at a contact. −1 if its joint has none.
+ */
+export function articulatorCapsule(collision: CollisionModel, side: Side, articulator: Articulator): number {
+  const hand = collision.arms[side].hand;
+  let best = -1, bestDepth = -Infinity;
+  const o = articulator.offset;
+  for (let k = 0; k < 3; k++) _point[k] = _point[k + 3] = o[k];
+  for (let i = 0; i < hand.length; i++) {
+    const c = collision.capsules[hand[i]];
+    if (c.joint !== articulator.joint) continue;
+    for (let k = 0; k < 3; k++) {
+      _segment[k] = c.a[k];
+      _segment[k + 3] = c.b[k];
+    }
+    segmentDistanceSquared(_segment, 0, _point, 0);
+    const depth = c.radius - Math.sqrt(segmentResult[0]);
+    if (depth > bestDepth) {
+      bestDepth = depth;
+      best = hand[i];
+    }
+  }
+  return best;
+}
+
 const placements = new WeakMap<CollisionModel, CapsulePlacement>();
 
 /**

@@ -1,0 +1,79 @@
+/**
+ * The fit of the collision model to the default figure's drawn mesh (src/app/scene/figure.ts,
+ * built in Node): for the vertices each body capsule group owns (by the mesh's owner joint), the
+ * signed distance from the union of the torso, neck and head capsules, in mm — positive: the skin
+ * lies outside the capsules there (a gap, the model too thin), negative: inside (the capsules stand
+ * out of the skin). `npx tsx scripts/collision-fit.ts [stature]`. What docs/collision.md states.
+ */
+import * as THREE from "three";
+import { Figure } from "../src/app/scene/figure.ts";
+import { skinnedPositions } from "../src/app/scene/figure/surfaceDistance.ts";
+import { createBodyModel } from "../src/core/bodyModel.ts";
+import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
+import { createPose } from "../src/core/pose.ts";
+import { collisionModelOf, createCapsulePlacement, placeCapsules, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
+
+export interface FitRow {
+  readonly group: string;
+  readonly vertices: number;
+  /** mm: the largest distance of a vertex outside the capsules, and the deepest inside. */
+  readonly gap: number;
+  readonly overshoot: number;
+  readonly p95: number;
+}
+
+/** Groups of owner joints → the rows of the fit. */
+export function collisionFit(stature = 1.75): FitRow[] {
+  const model = createBodyModel({ stature });
+  const pose = createPose(model);
+  const fk = forwardKinematics(model, pose, createFkData(model));
+  const figure = new Figure(model, { skin: new THREE.MeshStandardMaterial(), selected: new THREE.MeshStandardMaterial() });
+  figure.update(fk);
+  figure.root.updateMatrixWorld(true);
+  const collision = collisionModelOf(model);
+  const placement = placeCapsules(collision, fk, createCapsulePlacement(collision));
+  const point = new Float64Array(6);
+  const signed = (x: number, y: number, z: number) => {
+    point[0] = point[3] = x;
+    point[1] = point[4] = y;
+    point[2] = point[5] = z;
+    let best = Infinity;
+    for (const i of collision.body) {
+      segmentDistanceSquared(placement.ends, 6 * i, point, 0);
+      best = Math.min(best, Math.sqrt(segmentResult[0]) - collision.capsules[i].radius);
+    }
+    return best;
+  };
+  const J = (n: string) => model.jointIndex[n as keyof typeof model.jointIndex];
+  const groups: [string, number[]][] = [
+    ["torso", [J("hips"), J("spine"), J("chest"), J("upperChest")]],
+    ["neck", [J("neck")]],
+    ["head", [J("head")]],
+  ];
+  // The torso loft reaches out into the shoulders, which belong to the arms: only vertices between the
+  // arm pits count (|x| less than the shoulder joint's less the upper arm's radius), and above the hips joint.
+  const shoulderX = Math.abs(fk.worldPosition[J("rightUpperArm")][0]) - collision.capsules[collision.arms.right.upperArm].radius;
+  const hipsY = fk.worldPosition[J("hips")][1];
+  const rows: FitRow[] = [];
+  for (const [group, joints] of groups) {
+    const values: number[] = [];
+    for (const mesh of figure.pickables) {
+      if (!joints.includes(mesh.userData.joint as number) || !(mesh instanceof THREE.SkinnedMesh) || !mesh.geometry.index) continue;
+      const w = skinnedPositions(mesh);
+      const used = new Set<number>(Array.from(mesh.geometry.index.array));
+      for (const v of used) {
+        const x = w[3 * v], y = w[3 * v + 1], z = w[3 * v + 2];
+        if (group === "torso" && (Math.abs(x) > shoulderX || y < hipsY)) continue;
+        values.push(signed(x, y, z) * 1000);
+      }
+    }
+    values.sort((a, b) => a - b);
+    rows.push({ group, vertices: values.length, gap: values[values.length - 1], overshoot: -values[0], p95: values[Math.floor(0.95 * (values.length - 1))] });
+  }
+  return rows;
+}
+
+if (process.argv[1]?.endsWith("collision-fit.ts")) {
+  const stature = Number(process.argv[2] ?? 1.75);
+  for (const r of collisionFit(stature)) console.log(`${r.group}: ${r.vertices} vertices, gap ${r.gap.toFixed(1)} mm, overshoot ${r.overshoot.toFixed(1)} mm, 95% within ${r.p95.toFixed(1)} mm outside`);
+}
