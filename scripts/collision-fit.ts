@@ -1,7 +1,7 @@
 /**
  * The fit of the collision model to the default figure's drawn mesh (src/app/scene/figure.ts,
  * built in Node): for the vertices each body capsule group owns (by the mesh's owner joint), the
- * signed distance from the union of the torso, neck and head capsules, in mm — positive: the skin
+ * signed distance of the outer skin from the union of the torso, neck and head capsules, in mm — positive: the skin
  * lies outside the capsules there (a gap, the model too thin), negative: inside (the capsules stand
  * out of the skin). `npx tsx scripts/collision-fit.ts [stature]`. What docs/collision.md states.
  */
@@ -54,9 +54,14 @@ export function collisionFit(stature = 1.75): FitRow[] {
   // arm pits count (|x| less than the shoulder joint's less the upper arm's radius), and above the hips joint.
   const shoulderX = Math.abs(fk.worldPosition[J("rightUpperArm")][0]) - collision.capsules[collision.arms.right.upperArm].radius;
   const hipsY = fk.worldPosition[J("hips")][1];
+  // Only the outer skin counts (not the mouth's inside, teeth, tongue or eye sockets): per direction
+  // bin the vertex farthest out — about the head's centre for the head (4° bins), about the body's
+  // vertical axis per 1 cm height for the torso and neck (4° bins).
+  const headCentre = fk.worldPosition[J("head")].slice();
+  headCentre[1] = 0.5 * (headCentre[1] + fk.landmarkPosition[model.landmarkIndex.get("topOfHead")!][1]);
   const rows: FitRow[] = [];
   for (const [group, joints] of groups) {
-    const values: number[] = [];
+    const outer = new Map<string, [number, number, number, number]>();
     for (const mesh of figure.pickables) {
       if (!joints.includes(mesh.userData.joint as number) || !(mesh instanceof THREE.SkinnedMesh) || !mesh.geometry.index) continue;
       const w = skinnedPositions(mesh);
@@ -64,11 +69,38 @@ export function collisionFit(stature = 1.75): FitRow[] {
       for (const v of used) {
         const x = w[3 * v], y = w[3 * v + 1], z = w[3 * v + 2];
         if (group === "torso" && (Math.abs(x) > shoulderX || y < hipsY)) continue;
-        values.push(signed(x, y, z) * 1000);
+        let key: string, r: number;
+        const bin = (a: number) => Math.round(a / ((4 * Math.PI) / 180));
+        if (group === "head") {
+          const dx = x - headCentre[0], dy = y - headCentre[1], dz = z - headCentre[2];
+          r = Math.hypot(dx, dy, dz);
+          key = `${bin(Math.atan2(dx, dz))},${bin(Math.asin(dy / r))}`;
+        } else {
+          r = Math.hypot(x, z);
+          key = `${bin(Math.atan2(x, z))},${Math.round(y / 0.01)}`;
+        }
+        const o = outer.get(key);
+        if (!o || r > o[3]) outer.set(key, [x, y, z, r]);
       }
     }
-    values.sort((a, b) => a - b);
-    rows.push({ group, vertices: values.length, gap: values[values.length - 1], overshoot: -values[0], p95: values[Math.floor(0.95 * (values.length - 1))] });
+    const points = [...outer.values()];
+    const values = points.map(([x, y, z]) => signed(x, y, z) * 1000);
+    if (process.env.FIT_WHERE) {
+      const order = values.map((v, i) => [v, i]).sort((a, b) => a[0] - b[0]);
+      for (const [v, i] of [...order.slice(0, 4), ...order.slice(-4)]) console.log(group, v.toFixed(1), points[i].slice(0, 3).map((c) => c.toFixed(3)).join(" "));
+    }
+    // The front, where the hands go: the face (in front of the temples) and the chest and belly (in front of the spine).
+    const front = group === "head" ? fk.landmarkPosition[model.landmarkIndex.get("rightTemple")!][2] : group === "torso" ? 0.5 * fk.landmarkPosition[model.landmarkIndex.get("sternum")!][2] : Infinity;
+    const frontValues = points.map((p, i) => (p[2] > front ? values[i] : Number.NaN)).filter((v) => !Number.isNaN(v)).sort((a, b) => a - b);
+    if (process.env.FIT_WHERE) {
+      const idx = points.map((p, i) => i).filter((i) => points[i][2] > front).sort((a, b) => values[a] - values[b]);
+      for (const i of [...idx.slice(0, 3), ...idx.slice(-3)]) console.log("front", group, values[i].toFixed(1), points[i].slice(0, 3).map((c) => c.toFixed(3)).join(" "));
+    }
+    if (frontValues.length > 0) {
+      rows.push({ group: group === "head" ? "face (front of the head)" : "chest and belly front", vertices: frontValues.length, gap: frontValues[frontValues.length - 1], overshoot: -frontValues[0], p95: frontValues[Math.floor(0.95 * (frontValues.length - 1))] });
+    }
+    const all = [...values].sort((a, b) => a - b);
+    rows.push({ group, vertices: all.length, gap: all[all.length - 1], overshoot: -all[0], p95: all[Math.floor(0.95 * (all.length - 1))] });
   }
   return rows;
 }
