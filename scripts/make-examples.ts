@@ -228,7 +228,7 @@ function idea(): void {
 function clothes(): void {
   // Both 5 hands, palms to the body: thumb tips brush down the upper chest, lift on a curve with a
   // wrist twist, brush down again (≈1.1 s). The thumbs 2 cm out from the upper-chest landmarks and the
-  // wrists turned so that the two spread hands pass beside each other, not through.
+  // wrists twisted 20° more and flexed 20° less so that the two spread hands pass beside each other.
   const sign = new Sign({ left: { handshape: "5", articulator: "leftThumbTip" }, right: { handshape: "5", articulator: "rightThumbTip" } });
   const high = sign.near("rightUpperChest", [-0.01, 0.03, 0.002]);
   const low = sign.near("rightUpperChest", [0, -0.05, 0.01]);
@@ -240,11 +240,11 @@ function clothes(): void {
     left: { at: mirrored(p), wrist, elevation: -15, contact: contact ? sign.pointOn("upperChest", mirrored(p)) : undefined, segment },
   });
   sign
-    .key(0, both(high, [-40, 20, -50], true, brush))
-    .key(0.3, both(low, [-30, 20, -50], true, lift))
-    .key(0.55, both(lifted, [-55, 20, -50], false, lift))
-    .key(0.8, both(high, [-40, 20, -50], true, brush))
-    .key(1.1, both(low, [-30, 20, -50], true, brush))
+    .key(0, both(high, [-40, 0, -30], true, brush))
+    .key(0.3, both(low, [-30, 0, -30], true, lift))
+    .key(0.55, both(lifted, [-55, 0, -30], false, lift))
+    .key(0.8, both(high, [-40, 0, -30], true, brush))
+    .key(1.1, both(low, [-30, 0, -30], true, brush))
     .save("clothes");
 }
 

@@ -13,7 +13,7 @@ const FPS = 120;
 const names = process.argv.length > 2 ? process.argv.slice(2) : ["food", "idea", "clothes", "mother", "father", "thank-you"];
 for (const name of names) {
   const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
-  const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid" });
+  const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid", avoidHands: true });
   const pose = createPose(p.model);
   const data = createFkData(p.model);
   const end = animationDuration(p.animation);

@@ -18,12 +18,12 @@ const deg = Math.PI / 180;
 const signed = (a: number) => Math.atan2(Math.sin(a), Math.cos(a));
 
 /** Deepest penetration of the torso, neck or head by the arm's upper arm, forearm and hand capsules, all but `resting` (metres, by FK). */
-function armDepth(pose: ReturnType<typeof createPose>, side: "left" | "right", resting = -1): number {
+function armDepth(pose: ReturnType<typeof createPose>, side: "left" | "right", resting = -1, hand = true): number {
   forwardKinematics(model, pose, fk);
   placeCapsules(collision, fk, placement);
   const arm = collision.arms[side];
   let worst = 0;
-  for (const i of [arm.upperArm, arm.forearm, ...arm.hand]) {
+  for (const i of hand ? [arm.upperArm, arm.forearm, ...arm.hand] : [arm.upperArm, arm.forearm]) {
     if (i === resting) continue;
     for (const j of collision.body) worst = Math.max(worst, capsuleDepth(collision, placement, i, j));
   }
@@ -61,8 +61,8 @@ describe("playback with collision avoidance", () => {
           evaluate(animation, t, plainPose, plain);
           const e = avoid.ik.right.elevation;
           for (const v of framePose.angles) expect(Number.isFinite(v)).toBe(true);
-          if (avoid.status.right !== "fk" && avoid.avoidance.depth.right === 0) expect(armDepth(framePose, "right")).toBeLessThanOrEqual(1e-9);
-          if (armDepth(plainPose, "right") > 1e-9) blockedFrames++;
+          if (avoid.status.right !== "fk" && avoid.avoidance.depth.right === 0) expect(armDepth(framePose, "right", -1, false)).toBeLessThanOrEqual(1e-9);
+          if (armDepth(plainPose, "right", -1, false) > 1e-9) blockedFrames++;
           if (!Number.isNaN(previous)) {
             const step = Math.abs(Math.atan2(Math.sin(e - previous), Math.cos(e - previous)));
             const keyed = plain.ik.right.elevation;
@@ -80,7 +80,7 @@ describe("playback with collision avoidance", () => {
               again.wrist.set(avoid.ik.right.wrist);
               again.elevation = previous;
               solveArm(model, chain, probe, fk, again);
-              expect(armDepth(probe, "right"), `jump of ${(step / deg).toFixed(1)}° at t = ${t}`).toBeGreaterThan(0);
+              expect(armDepth(probe, "right", -1, false), `jump of ${(step / deg).toFixed(1)}° at t = ${t}`).toBeGreaterThan(0);
               forcedJumps++;
             }
           }
@@ -100,7 +100,7 @@ describe("the six example signs with skin contacts and avoidance", () => {
   for (const name of ["food", "idea", "clothes", "mother", "father", "thank-you"]) {
     it(`${name}: no penetration at any frame — arms, hands (the capsule resting on a contact excepted) and the two hands against each other: measured ≤ 0.12 mm (FOOD, a joint-mode frame just off the lips), asserted ≤ 0.15 mm (aim ≤ 2 mm) — and the contacts hold on the skin (≤ 1 mm)`, () => {
       const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
-      const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid" });
+      const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid", avoidHands: true });
       const pose = createPose(p.model);
       const data = createFkData(p.model);
       const end = animationDuration(p.animation);

@@ -72,6 +72,11 @@ export interface EvaluatorOptions {
    * to frame (`avoidingElevation`). Default `"ignore"`.
    */
   readonly collisions?: "ignore" | "avoid";
+  /**
+   * With `collisions: "avoid"`: keep the hand's capsules (palm, finger bones) outside the body too,
+   * all but the one resting on a contact. Default false (upper arm and forearm only).
+   */
+  readonly avoidHands?: boolean;
 }
 
 /** Frames closer than this (seconds) count as consecutive for the avoidance's continuity. */
@@ -189,7 +194,7 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
     const collision = collisionModelOf(ev.model);
     const excused = onContact ? articulatorCapsule(collision, side, arm.articulator) : -1;
-    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, excused);
+    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
     a.excused[side] = excused;
     ik.elevation = _choice[0];
     a.elevation[side] = _choice[0];

@@ -493,8 +493,7 @@ const _savedAngles = new Float64Array(16);
 
 /**
  * Places the hand's capsules (in `placement`) by FK of the solve of `ik` at its own elevation;
- * the pose's angles are restored afterwards (FK scratch in `data` keeps the solved arm). False when
- * the target is out of reach (no hand circles then).
+ * the pose's angles are restored afterwards (FK scratch in `data` keeps the solved arm).
  */
 function placeHand(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, collision: CollisionModel, placement: CapsulePlacement): boolean {
   const scratch = _handIk[chain.side];
@@ -506,20 +505,18 @@ function placeHand(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, 
     const o = joints[j].dofOffset;
     for (let d = 0; d < joints[j].dofs.length; d++) _savedAngles[n++] = pose.angles[o + d];
   }
+  // Out of reach too: the solve is the same family (γ at its bound), turning about the same line.
   solveArm(model, chain, pose, data, scratch);
-  const ok = scratch.status === "ok";
-  if (ok) {
-    const arm = collision.arms[chain.side];
-    updateJointPath(model, pose, data, arm.joints);
-    for (let i = 0; i < arm.hand.length; i++) placeCapsule(collision, arm.hand[i], data, placement);
-  }
+  const arm = collision.arms[chain.side];
+  updateJointPath(model, pose, data, arm.joints);
+  for (let i = 0; i < arm.hand.length; i++) placeCapsule(collision, arm.hand[i], data, placement);
   n = 0;
   for (let k = 0; k < 3; k++) {
     const j = k === 0 ? chain.shoulder : k === 1 ? chain.elbow : chain.wrist;
     const o = joints[j].dofOffset;
     for (let d = 0; d < joints[j].dofs.length; d++) pose.angles[o + d] = _savedAngles[n++];
   }
-  return ok;
+  return true;
 }
 
 /**
