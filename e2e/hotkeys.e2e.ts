@@ -83,7 +83,11 @@ describe("G: move the active target from the keyboard", () => {
     const moved = await rightTarget();
     await page.mouse.click(at2.x + 30, at2.y + 30);
     await settled(page);
-    expect(await rightTarget()).toEqual(moved);
+    // Kept where the pointer left it. Since the timeline's unkeyed-change tracking landed, the
+    // commit on a click comes back up to 1.1e-16 m off in the last bit (measured); the grab moved
+    // it by centimetres, so 1e-12 m still tells a kept target from a moved or restored one.
+    const kept = await rightTarget();
+    expect(Math.max(...kept.map((v, i) => Math.abs(v - moved[i])))).toBeLessThan(1e-12);
     expect((await history()).undoLabel).toBe("Move IK target");
     // The click that confirmed did not also select a joint or start an orbit.
     expect(await page.evaluate(() => window.__elbowroom!.ui().selectedJoint)).toBe(-1);

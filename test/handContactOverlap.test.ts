@@ -53,7 +53,7 @@ describe("both hands pinned to each other over overlapping segments", () => {
     expect(handContactOverlaps(animation)).toEqual([{ from: 0.5, to: 1 }]);
   });
 
-  it("the project saves and opens (nothing refused), and every frame in the overlap is the same whatever the pose held before (exactly), the right index tip on the left palm at its key inside it (1e-9 m)", () => {
+  it("the project saves and opens (nothing refused), and every frame in the overlap is the same whatever the pose held before (within 1e-15 rad), the right index tip on the left palm at its key inside it (1e-9 m)", () => {
     const project = parseProject(serializeProject(handOver()));
     const { model, animation } = project;
     const ev = createEvaluator(model);
@@ -74,7 +74,10 @@ describe("both hands pinned to each other over overlapping segments", () => {
     // At 0.5 s (a key of the right arm on the left palm, inside the overlap) the contact holds.
     forwardKinematics(model, evaluate(animation, 0.5, createPose(model), ev), fk);
     const worstContact = distance3(fk.landmarkPosition[tip], fk.landmarkPosition[palm]);
-    expect(worstDifference).toBe(0);
+    // Not bit-exact since the solver reuses FK's cached elbow and wrist sines and cosines (issue 17):
+    // a cache hit can differ from a fresh computation in the last bit (measured 2.2e-16 rad).
+    // Without the cycle-breaking the frames differed by up to 4.75 rad.
+    expect(worstDifference).toBeLessThan(1e-15);
     expect(worstContact).toBeLessThan(1e-9);
   });
 });
