@@ -16,6 +16,7 @@ import { clipFromProject } from "../src/formats/bvh/projectClip.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
 import { retargetProject } from "../src/formats/retargetProject.ts";
 import { exportVrma } from "../src/formats/vrma/vrmaExport.ts";
+import { createFaceSampler } from "../src/formats/sampleFace.ts";
 import { AVATAR_FIXTURES, writeAvatarFile } from "./fixtures/avatars.ts";
 
 const foodText = readFileSync(new URL("../examples/signs/food.json", import.meta.url), "utf8");
@@ -65,5 +66,26 @@ describe("VRMA exported onto an avatar, played on it", () => {
       expect(await worstOn(key, true), key).toBeLessThan(1e-6);
       expect(await worstOn(key, false), key).toBeGreaterThan(0.02);
     }
+  }, 120_000);
+});
+
+describe("VRMA exported onto an avatar carries the face", () => {
+  it("FOOD's mouthOpen key track reaches the avatar's file as an expression channel the loader reads, each frame within 1e-7 of the face sampler (float32)", async () => {
+    const fixture = AVATAR_FIXTURES.vrm1;
+    const file = path.join(dir, `${fixture.name}-face.vrm`);
+    writeFileSync(file, Buffer.from(await writeAvatarFile(fixture)));
+    const { file: avatar } = await loadAvatarContext(file);
+    const project = retargetProject(parseProject(foodText), avatar.avatar.model).project;
+    const clip = clipFromProject(project);
+    const vrma = (await commands.export.stream!(foodText, { format: "vrma", avatar: file })) as Uint8Array;
+    const animation = ((await parse(vrma)).userData.vrmAnimations as VRMAnimation[])[0];
+    const track = animation.expressionTracks.custom.get("mouthOpen");
+    expect(track, "mouthOpen channel").toBeDefined();
+    const sample = createFaceSampler(project);
+    const values = Array.from(track!.values);
+    expect(values.length).toBe(clip.frames.length);
+    const worst = Math.max(...values.map((v, i) => Math.abs(v - (sample(i / clip.fps).expressions.mouthOpen ?? 0))));
+    expect(worst).toBeLessThan(1e-7);
+    expect(Math.max(...values)).toBeGreaterThan(0.5); // the mouth opens as the hand arrives
   }, 120_000);
 });

@@ -11,6 +11,7 @@ import { clipFromProject } from "../../formats/bvh/projectClip.ts";
 import { parseProject } from "../../formats/projectDocument.ts";
 import { retargetProject } from "../../formats/retargetProject.ts";
 import { exportVrma } from "../../formats/vrma/vrmaExport.ts";
+import { vrmaExpressionWeights } from "../../formats/vrma/vrmaExpressions.ts";
 import { singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
 import { avatarContext } from "../avatarContext.ts";
@@ -22,11 +23,13 @@ import { avatarContext } from "../avatarContext.ts";
 export async function exportOntoAvatar(format: "bvh" | "glb" | "vrma", input: string, pose: unknown, avatarPath: string, fps: number | undefined, readProject: <T>(fn: () => T) => T): Promise<string | Uint8Array> {
   const file = avatarContext(avatarPath).file;
   const model = file.avatar.model;
-  const clip = pose !== null
-    ? singleFrameClip(readProject(() => readPose(model, pose, "pose")), fps)
-    : clipFromProject(retargetProject(readProject(() => parseProject(input)), model).project, fps);
+  const project = pose !== null ? null : retargetProject(readProject(() => parseProject(input)), model).project;
+  const clip = project === null ? singleFrameClip(readProject(() => readPose(model, pose, "pose")), fps) : clipFromProject(project, fps);
   if (format === "bvh") return exportAvatarBvh(file, clip);
   if (format === "glb") return new Uint8Array(await exportAvatarGlb(file, clip));
-  // Rotations relative to the avatar's own rest: what its normalized bones start from.
-  return new Uint8Array(await exportVrma(file.avatar.model, clip, { rest: file.avatar.restPose }));
+  // Rotations relative to the avatar's own rest: what its normalized bones start from. The face's
+  // expressions go by name, as on elbowroom's skeleton. Look-at is not written onto an avatar yet:
+  // the gaze would need correcting for the avatar's head at rest (docs/interchange.md).
+  const expressions = project === null ? undefined : vrmaExpressionWeights(project, clip);
+  return new Uint8Array(await exportVrma(file.avatar.model, clip, { rest: file.avatar.restPose, ...(expressions ? { expressions } : {}) }));
 }

@@ -11,10 +11,11 @@ import { projectFrameCount } from "../../formats/sampleProject.ts";
 import { INPUT_BOUNDS, assertFrameCount } from "../../formats/inputBounds.ts";
 import type { Project } from "../../formats/projectDocument.ts";
 import type { FaceClip } from "../../formats/gltf/faceMorphs.ts";
-import { createFaceSampler, sampleFaceFrames } from "../../formats/sampleFace.ts";
+import { sampleFaceFrames } from "../../formats/sampleFace.ts";
 import { faceKeyCount } from "../../animation/index.ts";
 import type { VrmaLookAt } from "../../formats/vrma/vrmaExport.ts";
 import { vrmaLookAt } from "../../formats/vrma/vrmaGaze.ts";
+import { vrmaExpressionWeights } from "../../formats/vrma/vrmaExpressions.ts";
 import { type BodyModel, createBodyModel } from "../../core/index.ts";
 import { type MotionClip, singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
@@ -67,16 +68,6 @@ function fpsOption(text: string | undefined): number | undefined {
   return fps;
 }
 
-/** The face's expression weights at each of the clip's frames, for VRMA's expression channels. */
-function expressionWeights(project: Project, clip: MotionClip): Record<string, Float64Array> {
-  const sample = createFaceSampler(project);
-  const out: Record<string, Float64Array> = {};
-  clip.frames.forEach((_, i) => {
-    for (const [name, weight] of Object.entries(sample(i / clip.fps).expressions)) (out[name] ??= new Float64Array(clip.frames.length))[i] = weight;
-  });
-  return out;
-}
-
 export const exportCommand: Command = {
   summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
   options: ["format", "fps", "avatar"],
@@ -120,7 +111,7 @@ export const exportCommand: Command = {
         const { faceClipFromSamples } = await import("../../formats/gltf/faceMorphs.ts"); // three.js, loaded only for glb
         face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);
       }
-      if (format === "vrma" && faceKeyCount(p.face) > 0) expressions = expressionWeights(p, clip);
+      if (format === "vrma") expressions = vrmaExpressionWeights(p, clip);
       if (format === "vrma") lookAt = vrmaLookAt(p, clip);
     }
     if (format === "bvh") return bvhChunks(model, clipFrames(clip));
