@@ -11,6 +11,7 @@ import { mirrorPose, resetDocument } from "./state/poseEdits.ts";
 import { Rig } from "./state/rig.ts";
 import { type CameraPreset, UiState } from "./state/uiState.ts";
 import { closeUpPlacement, isCloseUp } from "./scene/closeUps.ts";
+import { CollisionView } from "./scene/collisionView.ts";
 import { Figure } from "./scene/figure.ts";
 import { FigureSlot } from "./scene/figureSlot.ts";
 import { AvatarSession } from "./state/avatarSession.ts";
@@ -30,6 +31,7 @@ import { MenuBar } from "./ui/menuBar.ts";
 import { type Shortcut, createShortcuts, isTyping } from "./ui/shortcuts.ts";
 import { createStatusBar, guarded, showHint } from "./ui/statusBar.ts";
 import { Toolbar } from "./ui/toolbar.ts";
+import { el } from "./ui/dom.ts";
 import { poseToJson } from "./state/poseJson.ts";
 
 export interface App {
@@ -49,6 +51,8 @@ export interface App {
   readonly handles: IkHandles;
   readonly pointer: PointerTools;
   readonly gizmo: RotateGizmo;
+  /** The collision body drawn on request (toolbar "Collision body"). */
+  readonly collisionView: CollisionView;
   /** The keyboard shortcuts (the key handler and the help overlay read this list): push to add. */
   readonly shortcuts: Shortcut[];
   /** Call after changing anything the panels show outside a store edit. */
@@ -103,6 +107,9 @@ export function createApp(host: HTMLElement): App {
   };
   const toolbar = new Toolbar(store, ui, { undo, redo, help: toggleHelp, preset });
   layout.header.append(toolbar.element);
+  const collisionView = new CollisionView(store, () => viewport.requestRender());
+  viewport.scene.add(collisionView.group);
+  toolbar.element.append(el("div", { class: "group" }, [collisionView.button]));
 
   const ikPanels = [new ArmIkPanel(store, ui, "right"), new ArmIkPanel(store, ui, "left")];
   for (const p of ikPanels) layout.leftPanel.append(p.element);
@@ -160,6 +167,7 @@ export function createApp(host: HTMLElement): App {
     figureSlot.update(rig.fk, store.doc.pose);
     handles.update(rig);
     gizmo.follow();
+    collisionView.update();
     panelsDirty = true;
     viewport.requestRender();
   };
@@ -205,5 +213,5 @@ export function createApp(host: HTMLElement): App {
   showHint(status, hints.select);
   syncScene();
 
-  return { model, store, ui, layout, menuBar, viewport, figure, figureSlot, avatars, handles, pointer, gizmo, shortcuts, requestSync: syncScene };
+  return { model, store, ui, layout, menuBar, viewport, figure, figureSlot, avatars, handles, pointer, gizmo, collisionView, shortcuts, requestSync: syncScene };
 }

@@ -34,6 +34,8 @@ export function createDevHook(app: App, extra: { views?: AnimatorViews } = {}) {
     articulators: () => perSide((s) => v3(rig.articulatorPosition[s])),
     /** The penetration report of the pose as shown (`penetrations`, depth in mm). */
     penetrations: () => penetrations(store.model, store.doc.pose, rig.fk),
+    /** The collision body drawn (toolbar "Collision body"): shown, and the capsules in the scene. */
+    collisionView: () => ({ shown: app.collisionView.shown, capsules: app.collisionView.capsuleNames, inScene: app.collisionView.group.parent === viewport.scene }),
     settings: () => structuredClone(store.doc.arms),
     /** The articulator each arm uses: joint name and offset in that joint's frame. */
     articulatorRefs: () => perSide((s) => ({ joint: store.model.joints[rig.ik[s].articulator.joint].name, offset: v3(rig.ik[s].articulator.offset), landmark: rig.ik[s].articulator.landmark ?? null })),

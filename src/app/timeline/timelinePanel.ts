@@ -13,6 +13,7 @@ import { button, el, fixed } from "../ui/dom.ts";
 import { guarded } from "../ui/statusBar.ts";
 import type { Playback } from "./playback.ts";
 import { playableProject } from "./playableProject.ts";
+import { PenetrationMarksLayer } from "./penetrationMarks.ts";
 import { simplifyButton } from "./simplifyButton.ts";
 import { addKeyEdit, setFpsEdit, setInterpolationEdit, snapToFrame } from "./timelineEdits.ts";
 import type { TimelineState } from "./timelineState.ts";
@@ -53,6 +54,8 @@ export class TimelinePanel {
   private readonly lanes = new Map<TrackName, HTMLElement>();
   private readonly ruler = el("div", { class: "timeline-ruler", "aria-label": "scrub" });
   private readonly rangeShade = el("div", { class: "play-range" });
+  /** Red ticks where the played animation enters the body (penetrationMarks.ts). */
+  readonly penetrationMarks = new PenetrationMarksLayer();
   private readonly autoKeyButton: HTMLButtonElement;
   private shownTicks = "";
   private scrubbing = false;
@@ -100,7 +103,7 @@ export class TimelinePanel {
     this.loopBox.addEventListener("change", () => state.update({ loop: this.loopBox.checked }));
     this.fpsInput.addEventListener("change", () => guarded(() => store.apply(setFpsEdit, { fps: Number(this.fpsInput.value) })));
 
-    this.ruler.append(this.rangeShade);
+    this.ruler.append(this.rangeShade, this.penetrationMarks.element);
     const rows: HTMLElement[] = [el("div", { class: "timeline-row ruler-row" }, [el("span", { class: "track-label" }), this.ruler])];
     for (const track of trackNames) {
       const lane = el("div", { class: "track-lane", "data-track": track, "aria-label": `${TRACK_LABELS[track]} keys`, title: "Click: jump here · drag: box-select keys · drag a key: move the selection · Alt+drag: scale it" });
@@ -169,6 +172,7 @@ export class TimelinePanel {
     this.element.dataset.keys = String(keyCount);
     this.autoKeyButton.setAttribute("aria-pressed", String(v.autoKey));
     this.renderRuler(fps);
+    this.penetrationMarks.update(project.animation, project.model, this.app.store.model, this.playback.duration, fps, this.span);
     const range = this.playback.range;
     Object.assign(this.rangeShade.style, { left: this.leftOf(range.start), width: this.leftOf(range.end - range.start) });
     this.rangeShade.hidden = v.range === null;
