@@ -1,0 +1,131 @@
+// The collision body in the app: the "Collision body" toggle draws the core's capsules (pixels
+// change where the torso is, and they follow the pose), and the timeline marks the frames where
+// the played animation enters the body by more than 2 mm — a key with the hand driven into the
+// chest is marked, a clean animation is not.
+import type { Page } from "playwright-core";
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
+
+type V3 = [number, number, number];
+let app: OpenApp;
+let page: Page;
+
+beforeAll(async () => {
+  app = await openApp();
+  page = app.page;
+});
+
+beforeEach(async () => {
+  await reloadApp(page, "Front");
+  app.errors.length = 0;
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+const project = (p: V3) => page.evaluate((p) => window.__elbowroom!.project(p), p);
+const landmark = async (name: string): Promise<V3> => (await page.evaluate(() => window.__elbowroom!.landmarks()))[name] as V3;
+const joint = async (name: string): Promise<V3> => (await page.evaluate(() => window.__elbowroom!.joints()))[name] as V3;
+const view = () => page.evaluate(() => window.__elbowroom!.collisionView());
+const toggle = () => page.getByRole("button", { name: "Collision body", exact: true });
+const marks = () => page.locator(".penetration-mark");
+
+async function seekFrame(frames: number): Promise<void> {
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("Home");
+  for (let i = 0; i < frames; i++) await page.keyboard.press("ArrowRight");
+  await settled(page);
+}
+
+async function key(): Promise<void> {
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("k");
+  await settled(page);
+}
+
+async function setTarget(target: V3): Promise<void> {
+  for (const [k, axis] of (["x", "y", "z"] as const).entries()) {
+    const field = page.getByRole("spinbutton", { name: `right target ${axis}`, exact: true });
+    await field.fill(String(target[k]));
+    await field.press("Enter");
+    await settled(page);
+  }
+}
+
+describe("collision body view", () => {
+  it("draws the capsules over the torso when toggled on, and they follow the pose", async () => {
+    expect(await toggle().getAttribute("title")).toMatch(/collision body/i);
+    expect((await view()).shown).toBe(false);
+    const sternum = await project(await landmark("sternum"));
+    const navel = await project(await landmark("navel"));
+    const torso = [{ ...sternum, r: 12 }, { ...navel, r: 12 }];
+    await grabCanvas(page, "off");
+    await toggle().click();
+    await settled(page);
+    expect(await toggle().getAttribute("aria-pressed")).toBe("true");
+    const v = await view();
+    expect(v.shown).toBe(true);
+    expect(v.inScene).toBe(true);
+    expect(v.capsules).toEqual(expect.arrayContaining(["chest", "waist", "abdomen", "pelvis", "neck", "head", "rightUpperArm", "rightForearm", "leftPalm", "rightIndexDistal"]));
+    expect(v.capsules).toHaveLength(42);
+    await grabCanvas(page, "on");
+    const on = await canvasChanges(page, "off", "on", torso);
+    // The translucent capsules and their wireframe tint the torso: most of the discs change (measured 764 of 908 px).
+    expect(on.inside).toBeGreaterThan(0.75 * on.insideArea);
+
+    // Following the pose: bend the right elbow; where the forearm now is, the capsule is drawn.
+    await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("90");
+    await settled(page);
+    const elbow = await joint("rightLowerArm"), wrist = await joint("rightHand");
+    const mid = await project([(elbow[0] + wrist[0]) / 2, (elbow[1] + wrist[1]) / 2, (elbow[2] + wrist[2]) / 2]);
+    await grabCanvas(page, "bent on");
+    await toggle().click();
+    await settled(page);
+    expect((await view()).shown).toBe(false);
+    await grabCanvas(page, "bent off");
+    const forearm = await canvasChanges(page, "bent off", "bent on", [{ ...mid, r: 4 }]);
+    expect(forearm.inside).toBeGreaterThan(0.9 * forearm.insideArea); // measured 48 of 49 px
+    expect(app.errors).toEqual([]);
+  });
+});
+
+describe("timeline: where the body is entered", () => {
+  it("marks the frame of a key that drives the hand into the chest (limits and avoidance off)", async () => {
+    expect(await page.getByRole("button", { name: "Joint limits" }).getAttribute("aria-pressed")).toBe("false");
+    expect(await page.getByRole("button", { name: "Avoid the body" }).getAttribute("aria-pressed")).toBe("false");
+    await seekFrame(0);
+    await key();
+    expect(await marks().count()).toBe(0);
+    await seekFrame(15);
+    const sternum = await landmark("sternum");
+    await setTarget([sternum[0] - 0.02, sternum[1], sternum[2] - 0.08]);
+    const shown = await page.evaluate(() => window.__elbowroom!.penetrations());
+    expect(shown[0].depth).toBeGreaterThan(2);
+    await key();
+    const frames = await marks().evaluateAll((ms) => ms.map((m) => Number((m as HTMLElement).dataset.frame)));
+    // One run of frames on the way in, ending at the key (the animation ends there); frames 10–15 when measured.
+    expect(frames[0]).toBeGreaterThan(0);
+    expect(frames).toEqual(Array.from({ length: 16 - frames[0] }, (_, i) => frames[0] + i));
+    // The sampled pose is the one shown at the key: the same deepest depth (91.4 mm when measured), to the 0.1 mm written.
+    const depth = Number(await page.locator('.penetration-mark[data-frame="15"]').getAttribute("data-depth"));
+    expect(Math.abs(depth - shown[0].depth)).toBeLessThanOrEqual(0.05 + 1e-9);
+    const title = await page.locator('.penetration-mark[data-frame="15"]').getAttribute("title");
+    expect(title).toMatch(/^frame 15 .*: right\w+ enters \w+ by \d+\.\d mm$/);
+    expect(app.errors).toEqual([]);
+  });
+
+  it("shows no mark for a clean animation", async () => {
+    await seekFrame(0);
+    await key();
+    await seekFrame(15);
+    await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("30");
+    await settled(page);
+    expect(await page.evaluate(() => window.__elbowroom!.penetrations())).toEqual([]);
+    await key();
+    expect(await page.locator(".timeline").getAttribute("data-keys")).not.toBe("0");
+    expect(await marks().count()).toBe(0);
+    expect(await page.locator(".penetration-marks").getAttribute("data-count")).toBe("0");
+  });
+});
