@@ -55,7 +55,7 @@ async function setTarget(target: V3): Promise<void> {
 }
 
 describe("collision body view", () => {
-  it("draws the capsules over the torso when toggled on, and they follow the pose", async () => {
+  it("draws the capsules over the torso when toggled on, and they follow the pose (the right hand raised)", async () => {
     expect(await toggle().getAttribute("title")).toMatch(/collision body/i);
     expect((await view()).shown).toBe(false);
     const sternum = await project(await landmark("sternum"));
@@ -75,18 +75,26 @@ describe("collision body view", () => {
     // The translucent capsules and their wireframe tint the torso: most of the discs change (measured 764 of 908 px).
     expect(on.inside).toBeGreaterThan(0.75 * on.insideArea);
 
-    // Following the pose: bend the right elbow; where the forearm now is, the capsule is drawn.
-    await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("90");
-    await settled(page);
-    const elbow = await joint("rightLowerArm"), wrist = await joint("rightHand");
-    const mid = await project([(elbow[0] + wrist[0]) / 2, (elbow[1] + wrist[1]) / 2, (elbow[2] + wrist[2]) / 2]);
+    // Following the pose: bend the right elbow; where the forearm now is, the capsule is drawn, where it was, not.
+    const midOf = async () => {
+      const elbow = await joint("rightLowerArm"), wrist = await joint("rightHand");
+      return project([(elbow[0] + wrist[0]) / 2, (elbow[1] + wrist[1]) / 2, (elbow[2] + wrist[2]) / 2]);
+    };
+    const was = await midOf();
+    const tip = await page.evaluate(() => window.__elbowroom!.articulators().right);
+    await setTarget([tip[0] + 0.15, tip[1] + 0.35, tip[2] + 0.15]);
+    const mid = await midOf();
+
+    expect(Math.hypot(mid.x - was.x, mid.y - was.y)).toBeGreaterThan(20);
     await grabCanvas(page, "bent on");
     await toggle().click();
     await settled(page);
     expect((await view()).shown).toBe(false);
     await grabCanvas(page, "bent off");
     const forearm = await canvasChanges(page, "bent off", "bent on", [{ ...mid, r: 4 }]);
-    expect(forearm.inside).toBeGreaterThan(0.9 * forearm.insideArea); // measured 48 of 49 px
+    expect(forearm.inside).toBeGreaterThan(0.9 * forearm.insideArea); // measured 48 of 50 px
+    const left = await canvasChanges(page, "bent off", "bent on", [{ ...was, r: 4 }]);
+    expect(left.inside).toBe(0);
     expect(app.errors).toEqual([]);
   });
 });

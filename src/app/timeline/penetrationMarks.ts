@@ -10,7 +10,7 @@ import { type Animation, createEvaluator, evaluate } from "../../animation/index
 import type { BodyModel } from "../../core/bodyModel.ts";
 import { penetrations } from "../../core/collision/index.ts";
 import { createFkData } from "../../core/forwardKinematics.ts";
-import { createPose } from "../../core/pose.ts";
+import { type Pose, clonePose } from "../../core/pose.ts";
 import { el, fixed } from "../ui/dom.ts";
 
 /** A sample deeper than this (millimetres) is marked. */
@@ -27,15 +27,20 @@ export interface PenetrationMark {
   readonly b: string;
 }
 
-/** The marks of `animation` played on `model` from 0 to `duration` seconds (`playModel`: the project's, which the evaluator solves on). */
-export function penetrationMarks(animation: Animation, playModel: BodyModel, model: BodyModel, duration: number, fps: number): PenetrationMark[] {
+/**
+ * The marks of `animation` played on `model` from 0 to `duration` seconds (`playModel`: the
+ * project's, which the evaluator solves on). `shown`: the document's pose, whose root placement
+ * the animation plays from (as playback does: the keys do not carry it, and the IK targets are in
+ * the world).
+ */
+export function penetrationMarks(animation: Animation, playModel: BodyModel, model: BodyModel, shown: Pose, duration: number, fps: number): PenetrationMark[] {
   if (!(duration > 0) || !(fps > 0)) return [];
   // The shown body takes the played pose as is when it has the same degrees of freedom (an avatar's model does).
   if (model.dofCount !== playModel.dofCount) model = playModel;
   const frames = Math.round(duration * fps);
   const step = Math.max(1, Math.ceil((frames + 1) / MAX_SAMPLES));
   const evaluator = createEvaluator(playModel);
-  const pose = createPose(playModel);
+  const pose = clonePose(shown);
   const fk = createFkData(model);
   const marks: PenetrationMark[] = [];
   for (let frame = 0; frame <= frames; frame += step) {
@@ -53,11 +58,11 @@ export class PenetrationMarksLayer {
   private shown: { animation: Animation; model: BodyModel; span: number; fps: number; duration: number } | null = null;
   marks: PenetrationMark[] = [];
 
-  update(animation: Animation, playModel: BodyModel, model: BodyModel, duration: number, fps: number, span: number): void {
+  update(animation: Animation, playModel: BodyModel, model: BodyModel, shown: Pose, duration: number, fps: number, span: number): void {
     const s = this.shown;
     if (s && s.animation === animation && s.model === model && s.span === span && s.fps === fps && s.duration === duration) return;
     this.shown = { animation, model, span, fps, duration };
-    this.marks = penetrationMarks(animation, playModel, model, duration, fps);
+    this.marks = penetrationMarks(animation, playModel, model, shown, duration, fps);
     this.element.replaceChildren(
       ...this.marks.map((m) =>
         el("span", {

@@ -172,7 +172,7 @@ export class TimelinePanel {
     this.element.dataset.keys = String(keyCount);
     this.autoKeyButton.setAttribute("aria-pressed", String(v.autoKey));
     this.renderRuler(fps);
-    this.penetrationMarks.update(project.animation, project.model, this.app.store.model, this.playback.duration, fps, this.span);
+    this.penetrationMarks.update(project.animation, project.model, this.app.store.model, doc.pose, this.playback.duration, fps, this.span);
     const range = this.playback.range;
     Object.assign(this.rangeShade.style, { left: this.leftOf(range.start), width: this.leftOf(range.end - range.start) });
     this.rangeShade.hidden = v.range === null;
