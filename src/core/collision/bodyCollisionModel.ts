@@ -69,9 +69,39 @@ function restPositions(model: BodyModel): Vec3[] {
   return rest;
 }
 
-const cache = new WeakMap<BodyModel, CollisionModel>();
+/**
+ * A capsule's fitted shape, replacing what the landmarks give (`fitCapsules` makes these from a
+ * mesh): radius in metres, ends in the capsule's joint frame. Same capsules, same joints, same
+ * pairs, so every consumer works unchanged.
+ */
+export interface CapsuleOverride {
+  readonly radius?: number;
+  readonly a?: ReadonlyVec3;
+  readonly b?: ReadonlyVec3;
+}
 
-/** The collision model of `model`, built once and cached. */
+/** Overrides by capsule name (`chest`, `head`, `rightForearm`, …). */
+export type CollisionOverrides = Readonly<Record<string, CapsuleOverride>>;
+
+const cache = new WeakMap<BodyModel, CollisionModel>();
+const fitted = new WeakMap<BodyModel, CollisionOverrides>();
+
+/**
+ * Makes `collisionModelOf(model)` use these overrides from now on (an avatar's capsules fitted to
+ * its mesh); `null` returns to the landmark-built capsules.
+ */
+export function setCollisionOverrides(model: BodyModel, overrides: CollisionOverrides | null): void {
+  if (overrides) fitted.set(model, overrides);
+  else fitted.delete(model);
+  cache.delete(model);
+}
+
+/** The overrides `collisionModelOf(model)` uses, if any. */
+export function collisionOverridesOf(model: BodyModel): CollisionOverrides | undefined {
+  return fitted.get(model);
+}
+
+/** The collision model of `model`, built once and cached (with its overrides, if set). */
 export function collisionModelOf(model: BodyModel): CollisionModel {
   let c = cache.get(model);
   if (!c) {
@@ -81,7 +111,8 @@ export function collisionModelOf(model: BodyModel): CollisionModel {
   return c;
 }
 
-export function createCollisionModel(model: BodyModel): CollisionModel {
+/** The collision model of `model`: with `overrides` (default: those set for it), `null` for the landmark-built capsules. */
+export function createCollisionModel(model: BodyModel, overrides: CollisionOverrides | null = fitted.get(model) ?? null): CollisionModel {
   const rest = restPositions(model);
   const J = (name: BoneName) => model.jointIndex[name];
   const R = (name: BoneName) => rest[J(name)];
@@ -96,15 +127,17 @@ export function createCollisionModel(model: BodyModel): CollisionModel {
   const add = (name: string, part: CollisionPart, side: JointSide, joint: number, aWorld: ReadonlyVec3, bWorld: ReadonlyVec3, radius: number) => {
     // Ends given at rest in the world; all rest rotations are identity, so the joint frame is a translation.
     const o = rest[joint];
+    const f = overrides?.[name];
+    const local = (p: ReadonlyVec3 | undefined, w: ReadonlyVec3) => (p ? vec3(p[0], p[1], p[2]) : vec3(w[0] - o[0], w[1] - o[1], w[2] - o[2]));
     capsules.push({
       index: capsules.length,
       name,
       part,
       side,
       joint,
-      a: vec3(aWorld[0] - o[0], aWorld[1] - o[1], aWorld[2] - o[2]),
-      b: vec3(bWorld[0] - o[0], bWorld[1] - o[1], bWorld[2] - o[2]),
-      radius,
+      a: local(f?.a, aWorld),
+      b: local(f?.b, bWorld),
+      radius: f?.radius !== undefined && Number.isFinite(f.radius) && f.radius > 0 ? f.radius : radius,
     });
   };
 

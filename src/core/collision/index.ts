@@ -5,3 +5,4 @@ export * from "./penetrations.ts";
 export * from "./collisionFreeElevation.ts";
 export * from "./skinContact.ts";
 export * from "./avoidingElevation.ts";
+export * from "./fitCapsules.ts";

@@ -22,6 +22,8 @@ import { type Bone, type BufferGeometry, type Mesh, type Object3D, Quaternion, t
 import { type GLTF, GLTFLoader, type GLTFLoaderPlugin, type GLTFParser } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { type VRM, VRMLoaderPlugin } from "@pixiv/three-vrm";
 import { type AvatarModel, type AvatarSkeleton, type BoneName, MAX_AVATAR_VERTICES, REQUIRED_AVATAR_BONES, boneNames, createAvatarModel } from "../../core/index.ts";
+import { type CapsulesFit, setCollisionOverrides } from "../../core/collision/index.ts";
+import { avatarCollisionFit } from "./avatarCollisionFit.ts";
 import { sha256Hex } from "../avatarRecord.ts";
 import { findHumanoidBones } from "./avatarBoneNames.ts";
 import { FieldError } from "../../core/fieldError.ts";
@@ -42,6 +44,11 @@ export interface AvatarFile {
   readonly skeleton: AvatarSkeleton;
   /** The avatar's body model and the pose of its rest. */
   readonly avatar: AvatarModel;
+  /**
+   * The collision capsules fitted to the avatar's mesh (`avatarCollisionFit`) and the fit, before
+   * and after; `collisionModelOf(avatar.model)` uses them unless `fitCollision` was false.
+   */
+  readonly collisionFit: CapsulesFit;
   readonly byteLength: number;
   /** SHA-256 of the file's bytes, hex (what a project records). */
   readonly sha256: string;
@@ -77,6 +84,8 @@ export interface ReadAvatarOptions {
    * normalized rig onto the raw bones. Elbowroom's adapter drives the raw bones, so off.
    */
   readonly autoUpdateHumanBones?: boolean;
+  /** Whether the avatar's collision model uses the capsules fitted to its mesh (default true). */
+  readonly fitCollision?: boolean;
 }
 
 /** Reads and measures an avatar; throws an `AvatarError` with a one-line message. */
@@ -137,8 +146,10 @@ export async function readAvatar(data: ArrayBuffer | Uint8Array, fileName: strin
   } catch (e) {
     fail(fileName, e instanceof Error ? oneLine(e.message) : String(e));
   }
+  const collisionFit = avatarCollisionFit(avatar, skeleton);
+  if (options.fitCollision ?? true) setCollisionOverrides(avatar.model, collisionFit.overrides);
   const sha256 = await sha256Hex(bytes);
-  return { name: fileName, format, gltf, vrm, bones, facing: [facing.x, facing.y, facing.z, facing.w], skeleton, avatar, byteLength: bytes.byteLength, sha256 };
+  return { name: fileName, format, gltf, vrm, bones, facing: [facing.x, facing.y, facing.z, facing.w], skeleton, avatar, collisionFit, byteLength: bytes.byteLength, sha256 };
 }
 
 function oneLine(s: string): string {

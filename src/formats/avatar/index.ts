@@ -1,2 +1,3 @@
 export * from "./avatarBoneNames.ts";
 export * from "./avatarFile.ts";
+export * from "./avatarCollisionFit.ts";
