@@ -11,7 +11,8 @@ import { skinnedPositions } from "../src/app/scene/figure/surfaceDistance.ts";
 import { createBodyModel } from "../src/core/bodyModel.ts";
 import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
 import { createPose } from "../src/core/pose.ts";
-import { collisionModelOf, createCapsulePlacement, placeCapsules, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
+import { type CapsuleFit, type CollisionModel, collisionModelOf, createCapsulePlacement, createCollisionModel, fitCapsules, placeCapsules, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
+import { AVATAR_FIT_PARTS } from "../src/formats/avatar/avatarCollisionFit.ts";
 
 export interface FitRow {
   readonly group: string;
@@ -22,15 +23,38 @@ export interface FitRow {
   readonly p95: number;
 }
 
-/** Groups of owner joints → the rows of the fit. */
-export function collisionFit(stature = 1.75): FitRow[] {
+/**
+ * The capsules fitted to the figure's mesh the way an avatar's are (`fitCapsules`, the parts
+ * `avatarCollisionFit` fits; each mesh's vertices to the joint that owns it), and the fit per
+ * capsule. Not applied to the default figure: its collision model stays landmark-built.
+ */
+export function fittedFigureCollision(stature = 1.75): { collision: CollisionModel; fit: readonly CapsuleFit[] } {
+  const { model, fk, figure } = figureAtRest(stature);
+  const vertices: number[][] = model.joints.map(() => []);
+  for (const mesh of figure.pickables) {
+    if (!(mesh instanceof THREE.SkinnedMesh) || !mesh.geometry.index) continue;
+    const w = skinnedPositions(mesh);
+    const j = mesh.userData.joint as number;
+    for (const v of new Set<number>(Array.from(mesh.geometry.index.array))) vertices[j].push(w[3 * v], w[3 * v + 1], w[3 * v + 2]);
+  }
+  const { overrides, fit } = fitCapsules(createCollisionModel(model, null), fk, vertices, { parts: AVATAR_FIT_PARTS });
+  return { collision: createCollisionModel(model, overrides), fit };
+}
+
+function figureAtRest(stature: number) {
   const model = createBodyModel({ stature });
   const pose = createPose(model);
   const fk = forwardKinematics(model, pose, createFkData(model));
   const figure = new Figure(model, { skin: new THREE.MeshStandardMaterial(), selected: new THREE.MeshStandardMaterial() });
   figure.update(fk);
   figure.root.updateMatrixWorld(true);
-  const collision = collisionModelOf(model);
+  return { model, fk, figure };
+}
+
+/** Groups of owner joints → the rows of the fit (of `collision`, default the figure's own model). */
+export function collisionFit(stature = 1.75, fitted = false): FitRow[] {
+  const { model, fk, figure } = figureAtRest(stature);
+  const collision = fitted ? fittedFigureCollision(stature).collision : collisionModelOf(model);
   const placement = placeCapsules(collision, fk, createCapsulePlacement(collision));
   const point = new Float64Array(6);
   const signed = (x: number, y: number, z: number) => {
@@ -106,6 +130,13 @@ export function collisionFit(stature = 1.75): FitRow[] {
 }
 
 if (process.argv[1]?.endsWith("collision-fit.ts")) {
-  const stature = Number(process.argv[2] ?? 1.75);
-  for (const r of collisionFit(stature)) console.log(`${r.group}: ${r.vertices} vertices, gap ${r.gap.toFixed(1)} mm, overshoot ${r.overshoot.toFixed(1)} mm, 95% within ${r.p95.toFixed(1)} mm outside`);
+  const stature = Number(process.argv.find((a, i) => i >= 2 && !a.startsWith("--")) ?? 1.75);
+  const fitted = process.argv.includes("--fitted");
+  if (fitted) {
+    for (const r of fittedFigureCollision(stature).fit) {
+      console.log(`${r.name}: ${r.vertices} vertices, radius ${(1000 * r.radius).toFixed(1)} → ${(1000 * r.fittedRadius).toFixed(1)} mm, gap ${r.gap.toFixed(1)} → ${r.fittedGap.toFixed(1)} mm, overshoot ${r.overshoot.toFixed(1)} → ${r.fittedOvershoot.toFixed(1)} mm`);
+    }
+    console.log("union of the torso, neck and head with the fitted capsules:");
+  }
+  for (const r of collisionFit(stature, fitted)) console.log(`${r.group}: ${r.vertices} vertices, gap ${r.gap.toFixed(1)} mm, overshoot ${r.overshoot.toFixed(1)} mm, 95% within ${r.p95.toFixed(1)} mm outside`);
 }
