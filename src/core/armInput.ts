@@ -9,10 +9,19 @@ import { FieldError, assertFiniteNumber, assertFiniteVec3 } from "./fieldError.t
 
 export function assertArmInput(chain: ArmChain, ik: ArmIk, withElevation: boolean): void {
   assertArmSide(chain, ik);
-  assertFiniteVec3(ik.target, "target");
-  assertFiniteVec3(ik.wrist, "wrist");
+  // Checked here first, and the shared assertFiniteVec3 called only to throw: it is called with
+  // plain arrays and typed arrays alike across the code, so its element loads go megamorphic and
+  // box every double they read (48 bytes per solve in the full bench process, where the
+  // project/animation code has called it too); this check only ever sees the IK's Float64Arrays.
+  if (!isFinite3(ik.target)) assertFiniteVec3(ik.target, "target");
+  if (!isFinite3(ik.wrist)) assertFiniteVec3(ik.wrist, "wrist");
   // Checked here first, so that the double reaches the call (where V8 may box it) only to fail.
   if (withElevation && !Number.isFinite(ik.elevation)) assertFiniteNumber(ik.elevation, "elevation");
+}
+
+/** Whether `v` holds three finite numbers (a boolean result: nothing crosses the call boxed). */
+function isFinite3(v: ArrayLike<number>): boolean {
+  return v.length === 3 && Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
 }
 
 /** Throws a FieldError on `ik.side` unless the IK state is for the chain's arm. */
