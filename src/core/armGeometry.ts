@@ -186,10 +186,23 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     return aimRotation(_dirS, ik.mode, ik, out);
   }
   if (ik.mode === "spherical") {
-    _dirS[0] = tx / d;
-    _dirS[1] = ty / d;
-    _dirS[2] = tz / d;
-    return aimRotation(_dirS, ik.mode, ik, out);
+    // aimRotation's spherical branch written out, same arithmetic to the bit: called, it passes
+    // θa and φa to rotationZQuat/rotationXQuat, and a double crossing a call V8 does not inline
+    // is boxed on the heap (32 bytes per solve in the full bench process).
+    const dx = tx / d, dy = ty / d, dz = tz / d;
+    const r2 = dx * dx + dy * dy;
+    const rho = r2 > 1e-280 && r2 < 1e280 ? Math.sqrt(r2) : Math.hypot(dx, dy); // hypot2
+    ik.phiA = Math.atan2(dz, rho);
+    if (rho > TINY) ik.thetaA = Math.atan2(-dx, dy);
+    const hz = 0.5 * ik.thetaA, hx = 0.5 * ik.phiA;
+    const az = Math.sin(hz), aw = Math.cos(hz), bx = Math.sin(hx), bw = Math.cos(hx);
+    // multiplyQuat(R_z(θa), R_x(φa)) with its zero components kept (the signs of zeros as before)
+    out[0] = aw * bx + 0 * bw + 0 * 0 - az * 0;
+    out[1] = aw * 0 - 0 * 0 + 0 * bw + az * bx;
+    out[2] = aw * 0 + 0 * 0 - 0 * bx + az * bw;
+    out[3] = aw * bw - 0 * bx - 0 * 0 - az * 0;
+    ik.aim.set(out);
+    return out;
   }
   let x: number, z: number, w: number;
   if (ty >= 0) {
