@@ -8,14 +8,13 @@
 /** [squared distance, s on the first segment, t on the second] of the last call. */
 export const segmentResult = new Float64Array(3);
 
-function clamp01(x: number): number {
-  return x < 0 ? 0 : x > 1 ? 1 : x;
-}
-
 /**
  * Squared distance between segments p[po..po+3] → p[po+3..po+6] and q[qo..qo+3] → q[qo+3..qo+6],
  * into `segmentResult[0]` (closest-point parameters in [1], [2]). Exact up to rounding;
  * degenerate (point) and parallel segments are fine.
+ *
+ * The clamps to [0, 1] are written out: a small helper called on a rarely taken branch is not
+ * inlined by V8, and the double it returns is then boxed (16 bytes per call, measured).
  *
  * Minimises |r + s·d1 − t·d2|² (r = p0 − q0) over the unit square: the unconstrained minimum of
  * the quadratic, s clamped, the best t for it, and if that t leaves [0, 1] it is clamped and the
@@ -37,23 +36,28 @@ export function segmentDistanceSquared(p: ArrayLike<number>, po: number, q: Arra
     t = 0;
   } else if (a <= EPS) {
     s = 0;
-    t = clamp01(f / e);
+    t = f / e;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
   } else {
     const c = d1x * rx + d1y * ry + d1z * rz;
     if (e <= EPS) {
       t = 0;
-      s = clamp01(-c / a);
+      s = -c / a;
+      s = s < 0 ? 0 : s > 1 ? 1 : s;
     } else {
       const b = d1x * d2x + d1y * d2y + d1z * d2z;
       const denom = a * e - b * b; // ≥ 0; zero for parallel segments
-      s = denom > EPS * a * e ? clamp01((b * f - c * e) / denom) : 0;
+      s = denom > EPS * a * e ? (b * f - c * e) / denom : 0;
+      s = s < 0 ? 0 : s > 1 ? 1 : s;
       t = (b * s + f) / e;
       if (t < 0) {
         t = 0;
-        s = clamp01(-c / a);
+        s = -c / a;
+        s = s < 0 ? 0 : s > 1 ? 1 : s;
       } else if (t > 1) {
         t = 1;
-        s = clamp01((b - c) / a);
+        s = (b - c) / a;
+        s = s < 0 ? 0 : s > 1 ? 1 : s;
       }
     }
   }
