@@ -142,8 +142,13 @@ function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData,
   }
 }
 
-// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, the sum of radii.
-let _e0 = 0, _e1 = 0, _sumRadii = 0;
+// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, and in
+// `_pair` the sum of radii [0] and the bound ρmax [1] of |dg/dδ|. The doubles live in a typed array
+// (as every scalar handed between the functions below): a double in a module `let` or passed to
+// or returned from a call V8 does not inline is boxed on the heap, and this search makes
+// thousands of such steps per request.
+let _e0 = 0, _e1 = 0;
+const _pair = new Float64Array(2);
 const _armSegment = new Float64Array(6);
 const _bodySegment = new Float64Array(6);
 /** [δ in, g(δ) out] of `clearance`: passed through an array so that V8 boxes nothing. */
@@ -162,7 +167,7 @@ function clearance(): void {
   A[4] = C[b + 1] + c * C[b + 4] + s * C[b + 7];
   A[5] = C[b + 2] + c * C[b + 5] + s * C[b + 8];
   segmentDistanceSquared(A, 0, _bodySegment, 0);
-  _g[1] = Math.sqrt(segmentResult[0]) - _sumRadii;
+  _g[1] = Math.sqrt(segmentResult[0]) - _pair[0];
 }
 
 function clearanceAt(delta: number): number {
@@ -213,11 +218,15 @@ function refineZero(): void {
   _root[0] = 0.5 * (a + b);
 }
 
+/** [from, length] of the arc `isolateZeros` searches. */
+const _arc = new Float64Array(2);
+
 /**
- * Finds every sign change of g on the arc [from, from + length] (see the file comment), in
- * increasing order. Returns whether g(from) < 0.
+ * Finds every sign change of g on the arc [from, from + length] = `_arc` (see the file comment),
+ * in increasing order, with L = `_pair[1]`. Returns whether g(from) < 0.
  */
-function isolateZeros(L: number, from: number, length: number): boolean {
+function isolateZeros(): boolean {
+  const L = _pair[1], from = _arc[0], length = _arc[1];
   _zeroCount = 0;
   const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
   const step = length / pieces;
@@ -285,8 +294,12 @@ function isolateZeros(L: number, from: number, length: number): boolean {
   return g0 < 0;
 }
 
-/** Removes [a, b] from `free` (b − a < 2π). */
-function removeRun(free: ArcSet, a: number, b: number): void {
+/** [a, b] of the run `removeRun` removes. */
+const _run = new Float64Array(2);
+
+/** Removes [a, b] = `_run` from `free` (b − a < 2π). */
+function removeRun(free: ArcSet): void {
+  const a = _run[0], b = _run[1];
   if (b - a >= TURN) free.count = 0;
   else intersectArc(free, b, TURN - (b - a));
 }
@@ -300,7 +313,7 @@ const _searchLength = new Float64Array(16);
  * Removes from `free` the runs of δ where the current pair's g < 0, searching only where `free`
  * still has room (what earlier pairs removed is not searched again).
  */
-function removeInside(free: ArcSet, L: number): void {
+function removeInside(free: ArcSet): void {
   const arcs = free.count;
   for (let k = 0; k < arcs; k++) {
     _searchStart[k] = free.start[k];
@@ -308,7 +321,9 @@ function removeInside(free: ArcSet, L: number): void {
   }
   for (let k = 0; k < arcs; k++) {
     const from = _searchStart[k], length = _searchLength[k];
-    const startsInside = isolateZeros(L, from, length);
+    _arc[0] = from;
+    _arc[1] = length;
+    const startsInside = isolateZeros();
     if (length >= TURN) {
       // The whole circle: runs below zero wrap round.
       if (_zeroCount === 0) {
@@ -320,7 +335,11 @@ function removeInside(free: ArcSet, L: number): void {
         let to = Number.NaN;
         for (let j = z + 1; j < _zeroCount && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j];
         for (let j = 0; j < z && Number.isNaN(to); j++) if (!_zeroEnters[j]) to = _zeroAt[j] + TURN;
-        if (!Number.isNaN(to)) removeRun(free, _zeroAt[z], to);
+        if (!Number.isNaN(to)) {
+          _run[0] = _zeroAt[z];
+          _run[1] = to;
+          removeRun(free);
+        }
       }
       continue;
     }
@@ -328,11 +347,17 @@ function removeInside(free: ArcSet, L: number): void {
     for (let z = 0; z < _zeroCount; z++) {
       if (_zeroEnters[z]) runStart = _zeroAt[z];
       else if (!Number.isNaN(runStart)) {
-        removeRun(free, runStart, _zeroAt[z]);
+        _run[0] = runStart;
+        _run[1] = _zeroAt[z];
+        removeRun(free);
         runStart = Number.NaN;
       }
     }
-    if (!Number.isNaN(runStart)) removeRun(free, runStart, from + length + EDGE);
+    if (!Number.isNaN(runStart)) {
+      _run[0] = runStart;
+      _run[1] = from + length + EDGE;
+      removeRun(free);
+    }
   }
   // Drop what the cuts leave of zero length.
   let n = 0;
@@ -355,28 +380,26 @@ function placementOf(collision: CollisionModel): CapsulePlacement {
   return p;
 }
 
-function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: number, body: number): number {
+/** Makes (arm segment, body capsule) the current pair: its ends, `_pair` = [sum of radii, ρmax]. */
+function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: number, body: number): void {
   _e0 = 2 * armSegment;
   _e1 = 2 * armSegment + 1;
-  _sumRadii = _armRadius[armSegment] + collision.capsules[body].radius;
+  _pair[0] = _armRadius[armSegment] + collision.capsules[body].radius;
   const o = 6 * body;
   for (let k = 0; k < 6; k++) _bodySegment[k] = ends[o + k];
-  return Math.max(_rho[_e0], _rho[_e1]);
+  _pair[1] = Math.max(_rho[_e0], _rho[_e1]);
 }
 
-/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and a[j..j+3]. */
-function segmentMinNorm(a: ArrayLike<number>, i: number, b: ArrayLike<number>, j: number): number {
+/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and b[j..j+3], into `_minNorm[0]`. */
+const _minNorm = new Float64Array(1);
+function segmentMinNorm(a: Float64Array, i: number, b: Float64Array, j: number): void {
   const ux = a[i], uy = a[i + 1], uz = a[i + 2];
   const dx = b[j] - ux, dy = b[j + 1] - uy, dz = b[j + 2] - uz;
   const dd = dx * dx + dy * dy + dz * dz;
   let s = dd > 0 ? -(ux * dx + uy * dy + uz * dz) / dd : 0;
   s = s < 0 ? 0 : s > 1 ? 1 : s;
   const x = ux + s * dx, y = uy + s * dy, z = uz + s * dz;
-  return Math.sqrt(x * x + y * y + z * z);
-}
-
-function gap(lo1: number, hi1: number, lo2: number, hi2: number): number {
-  return Math.max(0, lo1 - hi2, lo2 - hi1);
+  _minNorm[0] = Math.sqrt(x * x + y * y + z * z);
 }
 
 // The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
@@ -458,7 +481,8 @@ function pairApart(): boolean {
   if (!_axisKnown) return false;
   const C = _circles, B = _bodySegment;
   const h0 = _h[_e0], h1 = _h[_e1];
-  const rMin = segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
+  segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
+  const rMin = _minNorm[0];
   const rMax = Math.max(_rho[_e0], _rho[_e1]);
   let qh0 = 0, qh1 = 0;
   for (let e = 0; e < 2; e++) {
@@ -471,11 +495,17 @@ function pairApart(): boolean {
     _perp[o + 1] = y - h * _n[1];
     _perp[o + 2] = z - h * _n[2];
   }
-  const qMin = segmentMinNorm(_perp, 0, _perp, 3);
-  const qMax = Math.max(segmentMinNorm(_perp, 0, _perp, 0), segmentMinNorm(_perp, 3, _perp, 3));
-  const dh = gap(Math.min(h0, h1), Math.max(h0, h1), Math.min(qh0, qh1), Math.max(qh0, qh1));
-  const dr = gap(rMin, rMax, qMin, qMax);
-  return dh * dh + dr * dr > _sumRadii * _sumRadii;
+  segmentMinNorm(_perp, 0, _perp, 3);
+  const qMin = _minNorm[0];
+  // The ends' own norms (segmentMinNorm of a point with itself).
+  const q0 = Math.sqrt(_perp[0] * _perp[0] + _perp[1] * _perp[1] + _perp[2] * _perp[2]);
+  const q1 = Math.sqrt(_perp[3] * _perp[3] + _perp[4] * _perp[4] + _perp[5] * _perp[5]);
+  const qMax = Math.max(q0, q1);
+  // The gaps between [lo1, hi1] and [lo2, hi2]: max(0, lo1 − hi2, lo2 − hi1), written out.
+  const dh = Math.max(0, Math.min(h0, h1) - Math.max(qh0, qh1), Math.min(qh0, qh1) - Math.max(h0, h1));
+  const dr = Math.max(0, rMin - qMax, qMin - rMax);
+  const sumRadii = _pair[0];
+  return dh * dh + dr * dr > sumRadii * sumRadii;
 }
 
 let _lastCollision: CollisionModel | null = null;
@@ -547,9 +577,9 @@ export function collisionFreeDeltaArcs(
   if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused, -hand.ik.elevation);
   for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < body.length; i++) {
-      const L = selectPair(collision, placement.ends, segment, body[i]);
+      selectPair(collision, placement.ends, segment, body[i]);
       if (pairApart()) continue;
-      removeInside(out, L);
+      removeInside(out);
       if (out.count === 0) return out;
     }
   }
