@@ -58,7 +58,7 @@ const _elbowIo = new Float64Array(3);
  * on its unreachable path, where a double passed to or returned from a call V8 does not inline
  * would be boxed on the heap.
  */
-function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Array): void {
+export function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Array): void {
   const d = io[0], current = io[1];
   const L1 = chain.upperArm;
   const lo = chain.elbowMin, hi = chain.elbowMax;

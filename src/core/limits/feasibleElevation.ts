@@ -22,8 +22,8 @@
  */
 import type { ArmChain } from "../armChain.ts";
 import { type ArmIk, copyArmIk, createArmIk } from "../armIk.ts";
-import { TINY, aimRotation, alignRotation, articulatorAtRest, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
-import { chooseElbow } from "../armSolver.ts";
+import { TINY, aimRotation, alignRotation, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
+import { chooseElbowInto } from "../armSolver.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import type { FkData } from "../forwardKinematics.ts";
 import { type Quat, multiplyQuat, quat, rotateVec3, rotateVec3Inverse } from "../math/quat.ts";
@@ -31,7 +31,6 @@ import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
 import { type ArcSet, createArcSet, intersectArc, intersectCosineCondition, setFullCircle, wrapFrom } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
-import { hypot3 } from "../math/hypot.ts";
 import { assertArmInput } from "../armInput.ts";
 
 const TURN = 2 * Math.PI;
@@ -93,10 +92,15 @@ function twistProduct(a1: number, b1: number, a2: number, b2: number, delta: num
   return (a1 * c + b1 * s) * (a2 * c + b2 * s);
 }
 
-function inRange(limits: LimitModel, angle: number, value: number): boolean {
+/** Whether values[i] is within the range of `angle` (the value read here, so no double crosses the call). */
+function inRange(limits: LimitModel, angle: number, values: Float64Array, i: number): boolean {
   const r = limits.ranges[limits.rangeOfAngle[angle]];
+  const value = values[i];
   return value >= r.min && value <= r.max;
 }
+
+/** [d, current elbow] in, γ at index 2 out (chooseElbowInto). */
+const _elbowIo = new Float64Array(3);
 
 /**
  * Fills `family` for the solve of `ik` (target, articulator, wrist, mode; the elevation is not
@@ -122,7 +126,11 @@ export function feasibleDeltaArcs(
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  const d = hypot3(_t[0], _t[1], _t[2]);
+  // (hypot3, chooseElbow, articulatorAtRest and inRange written out or fed through arrays: a
+  // double passed to or returned from a call V8 does not inline is boxed on the heap.)
+  const t0 = _t[0], t1 = _t[1], t2 = _t[2];
+  const dd = t0 * t0 + t1 * t1 + t2 * t2;
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(t0, t1, t2);
   // The forearm vector reads the wrist from the pose: put the requested wrist there for the
   // call, as the solve does, and give the pose back its own.
   const own0 = pose.angles[wristOffset], own1 = pose.angles[wristOffset + 1], own2 = pose.angles[wristOffset + 2];
@@ -133,9 +141,19 @@ export function feasibleDeltaArcs(
   pose.angles[wristOffset] = own0;
   pose.angles[wristOffset + 1] = own1;
   pose.angles[wristOffset + 2] = own2;
-  const gamma = chooseElbow(chain, _b, d, pose.angles[elbowIndex]);
+  _elbowIo[0] = d;
+  _elbowIo[1] = pose.angles[elbowIndex];
+  chooseElbowInto(chain, _b, _elbowIo);
+  const gamma = _elbowIo[2];
   family.gamma = gamma;
-  articulatorAtRest(chain, _b, gamma, _a0);
+  {
+    // articulatorAtRest(chain, _b, γ, _a0)
+    const c = Math.cos(gamma), sg = Math.sin(gamma);
+    const by = _b[1], bz = _b[2];
+    _a0[0] = _b[0];
+    _a0[1] = c * by + sg * bz;
+    _a0[2] = chain.upperArm - sg * by + c * bz;
+  }
   alignRotation(_a0, _ik, _rs);
   if (d > TINY) {
     _dir[0] = _t[0] / d;
@@ -149,10 +167,10 @@ export function feasibleDeltaArcs(
   const Q = multiplyQuat(family.Q, _rs, chain.childToCanonical);
 
   family.elbowAndWristOk =
-    inRange(limits, elbowIndex, gamma) &&
-    inRange(limits, wristOffset, ik.wrist[0]) &&
-    inRange(limits, wristOffset + 1, ik.wrist[1]) &&
-    inRange(limits, wristOffset + 2, ik.wrist[2]);
+    inRange(limits, elbowIndex, _elbowIo, 2) &&
+    inRange(limits, wristOffset, ik.wrist, 0) &&
+    inRange(limits, wristOffset + 1, ik.wrist, 1) &&
+    inRange(limits, wristOffset + 2, ik.wrist, 2);
 
   const s = limits.shoulder;
   // Cone: axis·(P·R_y(δ)·v) = w·R_y(δ)·v with v = Q·r, w = P⁻¹·axis.
