@@ -27,7 +27,7 @@ import { solveArm } from "../armSolver.ts";
 import { shoulderFrame } from "../armGeometry.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import { type FkData, updateJointPath } from "../forwardKinematics.ts";
-import { type Quat, axisAngleQuat, quat, rotateVec3 } from "../math/quat.ts";
+import { type Quat, quat, rotateVec3 } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
 import { type ArcSet, createArcSet, intersectArc, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
@@ -129,7 +129,15 @@ function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData,
     _axis[1] = -_axis[1];
     _axis[2] = -_axis[2];
   }
-  axisAngleQuat(_elbow, _axis, family.gamma);
+  {
+    // axisAngleQuat(_elbow, _axis, γ) written out (γ passed to it would be boxed)
+    const h = 0.5 * family.gamma;
+    const sh = Math.sin(h);
+    _elbow[0] = _axis[0] * sh;
+    _elbow[1] = _axis[1] * sh;
+    _elbow[2] = _axis[2] * sh;
+    _elbow[3] = Math.cos(h);
+  }
   for (let k = 0; k < 2; k++) {
     rightForm(chain, k === 0 ? fore.a : fore.b, _p);
     rotateVec3(_c, _elbow, _p);

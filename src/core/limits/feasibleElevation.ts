@@ -86,8 +86,12 @@ const _q1 = quat();
 const Y_AXIS = vec3(0, 1, 0);
 const Y_PURE = quat(0, 1, 0, 0);
 
-/** F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2): ≥ 0 exactly where the twist is in range. */
-function twistProduct(a1: number, b1: number, a2: number, b2: number, delta: number): number {
+/** [a1, b1, a2, b2, δ] of `twistProduct`. */
+const _twist = new Float64Array(5);
+
+/** F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2) (from `_twist`): ≥ 0 exactly where the twist is in range. */
+function twistProduct(): number {
+  const a1 = _twist[0], b1 = _twist[1], a2 = _twist[2], b2 = _twist[3], delta = _twist[4];
   const c = Math.cos(0.5 * delta), s = Math.sin(0.5 * delta);
   return (a1 * c + b1 * s) * (a2 * c + b2 * s);
 }
@@ -206,11 +210,18 @@ export function feasibleDeltaArcs(
 
   if ((a1 === 0 && b1 === 0) || (a2 === 0 && b2 === 0)) return arcs; // a factor ≡ 0: on the limit for every δ
   const z0 = family.twistZero0;
-  const span = wrapFrom(family.twistZero1, z0);
+  const wrapped = (family.twistZero1 - z0) % TURN; // wrapFrom(twistZero1, z0), written out
+  const span = wrapped < 0 ? wrapped + TURN : wrapped;
+  // twistProduct's factors and δ through an array (doubles passed to a call are boxed)
+  _twist[0] = a1;
+  _twist[1] = b1;
+  _twist[2] = a2;
+  _twist[3] = b2;
   if (span === 0) {
     // A double zero: the product touches 0 there and keeps one sign elsewhere.
-    if (twistProduct(a1, b1, a2, b2, z0 + Math.PI) < 0) intersectArc(arcs, z0, 0);
-  } else if (twistProduct(a1, b1, a2, b2, z0 + 0.5 * span) >= 0) {
+    _twist[4] = z0 + Math.PI;
+    if (twistProduct() < 0) intersectArc(arcs, z0, 0);
+  } else if (((_twist[4] = z0 + 0.5 * span), twistProduct() >= 0)) {
     intersectArc(arcs, z0, span);
   } else {
     intersectArc(arcs, z0 + span, TURN - span);
