@@ -30,7 +30,7 @@ import { type FkData, updateJointPath } from "../forwardKinematics.ts";
 import { type Quat, quat, rotateVec3 } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArc, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArc, intersectArcIn, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
 import {
   type ElevationIntervals,
   type ShoulderFamily,
@@ -309,7 +309,11 @@ const _run = new Float64Array(2);
 function removeRun(free: ArcSet): void {
   const a = _run[0], b = _run[1];
   if (b - a >= TURN) free.count = 0;
-  else intersectArc(free, b, TURN - (b - a));
+  else {
+    _run[0] = b; // the complement [b, b + 2π − (b − a)], in intersectArcIn's [start, length] form
+    _run[1] = TURN - (b - a);
+    intersectArcIn(free, _run);
+  }
 }
 
 /** Edges of a run cut off by the end of the searched arc go this far past it, so that no sliver of it stays free. */

@@ -3,7 +3,6 @@
  * condition a·cos δ + b·sin δ ≥ c is one arc), and their intersection. Fixed capacity, no
  * allocation after creation.
  */
-import { hypot2 } from "../math/hypot.ts";
 const TURN = 2 * Math.PI;
 
 /** Capacity: the arm's conditions intersect to a handful of arcs (see `feasibleElevation.ts`). */
@@ -38,7 +37,21 @@ const _length = new Float64Array(ARC_CAPACITY);
 
 /** Intersects `set` in place with the arc [start, start + length]. */
 export function intersectArc(set: ArcSet, start: number, length: number): ArcSet {
+  _arcIn[0] = start;
+  _arcIn[1] = length;
+  return intersectArcIn(set, _arcIn);
+}
+
+const _arcIn = new Float64Array(2);
+
+/**
+ * `intersectArc` with the arc as [start, length] in `arc`: for hot callers, since a double passed
+ * to a call V8 does not inline is boxed on the heap.
+ */
+export function intersectArcIn(set: ArcSet, arc: Float64Array): ArcSet {
+  const start = arc[0], length = arc[1];
   if (length >= TURN) return set;
+  // (wrapFrom written out below: its double result would be boxed the same way)
   let n = 0;
   for (let k = 0; k < set.count; k++) {
     const a = set.start[k], la = set.length[k];
@@ -47,7 +60,8 @@ export function intersectArc(set: ArcSet, start: number, length: number): ArcSet
       _length[n++] = length;
       continue;
     }
-    const b = a + wrapFrom(start, a); // the other arc's start, moved into [a, a + 2π)
+    const r = (start - a) % TURN;
+    const b = a + (r < 0 ? r + TURN : r); // the other arc's start, moved into [a, a + 2π): a + wrapFrom(start, a)
     // The other arc overlaps [a, a + la] from b onwards, and (wrapped) from a up to b − 2π + length.
     const end1 = Math.min(a + la, b + length);
     if (end1 >= b && n < ARC_CAPACITY) {
@@ -70,14 +84,29 @@ export function intersectArc(set: ArcSet, start: number, length: number): ArcSet
 
 /** Intersects `set` with the angles where A·cos x + B·sin x ≥ C. */
 export function intersectCosineCondition(set: ArcSet, A: number, B: number, C: number): ArcSet {
-  const R = hypot2(A, B);
+  _abc[0] = A;
+  _abc[1] = B;
+  _abc[2] = C;
+  return intersectCosineConditionIn(set, _abc);
+}
+
+const _abc = new Float64Array(3);
+const _cosArc = new Float64Array(2);
+
+/** `intersectCosineCondition` with [A, B, C] in `abc` (no double crosses a call). */
+export function intersectCosineConditionIn(set: ArcSet, abc: Float64Array): ArcSet {
+  const A = abc[0], B = abc[1], C = abc[2];
+  const rr = A * A + B * B;
+  const R = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(A, B); // hypot2, written out
   if (C <= -R) return set; // holds everywhere (also A = B = 0 with C ≤ 0)
   if (C > R) {
     set.count = 0;
     return set;
   }
   const half = Math.acos(C / R); // R cos(x − ψ) ≥ C ⇔ |x − ψ| ≤ acos(C/R)
-  return intersectArc(set, Math.atan2(B, A) - half, 2 * half);
+  _cosArc[0] = Math.atan2(B, A) - half;
+  _cosArc[1] = 2 * half;
+  return intersectArcIn(set, _cosArc);
 }
 
 /** Whether angle x lies in the set (within `slack` of an arc counts). */

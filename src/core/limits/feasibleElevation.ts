@@ -29,7 +29,7 @@ import type { FkData } from "../forwardKinematics.ts";
 import { type Quat, multiplyQuat, quat, rotateVec3, rotateVec3Inverse } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArc, intersectCosineCondition, setFullCircle, wrapFrom } from "./circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArcIn, intersectCosineConditionIn, setFullCircle, wrapFrom } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { assertArmInput } from "../armInput.ts";
 
@@ -85,6 +85,11 @@ const _q0 = quat();
 const _q1 = quat();
 const Y_AXIS = vec3(0, 1, 0);
 const Y_PURE = quat(0, 1, 0, 0);
+
+/** [A, B, C] of the cone condition, for intersectCosineConditionIn. */
+const _cone = new Float64Array(3);
+/** [start, length] for intersectArcIn. */
+const _arc = new Float64Array(2);
 
 /** [a1, b1, a2, b2, δ] of `twistProduct`. */
 const _twist = new Float64Array(5);
@@ -205,7 +210,10 @@ export function feasibleDeltaArcs(
     return arcs;
   }
   setFullCircle(arcs);
-  intersectCosineCondition(arcs, family.coneA, family.coneB, family.coneC);
+  _cone[0] = family.coneA;
+  _cone[1] = family.coneB;
+  _cone[2] = family.coneC;
+  intersectCosineConditionIn(arcs, _cone);
   if (arcs.count === 0) return arcs;
 
   if ((a1 === 0 && b1 === 0) || (a2 === 0 && b2 === 0)) return arcs; // a factor ≡ 0: on the limit for every δ
@@ -220,11 +228,19 @@ export function feasibleDeltaArcs(
   if (span === 0) {
     // A double zero: the product touches 0 there and keeps one sign elsewhere.
     _twist[4] = z0 + Math.PI;
-    if (twistProduct() < 0) intersectArc(arcs, z0, 0);
+    if (twistProduct() < 0) {
+      _arc[0] = z0;
+      _arc[1] = 0;
+      intersectArcIn(arcs, _arc);
+    }
   } else if (((_twist[4] = z0 + 0.5 * span), twistProduct() >= 0)) {
-    intersectArc(arcs, z0, span);
+    _arc[0] = z0;
+    _arc[1] = span;
+    intersectArcIn(arcs, _arc);
   } else {
-    intersectArc(arcs, z0 + span, TURN - span);
+    _arc[0] = z0 + span;
+    _arc[1] = TURN - span;
+    intersectArcIn(arcs, _arc);
   }
   return arcs;
 }
