@@ -91,14 +91,17 @@ const _cone = new Float64Array(3);
 /** [start, length] for intersectArcIn. */
 const _arc = new Float64Array(2);
 
-/** [a1, b1, a2, b2, δ] of `twistProduct`. */
-const _twist = new Float64Array(5);
+/** [a1, b1, a2, b2, δ] in, the product at [5] out, of `twistProduct`. */
+const _twist = new Float64Array(6);
 
-/** F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2) (from `_twist`): ≥ 0 exactly where the twist is in range. */
-function twistProduct(): number {
+/**
+ * F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2) (from `_twist`, into `_twist[5]`): ≥ 0 exactly
+ * where the twist is in range.
+ */
+function twistProduct(): void {
   const a1 = _twist[0], b1 = _twist[1], a2 = _twist[2], b2 = _twist[3], delta = _twist[4];
   const c = Math.cos(0.5 * delta), s = Math.sin(0.5 * delta);
-  return (a1 * c + b1 * s) * (a2 * c + b2 * s);
+  _twist[5] = (a1 * c + b1 * s) * (a2 * c + b2 * s);
 }
 
 /** Whether values[i] is within the range of `angle` (the value read here, so no double crosses the call). */
@@ -228,12 +231,13 @@ export function feasibleDeltaArcs(
   if (span === 0) {
     // A double zero: the product touches 0 there and keeps one sign elsewhere.
     _twist[4] = z0 + Math.PI;
-    if (twistProduct() < 0) {
+    twistProduct();
+    if (_twist[5] < 0) {
       _arc[0] = z0;
       _arc[1] = 0;
       intersectArcIn(arcs, _arc);
     }
-  } else if (((_twist[4] = z0 + 0.5 * span), twistProduct() >= 0)) {
+  } else if (((_twist[4] = z0 + 0.5 * span), twistProduct(), _twist[5] >= 0)) {
     _arc[0] = z0;
     _arc[1] = span;
     intersectArcIn(arcs, _arc);
