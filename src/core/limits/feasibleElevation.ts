@@ -22,16 +22,15 @@
  */
 import type { ArmChain } from "../armChain.ts";
 import { type ArmIk, copyArmIk, createArmIk } from "../armIk.ts";
-import { TINY, aimRotation, alignRotation, articulatorAtRest, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
-import { chooseElbow } from "../armSolver.ts";
+import { TINY, aimRotation, alignRotation, forearmVector, shoulderFrame, worldToCanonical } from "../armGeometry.ts";
+import { chooseElbowInto } from "../armSolver.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import type { FkData } from "../forwardKinematics.ts";
 import { type Quat, multiplyQuat, quat, rotateVec3, rotateVec3Inverse } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArc, intersectCosineCondition, setFullCircle, wrapFrom } from "./circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArcIn, intersectCosineConditionIn, setFullCircle, wrapFrom } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
-import { hypot3 } from "../math/hypot.ts";
 import { assertArmInput } from "../armInput.ts";
 
 const TURN = 2 * Math.PI;
@@ -87,16 +86,33 @@ const _q1 = quat();
 const Y_AXIS = vec3(0, 1, 0);
 const Y_PURE = quat(0, 1, 0, 0);
 
-/** F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2): ≥ 0 exactly where the twist is in range. */
-function twistProduct(a1: number, b1: number, a2: number, b2: number, delta: number): number {
+/** [A, B, C] of the cone condition, for intersectCosineConditionIn. */
+const _cone = new Float64Array(3);
+/** [start, length] for intersectArcIn. */
+const _arc = new Float64Array(2);
+
+/** [a1, b1, a2, b2, δ] in, the product at [5] out, of `twistProduct`. */
+const _twist = new Float64Array(6);
+
+/**
+ * F₁(δ)·F₂(δ), each factor a·cos(δ/2) + b·sin(δ/2) (from `_twist`, into `_twist[5]`): ≥ 0 exactly
+ * where the twist is in range.
+ */
+function twistProduct(): void {
+  const a1 = _twist[0], b1 = _twist[1], a2 = _twist[2], b2 = _twist[3], delta = _twist[4];
   const c = Math.cos(0.5 * delta), s = Math.sin(0.5 * delta);
-  return (a1 * c + b1 * s) * (a2 * c + b2 * s);
+  _twist[5] = (a1 * c + b1 * s) * (a2 * c + b2 * s);
 }
 
-function inRange(limits: LimitModel, angle: number, value: number): boolean {
+/** Whether values[i] is within the range of `angle` (the value read here, so no double crosses the call). */
+function inRange(limits: LimitModel, angle: number, values: Float64Array, i: number): boolean {
   const r = limits.ranges[limits.rangeOfAngle[angle]];
+  const value = values[i];
   return value >= r.min && value <= r.max;
 }
+
+/** [d, current elbow] in, γ at index 2 out (chooseElbowInto). */
+const _elbowIo = new Float64Array(3);
 
 /**
  * Fills `family` for the solve of `ik` (target, articulator, wrist, mode; the elevation is not
@@ -122,7 +138,11 @@ export function feasibleDeltaArcs(
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
   worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
-  const d = hypot3(_t[0], _t[1], _t[2]);
+  // (hypot3, chooseElbow, articulatorAtRest and inRange written out or fed through arrays: a
+  // double passed to or returned from a call V8 does not inline is boxed on the heap.)
+  const t0 = _t[0], t1 = _t[1], t2 = _t[2];
+  const dd = t0 * t0 + t1 * t1 + t2 * t2;
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(t0, t1, t2);
   // The forearm vector reads the wrist from the pose: put the requested wrist there for the
   // call, as the solve does, and give the pose back its own.
   const own0 = pose.angles[wristOffset], own1 = pose.angles[wristOffset + 1], own2 = pose.angles[wristOffset + 2];
@@ -133,9 +153,19 @@ export function feasibleDeltaArcs(
   pose.angles[wristOffset] = own0;
   pose.angles[wristOffset + 1] = own1;
   pose.angles[wristOffset + 2] = own2;
-  const gamma = chooseElbow(chain, _b, d, pose.angles[elbowIndex]);
+  _elbowIo[0] = d;
+  _elbowIo[1] = pose.angles[elbowIndex];
+  chooseElbowInto(chain, _b, _elbowIo);
+  const gamma = _elbowIo[2];
   family.gamma = gamma;
-  articulatorAtRest(chain, _b, gamma, _a0);
+  {
+    // articulatorAtRest(chain, _b, γ, _a0)
+    const c = Math.cos(gamma), sg = Math.sin(gamma);
+    const by = _b[1], bz = _b[2];
+    _a0[0] = _b[0];
+    _a0[1] = c * by + sg * bz;
+    _a0[2] = chain.upperArm - sg * by + c * bz;
+  }
   alignRotation(_a0, _ik, _rs);
   if (d > TINY) {
     _dir[0] = _t[0] / d;
@@ -149,10 +179,10 @@ export function feasibleDeltaArcs(
   const Q = multiplyQuat(family.Q, _rs, chain.childToCanonical);
 
   family.elbowAndWristOk =
-    inRange(limits, elbowIndex, gamma) &&
-    inRange(limits, wristOffset, ik.wrist[0]) &&
-    inRange(limits, wristOffset + 1, ik.wrist[1]) &&
-    inRange(limits, wristOffset + 2, ik.wrist[2]);
+    inRange(limits, elbowIndex, _elbowIo, 2) &&
+    inRange(limits, wristOffset, ik.wrist, 0) &&
+    inRange(limits, wristOffset + 1, ik.wrist, 1) &&
+    inRange(limits, wristOffset + 2, ik.wrist, 2);
 
   const s = limits.shoulder;
   // Cone: axis·(P·R_y(δ)·v) = w·R_y(δ)·v with v = Q·r, w = P⁻¹·axis.
@@ -183,19 +213,38 @@ export function feasibleDeltaArcs(
     return arcs;
   }
   setFullCircle(arcs);
-  intersectCosineCondition(arcs, family.coneA, family.coneB, family.coneC);
+  _cone[0] = family.coneA;
+  _cone[1] = family.coneB;
+  _cone[2] = family.coneC;
+  intersectCosineConditionIn(arcs, _cone);
   if (arcs.count === 0) return arcs;
 
   if ((a1 === 0 && b1 === 0) || (a2 === 0 && b2 === 0)) return arcs; // a factor ≡ 0: on the limit for every δ
   const z0 = family.twistZero0;
-  const span = wrapFrom(family.twistZero1, z0);
+  const wrapped = (family.twistZero1 - z0) % TURN; // wrapFrom(twistZero1, z0), written out
+  const span = wrapped < 0 ? wrapped + TURN : wrapped;
+  // twistProduct's factors and δ through an array (doubles passed to a call are boxed)
+  _twist[0] = a1;
+  _twist[1] = b1;
+  _twist[2] = a2;
+  _twist[3] = b2;
   if (span === 0) {
     // A double zero: the product touches 0 there and keeps one sign elsewhere.
-    if (twistProduct(a1, b1, a2, b2, z0 + Math.PI) < 0) intersectArc(arcs, z0, 0);
-  } else if (twistProduct(a1, b1, a2, b2, z0 + 0.5 * span) >= 0) {
-    intersectArc(arcs, z0, span);
+    _twist[4] = z0 + Math.PI;
+    twistProduct();
+    if (_twist[5] < 0) {
+      _arc[0] = z0;
+      _arc[1] = 0;
+      intersectArcIn(arcs, _arc);
+    }
+  } else if (((_twist[4] = z0 + 0.5 * span), twistProduct(), _twist[5] >= 0)) {
+    _arc[0] = z0;
+    _arc[1] = span;
+    intersectArcIn(arcs, _arc);
   } else {
-    intersectArc(arcs, z0 + span, TURN - span);
+    _arc[0] = z0 + span;
+    _arc[1] = TURN - span;
+    intersectArcIn(arcs, _arc);
   }
   return arcs;
 }
