@@ -24,34 +24,15 @@ import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
 const _segment = new Float64Array(6);
 const _point = new Float64Array(6);
 
-/**
- * How far the articulator lies inside the hand capsules of its own joint (metres, 0 if outside
- * all of them): the fingertip landmark at a bone's end gives the finger's radius, a pad or the
- * palm landmark (already on the skin) little or nothing.
- */
-export function articulatorSkinRadius(collision: CollisionModel, side: Side, articulator: Articulator): number {
-  const hand = collision.arms[side].hand;
-  let depth = 0;
-  const o = articulator.offset;
-  for (let k = 0; k < 3; k++) _point[k] = _point[k + 3] = o[k];
-  for (let i = 0; i < hand.length; i++) {
-    const c = collision.capsules[hand[i]];
-    if (c.joint !== articulator.joint) continue;
-    for (let k = 0; k < 3; k++) {
-      _segment[k] = c.a[k];
-      _segment[k + 3] = c.b[k];
-    }
-    segmentDistanceSquared(_segment, 0, _point, 0);
-    depth = Math.max(depth, c.radius - Math.sqrt(segmentResult[0]));
-  }
-  return depth;
-}
+/** The depth found by `deepestHandCapsule` (metres; −Infinity when the joint has no hand capsule). */
+const _depth = new Float64Array(1);
 
 /**
- * The hand capsule that carries the articulator (of its joint, the one it lies deepest in, or, if
- * outside all of them, the nearest): what rests on the body at a contact. −1 if its joint has none.
+ * Of the hand capsules of the articulator's joint, the one it lies deepest in (or, outside all of
+ * them, the nearest), its depth in `_depth[0]`; −1 if the joint has none. Allocation-free: the
+ * playback evaluator asks at every contact frame.
  */
-export function articulatorCapsule(collision: CollisionModel, side: Side, articulator: Articulator): number {
+function deepestHandCapsule(collision: CollisionModel, side: Side, articulator: Articulator): number {
   const hand = collision.arms[side].hand;
   let best = -1, bestDepth = -Infinity;
   const o = articulator.offset;
@@ -70,7 +51,26 @@ export function articulatorCapsule(collision: CollisionModel, side: Side, articu
       best = hand[i];
     }
   }
+  _depth[0] = bestDepth;
   return best;
+}
+
+/**
+ * How far the articulator lies inside the hand capsules of its own joint (metres, 0 if outside
+ * all of them): the fingertip landmark at a bone's end gives the finger's radius, a pad or the
+ * palm landmark (already on the skin) little or nothing.
+ */
+export function articulatorSkinRadius(collision: CollisionModel, side: Side, articulator: Articulator): number {
+  deepestHandCapsule(collision, side, articulator);
+  return Math.max(0, _depth[0]);
+}
+
+/**
+ * The hand capsule that carries the articulator (of its joint, the one it lies deepest in, or, if
+ * outside all of them, the nearest): what rests on the body at a contact. −1 if its joint has none.
+ */
+export function articulatorCapsule(collision: CollisionModel, side: Side, articulator: Articulator): number {
+  return deepestHandCapsule(collision, side, articulator);
 }
 
 const placements = new WeakMap<CollisionModel, CapsulePlacement>();
