@@ -189,13 +189,14 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   ik.articulator = arm.articulator;
   ik.mode = arm.mode;
   copy3(ik.target, target);
+  // Reported with or without avoidance, so a penetration report of this frame can leave it out.
+  const excused = onContact ? articulatorCapsule(collisionModelOf(ev.model), side, arm.articulator) : -1;
+  ev.avoidance.excused[side] = excused;
   if (ev.options.collisions === "avoid") {
     const a = ev.avoidance;
     const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
     const collision = collisionModelOf(ev.model);
-    const excused = onContact ? articulatorCapsule(collision, side, arm.articulator) : -1;
     avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
-    a.excused[side] = excused;
     ik.elevation = _choice[0];
     a.elevation[side] = _choice[0];
     a.time[side] = ev.time;
@@ -262,7 +263,7 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
   writeMix(pose, track.dofs, ev.endA, ev.endB);
   // Between the ends the mix is on neither contact: nothing of the hand rests on the body.
   const on = s === 0 ? armA : s === 1 ? armB : null;
-  ev.avoidance.excused[side] = on?.contact && ev.options.collisions === "avoid" ? articulatorCapsule(collisionModelOf(ev.model), side, on.articulator) : -1;
+  ev.avoidance.excused[side] = on?.contact ? articulatorCapsule(collisionModelOf(ev.model), side, on.articulator) : -1;
 }
 
 /** Key `k`'s arm below the collar (the collar keeps this frame's value), solved onto its contact if any; copied to `out`. */

@@ -33,6 +33,8 @@ export interface PenetrationMark {
  * the animation plays from (as playback does: the keys do not carry it, and the IK targets are in
  * the world).
  */
+const _resting = new Int32Array(2);
+
 export function penetrationMarks(animation: Animation, playModel: BodyModel, model: BodyModel, shown: Pose, duration: number, fps: number): PenetrationMark[] {
   if (!(duration > 0) || !(fps > 0)) return [];
   // The shown body takes the played pose as is when it has the same degrees of freedom (an avatar's model does).
@@ -46,7 +48,10 @@ export function penetrationMarks(animation: Animation, playModel: BodyModel, mod
   for (let frame = 0; frame <= frames; frame += step) {
     const time = frame / fps;
     evaluate(animation, time, pose, evaluator);
-    const worst = penetrations(model, pose, fk)[0];
+    // A hand capsule resting on a contact is left out against the body (a fingertip on the lips is not a penetration).
+    _resting[0] = evaluator.avoidance.excused.left;
+    _resting[1] = evaluator.avoidance.excused.right;
+    const worst = penetrations(model, pose, fk, undefined, _resting)[0];
     if (worst && worst.depth > MARK_DEPTH_MM) marks.push({ frame, time, depth: worst.depth, a: worst.a, b: worst.b });
   }
   return marks;
