@@ -72,12 +72,19 @@ function restPositions(model: BodyModel): Vec3[] {
 /**
  * A capsule's fitted shape, replacing what the landmarks give (`fitCapsules` makes these from a
  * mesh): radius in metres, ends in the capsule's joint frame. Same capsules, same joints, same
- * pairs, so every consumer works unchanged.
+ * pairs, so every consumer works unchanged; an added capsule (`like`) joins the body or its arm
+ * and every pair its part has.
  */
 export interface CapsuleOverride {
   readonly radius?: number;
   readonly a?: ReadonlyVec3;
   readonly b?: ReadonlyVec3;
+  /**
+   * For a name the model does not have: a capsule added beside the named one (same joint, part
+   * and side; `a`, `b` and `radius` required), after every built capsule — so the built
+   * capsules keep their indices (e.g. `face` beside `head` for an avatar's fitted head).
+   */
+  readonly like?: string;
 }
 
 /** Overrides by capsule name (`chest`, `head`, `rightForearm`, …). */
@@ -205,6 +212,21 @@ export function createCollisionModel(model: BodyModel, overrides: CollisionOverr
       }
     }
     arms[side] = { upperArm, forearm, palm, hand: Int32Array.from(hand), joints: new Int32Array(0) };
+  }
+
+  // Capsules added by the overrides (a fitted avatar's face), after the built ones.
+  if (overrides) {
+    for (const [name, f] of Object.entries(overrides)) {
+      if (!f.like || capsules.some((c) => c.name === name)) continue;
+      const base = capsules.find((c) => c.name === f.like);
+      if (!base || !f.a || !f.b || !(f.radius !== undefined && Number.isFinite(f.radius) && f.radius > 0)) continue;
+      const o = rest[base.joint];
+      add(name, base.part, base.side, base.joint, [f.a[0] + o[0], f.a[1] + o[1], f.a[2] + o[2]], [f.b[0] + o[0], f.b[1] + o[1], f.b[2] + o[2]], f.radius);
+      if (base.side !== "center") {
+        const arm = arms[base.side];
+        if (base.part === "hand" || base.part === "finger") arms[base.side] = { ...arm, hand: Int32Array.from([...arm.hand, capsules.length - 1]) };
+      }
+    }
   }
 
   // Pairs: every arm capsule against the torso, neck and head, and the two arms against each other.

@@ -1,31 +1,56 @@
 /**
- * Fitting the collision capsules to a mesh: each capsule's radius from the skin vertices of the
- * joint it hangs on (the vertices that joint's bone moves most), so that the capsule covers a
- * stated share of them. The capsules keep their axes (the landmark-built ends) and their
- * topology; only the radius changes, returned as `CollisionOverrides` for `createCollisionModel`
- * / `setCollisionOverrides`, with the fit before and after.
+ * Fitting the collision capsules to a mesh, returned as `CollisionOverrides` for
+ * `createCollisionModel` / `setCollisionOverrides`, with the fit before and after
+ * (`measureCapsuleFit`: share inside, gap, overshoot).
  *
- * Which vertices count: those of the capsule's joint within `reach` × the landmark-built radius of
- * its axis. Farther ones belong to what the capsule does not model — the legs and a skirt under the
- * hips, hair on the head, a sleeve — and would otherwise blow the radius up. The radius is then the
- * `percentile` of the counted vertices' distances from the axis segment: that share of them lies
- * inside the capsule, the rest outside by at most the reported gap.
+ * Which vertices count for a capsule: those of its joint (the vertices that joint's bone moves
+ * most) within `reach` × the landmark-built radius of its axis — farther ones are legs and a skirt
+ * under the hips, hair, a sleeve — and, for the torso, no farther sideways than the landmark-built
+ * capsule's end, which is set so that the hanging arm clears it (what lies beyond is shoulder and
+ * arm), and no lower than the hips joint (below are the seat and the legs, which the model does
+ * not have).
  *
- * Measures (mm, per capsule, over the counted vertices): *gap* — the farthest a vertex lies outside
- * the capsule (the capsule too thin there); *overshoot* — the farthest the capsule's surface stands
- * out of the skin, as seen from the vertex nearest its axis (the capsule too thick there).
+ * **Criterion: the least overshoot that covers the share `percentile` (default 95 %) of the
+ * counted vertices**, per capsule or, where several capsules model one round-less shape, per
+ * union. For a capsule with a given axis the least radius covering a share is that percentile of
+ * the vertices' distances from the axis, and a thinner capsule stands out of the skin less, so:
+ *
+ * - *a single capsule* (neck, upper arm, forearm, palm, each finger bone; the torso and head too
+ *   with `shapes: false`): its axis stays the landmark-built one (joint → next joint) and its radius
+ *   is the percentile of the counted vertices' distances from it;
+ * - *the torso* (its four horizontal capsules, shaped): a flattish torso is not round in section,
+ *   so each capsule's axis is put through the middle of its slice — height and depth the middle of
+ *   the central `percentile` of its vertices' heights and depths — with radius half that depth plus
+ *   an inflation s, and lateral ends inset by the radius from the landmark-built outer extreme (what
+ *   clears the hanging arm. A capsule as deep as the torso is also that tall, so the top and bottom
+ *   ones stand out above the shoulders' line and below the hips (the overshoot the table states). s ≥ 0 is the least (bisection, to 0.1 mm) for which the union of
+ *   the four covers the share of all the torso's counted vertices (one s for the four); it fills the
+ *   grooves between the capsules. A half depth is the thinnest radius that reaches the front and
+ *   back, so the overshoot there is s.
+ * - *the head* (shaped): a head is narrower than it is deep or tall, so it becomes two capsules of
+ *   one radius, half the head's width (the central `percentile` of its vertices' sideways
+ *   positions) plus s: `head`, vertical through the middle of its depth, and `face` (added beside
+ *   it), front to back through the middle of its height, their ends inset by the half width from
+ *   the extremes (the central `percentile` of the vertices' heights and depths); s the least for
+ *   which their union covers the share of the head's counted vertices. The inflation thickens the
+ *   cross where a narrow head is deep and tall at once (its diagonals).
+ *
+ * Both searches are monotone: with the outer extent fixed, a capsule with a larger radius contains
+ * the thinner one. A part whose counted vertices are too few (under 8) is left as it is.
  */
 import { FieldError } from "../fieldError.ts";
-import type { ReadonlyVec3 } from "../math/vec3.ts";
-import type { CollisionModel, CollisionOverrides, CollisionPart } from "./bodyCollisionModel.ts";
+import type { CollisionModel, CollisionOverrides, CollisionPart, CapsuleOverride } from "./bodyCollisionModel.ts";
+import { type CapsuleMeasure, type CapsuleShape, type RestFrames, axisDistance, measureCapsuleFit, toLocal, unionCoverage, worldEnds } from "./capsuleFitMeasure.ts";
 
 export interface FitCapsulesOptions {
-  /** Share of the counted vertices the fitted capsule covers, (0, 1]; default 0.95. */
+  /** Share of the counted vertices the fitted capsules cover, (0, 1]; default 0.95. */
   readonly percentile?: number;
   /** Vertices farther than this × the landmark-built radius from the axis are not counted; default 2. */
   readonly reach?: number;
   /** Parts whose capsules are fitted; default all. */
   readonly parts?: readonly CollisionPart[];
+  /** Shape the torso and head (axes and ends from the vertices, a face capsule); false: radii only. Default true. */
+  readonly shapes?: boolean;
 }
 
 export interface CapsuleFit {
@@ -33,85 +58,226 @@ export interface CapsuleFit {
   readonly part: CollisionPart;
   /** Vertices counted. */
   readonly vertices: number;
-  /** Metres: the landmark-built radius and the fitted one. */
+  /** Metres: the landmark-built radius (NaN for an added capsule) and the fitted one. */
   readonly radius: number;
   readonly fittedRadius: number;
-  /** mm, landmark-built capsule: farthest vertex outside, deepest overshoot. */
+  /** Share inside its group's union, gap and overshoot (mm), landmark-built (NaN for an added capsule). */
+  readonly inside: number;
   readonly gap: number;
   readonly overshoot: number;
-  /** mm, fitted capsule. */
+  /** The same, fitted. */
+  readonly fittedInside: number;
   readonly fittedGap: number;
   readonly fittedOvershoot: number;
 }
 
 export interface CapsulesFit {
   readonly overrides: CollisionOverrides;
-  /** One row per fitted capsule (a capsule whose joint has no counted vertex is left as it is). */
+  /** One row per fitted capsule (a capsule whose joint has too few counted vertices is left as it is). */
   readonly fit: readonly CapsuleFit[];
 }
 
-/** World transforms of the joints in the mesh's rest (FK of the rest pose). */
-export interface RestFrames {
-  readonly worldPosition: readonly ReadonlyVec3[];
-  /** Quaternions [x, y, z, w]. */
-  readonly worldRotation: readonly ArrayLike<number>[];
-}
-
 const MIN_RADIUS = 1e-3;
+const MIN_VERTICES = 8;
 
 /**
- * Fits the radii of `collision`'s capsules to `vertices`: per joint index, rest world positions
- * of the skin vertices that joint moves most (flat xyz), with the joints placed by `frames`.
+ * The counted vertices of each capsule of the landmark-built `collision` (see the module comment),
+ * world xyz at rest, by capsule name; `face` gets the head's. `lateralLimit: false` keeps the
+ * torso's vertices beyond its ends: the skin its overshoot is measured against.
+ */
+export function countedVertices(collision: CollisionModel, frames: RestFrames, vertices: readonly (ArrayLike<number> | undefined)[], reach = 2, lateralLimit = true): Map<string, Float64Array> {
+  const ends = worldEnds(collision.capsules, frames);
+  const local = new Float64Array(3);
+  const out = new Map<string, Float64Array>();
+  const pelvis = collision.capsules.find((c) => c.name === "pelvis");
+  for (const c of collision.capsules) {
+    const pts = vertices[c.joint];
+    if (!pts) continue;
+    const limit = reach * c.radius;
+    const lateral = 0.5 * Math.abs(c.b[0] - c.a[0]) + c.radius;
+    const centre = 0.5 * (c.a[0] + c.b[0]);
+    const kept: number[] = [];
+    for (let i = 0; i + 2 < pts.length; i += 3) {
+      const x = pts[i], y = pts[i + 1], z = pts[i + 2];
+      if (axisDistance(ends, 6 * c.index, x, y, z) > limit) continue;
+      if (c.part === "torso") {
+        toLocal(frames, c.joint, x, y, z, local);
+        if (lateralLimit && Math.abs(local[0] - centre) > lateral) continue;
+        if (pelvis) {
+          toLocal(frames, pelvis.joint, x, y, z, local);
+          if (local[1] < 0) continue;
+        }
+      }
+      kept.push(x, y, z);
+    }
+    if (kept.length > 0) out.set(c.name, Float64Array.from(kept));
+  }
+  const head = out.get("head");
+  if (head) out.set("face", head);
+  return out;
+}
+
+/**
+ * Fits `collision`'s capsules (landmark-built) to `vertices`: per joint index, rest world
+ * positions of the skin vertices that joint moves most (flat xyz), with the joints placed by `frames`.
  */
 export function fitCapsules(collision: CollisionModel, frames: RestFrames, vertices: readonly (ArrayLike<number> | undefined)[], options: FitCapsulesOptions = {}): CapsulesFit {
   const percentile = options.percentile ?? 0.95;
   const reach = options.reach ?? 2;
+  const shapes = options.shapes ?? true;
   if (!(percentile > 0 && percentile <= 1)) throw new FieldError("percentile", `expected a share in (0, 1], got ${percentile}`);
   if (!(reach > 0 && Number.isFinite(reach))) throw new FieldError("reach", `expected a positive factor, got ${reach}`);
-  const overrides: Record<string, { radius: number }> = {};
-  const fit: CapsuleFit[] = [];
+  const fitted = (part: CollisionPart) => !options.parts || options.parts.includes(part);
+  const counted = countedVertices(collision, frames, vertices, reach);
+  const skin = countedVertices(collision, frames, vertices, reach, false);
+  const overrides: Record<string, CapsuleOverride> = {};
+  const shaped = (part: CollisionPart) => shapes && (part === "torso" || part === "head");
+
+  // Single capsules: the radius is the percentile of the distances from the landmark-built axis.
+  const ends = worldEnds(collision.capsules, frames);
   for (const c of collision.capsules) {
-    if (options.parts && !options.parts.includes(c.part)) continue;
-    const pts = vertices[c.joint];
-    if (!pts || pts.length < 3) continue;
-    const p = frames.worldPosition[c.joint], q = frames.worldRotation[c.joint];
-    const limit = reach * c.radius;
+    if (!fitted(c.part) || shaped(c.part)) continue;
+    const pts = counted.get(c.name);
+    if (!pts || pts.length < 3 * MIN_VERTICES) continue;
     const d: number[] = [];
-    for (let i = 0; i + 2 < pts.length; i += 3) {
-      const e = distanceToAxis(pts[i] - p[0], pts[i + 1] - p[1], pts[i + 2] - p[2], q, c.a, c.b);
-      if (e <= limit) d.push(e);
-    }
-    if (d.length === 0) continue;
+    for (let i = 0; i + 2 < pts.length; i += 3) d.push(axisDistance(ends, 6 * c.index, pts[i], pts[i + 1], pts[i + 2]));
     d.sort((x, y) => x - y);
-    const fitted = Math.max(MIN_RADIUS, d[Math.min(d.length - 1, Math.ceil(percentile * d.length) - 1)]);
-    const near = d[0], far = d[d.length - 1];
-    overrides[c.name] = { radius: fitted };
+    overrides[c.name] = { radius: Math.max(MIN_RADIUS, d[Math.min(d.length - 1, Math.ceil(percentile * d.length) - 1)]) };
+  }
+  if (shapes && fitted("torso")) Object.assign(overrides, fitTorso(collision, frames, counted, percentile));
+  if (shapes && fitted("head")) Object.assign(overrides, fitHead(collision, frames, counted, percentile));
+
+  // The fit, before and after.
+  const after = applyOverrides(collision.capsules, overrides);
+  const before = measureCapsuleFit(collision.capsules, frames, counted, skin);
+  const now = measureCapsuleFit(after, frames, counted, skin);
+  const fit: CapsuleFit[] = [];
+  for (const r of now) {
+    if (!overrides[r.name]) continue;
+    const b = before.find((x) => x.name === r.name);
+    const c = collision.capsules.find((x) => x.name === r.name);
     fit.push({
-      name: c.name,
-      part: c.part,
-      vertices: d.length,
-      radius: c.radius,
-      fittedRadius: fitted,
-      gap: 1000 * Math.max(0, far - c.radius),
-      overshoot: 1000 * Math.max(0, c.radius - near),
-      fittedGap: 1000 * Math.max(0, far - fitted),
-      fittedOvershoot: 1000 * Math.max(0, fitted - near),
+      name: r.name,
+      part: r.part,
+      vertices: r.vertices,
+      radius: c ? c.radius : Number.NaN,
+      fittedRadius: after.find((x) => x.name === r.name)!.radius,
+      inside: b ? b.inside : Number.NaN,
+      gap: b ? b.gap : Number.NaN,
+      overshoot: b ? b.overshoot : Number.NaN,
+      fittedInside: r.inside,
+      fittedGap: r.gap,
+      fittedOvershoot: r.overshoot,
     });
   }
   return { overrides, fit };
 }
 
-/** Distance of world offset (x, y, z) from the joint, turned into the joint's frame, to segment a–b. */
-function distanceToAxis(x: number, y: number, z: number, q: ArrayLike<number>, a: ReadonlyVec3, b: ReadonlyVec3): number {
-  // v = q⁻¹ · (x, y, z): with t = 2·(−q⃗) × v, v' = v + w·t + (−q⃗) × t.
-  const qx = -q[0], qy = -q[1], qz = -q[2], qw = q[3];
-  const tx = 2 * (qy * z - qz * y), ty = 2 * (qz * x - qx * z), tz = 2 * (qx * y - qy * x);
-  const vx = x + qw * tx + (qy * tz - qz * ty);
-  const vy = y + qw * ty + (qz * tx - qx * tz);
-  const vz = z + qw * tz + (qx * ty - qy * tx);
-  const ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
-  const wx = vx - a[0], wy = vy - a[1], wz = vz - a[2];
-  const uu = ux * ux + uy * uy + uz * uz;
-  const s = uu > 0 ? Math.min(1, Math.max(0, (wx * ux + wy * uy + wz * uz) / uu)) : 0;
-  return Math.hypot(wx - s * ux, wy - s * uy, wz - s * uz);
+/** The capsules with `overrides` applied (added ones after), as `createCollisionModel` builds them. */
+export function applyOverrides(capsules: readonly CapsuleShape[], overrides: CollisionOverrides): CapsuleShape[] {
+  const out: CapsuleShape[] = capsules.map((c) => {
+    const f = overrides[c.name];
+    return f ? { ...c, a: f.a ?? c.a, b: f.b ?? c.b, radius: f.radius ?? c.radius } : c;
+  });
+  for (const [name, f] of Object.entries(overrides)) {
+    const base = f.like ? capsules.find((c) => c.name === f.like) : undefined;
+    if (!base || !f.a || !f.b || f.radius === undefined || capsules.some((c) => c.name === name)) continue;
+    out.push({ name, part: base.part, side: base.side, joint: base.joint, a: f.a, b: f.b, radius: f.radius });
+  }
+  return out;
+}
+
+/** The central `share` of the values: [low, high] (quantiles (1 − share)/2 and (1 + share)/2). */
+function central(values: number[], share: number): [number, number] {
+  values.sort((x, y) => x - y);
+  const q = (f: number) => values[Math.min(values.length - 1, Math.max(0, Math.round(f * (values.length - 1))))];
+  return [q((1 - share) / 2), q((1 + share) / 2)];
+}
+
+/** Joint-frame coordinates of world points. */
+function localPoints(frames: RestFrames, joint: number, pts: ArrayLike<number>): Float64Array {
+  const out = new Float64Array(pts.length);
+  for (let i = 0; i + 2 < pts.length; i += 3) toLocal(frames, joint, pts[i], pts[i + 1], pts[i + 2], out, i);
+  return out;
+}
+
+const axis = (pts: Float64Array, k: number) => {
+  const v: number[] = [];
+  for (let i = k; i < pts.length; i += 3) v.push(pts[i]);
+  return v;
+};
+
+/** Least s in [0, hi] (to 0.1 mm) for which `covers(s)`; `hi` if none. */
+function leastInflation(hi: number, covers: (s: number) => boolean): number {
+  if (covers(0)) return 0;
+  if (!covers(hi)) return hi;
+  let lo = 0;
+  while (hi - lo > 1e-4) {
+    const mid = 0.5 * (lo + hi);
+    if (covers(mid)) hi = mid;
+    else lo = mid;
+  }
+  return hi;
+}
+
+function fitTorso(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, share: number): Record<string, CapsuleOverride> {
+  const torso = collision.capsules.filter((c) => c.part === "torso" && (counted.get(c.name)?.length ?? 0) >= 3 * MIN_VERTICES);
+  if (torso.length === 0) return {};
+  const slices = torso.map((c) => {
+    const pts = localPoints(frames, c.joint, counted.get(c.name)!);
+    const centre = 0.5 * (c.a[0] + c.b[0]);
+    const [y0, y1] = central(axis(pts, 1), share);
+    const [z0, z1] = central(axis(pts, 2), share);
+    const outer = 0.5 * Math.abs(c.b[0] - c.a[0]) + c.radius;
+    return { c, centre, y: 0.5 * (y0 + y1), z: 0.5 * (z0 + z1), half: Math.max(MIN_RADIUS, 0.5 * (z1 - z0)), outer };
+  });
+  const shapeAt = (s: number): Record<string, CapsuleOverride> => {
+    const o: Record<string, CapsuleOverride> = {};
+    for (const t of slices) {
+      const r = t.half + s;
+      const e = Math.max(0, t.outer - r);
+      o[t.c.name] = { radius: r, a: [t.centre - e, t.y, t.z], b: [t.centre + e, t.y, t.z] };
+    }
+    return o;
+  };
+  const all: number[] = [];
+  for (const t of slices) for (const v of counted.get(t.c.name)!) all.push(v);
+  const covers = (s: number) => {
+    const caps = applyOverrides(collision.capsules, shapeAt(s));
+    return unionCoverage(all, caps, worldEnds(caps, frames), torso.map((c) => c.index)) >= share;
+  };
+  return shapeAt(leastInflation(0.3, covers));
+}
+
+function fitHead(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, share: number): Record<string, CapsuleOverride> {
+  const head = collision.capsules.find((c) => c.name === "head");
+  const world = counted.get("head");
+  if (!head || !world || world.length < 3 * MIN_VERTICES) return {};
+  const pts = localPoints(frames, head.joint, world);
+  const [x0, x1] = central(axis(pts, 0), share);
+  const [y0, y1] = central(axis(pts, 1), share);
+  const [z0, z1] = central(axis(pts, 2), share);
+  const xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1), zc = 0.5 * (z0 + z1);
+  const width = Math.max(MIN_RADIUS, 0.5 * (x1 - x0));
+  const inset = (lo: number, hi: number, r: number): [number, number] => (hi - lo > 2 * r ? [lo + r, hi - r] : [0.5 * (lo + hi), 0.5 * (lo + hi)]);
+  // The ends are set for the radius of half the width; the inflation only thickens (so the search is monotone).
+  const [ya, yb] = inset(y0, y1, width);
+  const [za, zb] = inset(z0, z1, width);
+  const shapeAt = (s: number): Record<string, CapsuleOverride> => {
+    const r = width + s;
+    return { head: { radius: r, a: [xc, ya, zc], b: [xc, yb, zc] }, face: { like: "head", radius: r, a: [xc, yc, za], b: [xc, yc, zb] } };
+  };
+  const covers = (s: number) => {
+    const caps = applyOverrides(collision.capsules, shapeAt(s));
+    return unionCoverage(world, caps, worldEnds(caps, frames), [head.index, caps.length - 1]) >= share;
+  };
+  return shapeAt(leastInflation(0.2, covers));
+}
+
+/**
+ * The fit of `capsules` (any model: built with or without overrides) to the mesh, over the
+ * vertices counted for the landmark-built `landmark` (so that two fits are measured alike).
+ */
+export function measureCollisionFit(landmark: CollisionModel, capsules: readonly CapsuleShape[], frames: RestFrames, vertices: readonly (ArrayLike<number> | undefined)[], reach = 2): CapsuleMeasure[] {
+  return measureCapsuleFit(capsules, frames, countedVertices(landmark, frames, vertices, reach), countedVertices(landmark, frames, vertices, reach, false));
 }

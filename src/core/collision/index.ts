@@ -5,4 +5,5 @@ export * from "./penetrations.ts";
 export * from "./collisionFreeElevation.ts";
 export * from "./skinContact.ts";
 export * from "./avoidingElevation.ts";
+export * from "./capsuleFitMeasure.ts";
 export * from "./fitCapsules.ts";

@@ -1,17 +1,17 @@
 /**
  * An avatar's collision capsules fitted to its mesh: the vertices `measureAvatar` grouped by the
  * bone that moves them most, placed in the joints' frames at the avatar's rest (FK of
- * `restPose`), and `fitCapsules` on the landmark-built capsules. Fitted by default: the neck,
- * head, upper arms, forearms and palms. The finger capsules stay landmark-built, because the
- * fingertip contacts (`skinContact`) are taken on them; so do the torso's, because a horizontal
- * round capsule fitted alone to its slice of a flat torso (the slice's top and bottom edges far
- * from its axis) stands 100–180 mm out of the front and back (measured on the test avatars): the
- * torso needs a fit of the union of its four capsules, not done yet.
+ * `restPose`), and `fitCapsules` on the landmark-built capsules (its criterion: the least
+ * overshoot covering 95 % of the counted vertices). Every part is fitted: the torso's four
+ * capsules and the head (with an added `face` capsule) shaped to the mesh, the neck, arms, palms
+ * and finger bones by radius.
  */
 import { type AvatarModel, type AvatarSkeleton, type BoneName, createFkData, forwardKinematics } from "../../core/index.ts";
 import { type CapsulesFit, type FitCapsulesOptions, createCollisionModel, fitCapsules } from "../../core/collision/index.ts";
 
-export const AVATAR_FIT_PARTS = ["neck", "head", "upperArm", "forearm", "hand"] as const;
+export const AVATAR_FIT_PARTS = ["torso", "neck", "head", "upperArm", "forearm", "hand", "finger"] as const;
+/** What session 3 fitted (radii only, no torso or fingers): the "before" of docs/collision.md. */
+export const RADIUS_ONLY_FIT = { parts: ["neck", "head", "upperArm", "forearm", "hand"], shapes: false } as const;
 
 export function avatarCollisionFit(avatar: AvatarModel, skeleton: AvatarSkeleton, options: FitCapsulesOptions = {}): CapsulesFit {
   const model = avatar.model;
