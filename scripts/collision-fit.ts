@@ -4,15 +4,22 @@
  * signed distance of the outer skin from the union of the torso, neck and head capsules, in mm — positive: the skin
  * lies outside the capsules there (a gap, the model too thin), negative: inside (the capsules stand
  * out of the skin). `npx tsx scripts/collision-fit.ts [stature]`. What docs/collision.md states.
+ *
+ * `npx tsx scripts/collision-fit.ts --write-docs`: the per-capsule fit table (share inside, gap,
+ * overshoot; `measureCollisionFit`) for the default figure and the VRM 1.0, VRM 0.x and Mixamo
+ * test avatars — landmark-built, radius-only fit (session 3) and the fit `readAvatar` applies —
+ * written into docs/collision.md between its `collision-fit-table` markers.
  */
+import { readFileSync, writeFileSync } from "node:fs";
 import * as THREE from "three";
 import { Figure } from "../src/app/scene/figure.ts";
 import { skinnedPositions } from "../src/app/scene/figure/surfaceDistance.ts";
 import { createBodyModel } from "../src/core/bodyModel.ts";
 import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
 import { createPose } from "../src/core/pose.ts";
-import { type CapsuleFit, type CollisionModel, collisionModelOf, createCapsulePlacement, createCollisionModel, fitCapsules, placeCapsules, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
-import { AVATAR_FIT_PARTS } from "../src/formats/avatar/avatarCollisionFit.ts";
+import { type CapsuleFit, type CapsuleMeasure, type CollisionModel, applyOverrides, collisionModelOf, createCapsulePlacement, createCollisionModel, fitCapsules, measureCollisionFit, placeCapsules, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
+import { AVATAR_FIT_PARTS, RADIUS_ONLY_FIT, avatarCollisionFit, readAvatar } from "../src/formats/avatar/index.ts";
+import { AVATAR_FIXTURES, writeAvatarFile } from "../test/fixtures/avatars.ts";
 
 export interface FitRow {
   readonly group: string;
@@ -28,8 +35,15 @@ export interface FitRow {
  * `avatarCollisionFit` fits; each mesh's vertices to the joint that owns it), and the fit per
  * capsule. Not applied to the default figure: its collision model stays landmark-built.
  */
-export function fittedFigureCollision(stature = 1.75): { collision: CollisionModel; fit: readonly CapsuleFit[] } {
+export function fittedFigureCollision(stature = 1.75, options: { parts?: readonly string[]; shapes?: boolean } = { parts: AVATAR_FIT_PARTS }): { collision: CollisionModel; fit: readonly CapsuleFit[]; vertices: number[][] } {
   const { model, fk, figure } = figureAtRest(stature);
+  const vertices = figureVertices(model, figure);
+  const { overrides, fit } = fitCapsules(createCollisionModel(model, null), fk, vertices, options as never);
+  return { collision: createCollisionModel(model, overrides), fit, vertices };
+}
+
+/** The figure's skinned vertices at rest, by the joint that owns each mesh. */
+function figureVertices(model: ReturnType<typeof createBodyModel>, figure: Figure): number[][] {
   const vertices: number[][] = model.joints.map(() => []);
   for (const mesh of figure.pickables) {
     if (!(mesh instanceof THREE.SkinnedMesh) || !mesh.geometry.index) continue;
@@ -37,8 +51,67 @@ export function fittedFigureCollision(stature = 1.75): { collision: CollisionMod
     const j = mesh.userData.joint as number;
     for (const v of new Set<number>(Array.from(mesh.geometry.index.array))) vertices[j].push(w[3 * v], w[3 * v + 1], w[3 * v + 2]);
   }
-  const { overrides, fit } = fitCapsules(createCollisionModel(model, null), fk, vertices, { parts: AVATAR_FIT_PARTS });
-  return { collision: createCollisionModel(model, overrides), fit };
+  return vertices;
+}
+
+interface FitTable {
+  readonly title: string;
+  /** Per capsule: landmark-built, radius-only fit, fitted now. */
+  readonly rows: readonly (readonly [CapsuleMeasure | undefined, CapsuleMeasure | undefined, CapsuleMeasure])[];
+}
+
+/** The default figure's fit (not applied to it) and each test avatar's (what `readAvatar` applies). */
+export async function fitTables(): Promise<FitTable[]> {
+  const tables: FitTable[] = [];
+  const compare = (title: string, landmark: CollisionModel, frames: Parameters<typeof measureCollisionFit>[2], vertices: readonly (ArrayLike<number> | undefined)[], previous: CollisionModel["capsules"] | ReturnType<typeof applyOverrides>, now: ReturnType<typeof applyOverrides>) => {
+    const m0 = measureCollisionFit(landmark, landmark.capsules, frames, vertices);
+    const m1 = measureCollisionFit(landmark, previous, frames, vertices);
+    const m2 = measureCollisionFit(landmark, now, frames, vertices);
+    tables.push({ title, rows: m2.map((r) => [m0.find((x) => x.name === r.name), m1.find((x) => x.name === r.name), r] as const) });
+  };
+  {
+    const { model, fk, figure } = figureAtRest(1.75);
+    const landmark = createCollisionModel(model, null);
+    const vertices = figureVertices(model, figure);
+    const prev = fitCapsules(landmark, fk, vertices, RADIUS_ONLY_FIT as never);
+    const now = fitCapsules(landmark, fk, vertices);
+    compare("default figure, 1.75 m (fitted, not applied: it keeps the landmark-built capsules)", landmark, fk, vertices, applyOverrides(landmark.capsules, prev.overrides), applyOverrides(landmark.capsules, now.overrides));
+  }
+  for (const [key, title] of [["vrm1", "VRM 1.0 test avatar (`vrm1`, T-pose, 1.75 m)"], ["vrm0", "VRM 0.x test avatar (`vrm0`, facing −Z, 1.6 m, no upperChest)"], ["mixamo", "Mixamo test avatar (`mixamo`, centimetres, A-pose, 1.75 m)"]] as const) {
+    const f = AVATAR_FIXTURES[key];
+    const file = await readAvatar(await writeAvatarFile(f), `${f.name}.${f.format === "glb" ? "glb" : "vrm"}`);
+    const model = file.avatar.model;
+    const fk = forwardKinematics(model, file.avatar.restPose, createFkData(model));
+    const landmark = createCollisionModel(model, null);
+    const vertices = model.joints.map((j) => file.skeleton.mesh?.[j.name]);
+    const prev = avatarCollisionFit(file.avatar, file.skeleton, RADIUS_ONLY_FIT as never);
+    compare(title, landmark, fk, vertices, applyOverrides(landmark.capsules, prev.overrides), applyOverrides(landmark.capsules, file.collisionFit.overrides));
+  }
+  return tables;
+}
+
+/** The tables as markdown: the left and right capsules of a kind merged (the worse of the two). */
+export function fitMarkdown(tables: readonly FitTable[]): string {
+  const out: string[] = [];
+  const f = (v: number | undefined, d = 1) => (v === undefined ? "—" : v.toFixed(d));
+  for (const t of tables) {
+    out.push(`**${t.title}**`, "", "| capsule | vertices | inside, % | gap, mm | overshoot, mm |", "| --- | --- | --- | --- | --- |");
+    const merged = new Map<string, (typeof t.rows)[number][]>();
+    for (const row of t.rows) {
+      const name = row[2].name.replace(/^(left|right)/, "");
+      merged.set(name, [...(merged.get(name) ?? []), row]);
+    }
+    for (const [name, rows] of merged) {
+      const worst = (k: number, key: "gap" | "overshoot" | "inside") => {
+        const v = rows.map((r) => r[k]?.[key]).filter((x): x is number => x !== undefined);
+        return v.length === 0 ? undefined : key === "inside" ? 100 * Math.min(...v) : Math.max(...v);
+      };
+      const three = (key: "gap" | "overshoot" | "inside") => `${f(worst(0, key))} / ${f(worst(1, key))} / **${f(worst(2, key))}**`;
+      out.push(`| ${rows.length > 1 ? `${name} (worse side)` : name} | ${rows[0][2].vertices} | ${three("inside")} | ${three("gap")} | ${three("overshoot")} |`);
+    }
+    out.push("");
+  }
+  return out.join("\n");
 }
 
 function figureAtRest(stature: number) {
@@ -129,7 +202,16 @@ export function collisionFit(stature = 1.75, fitted = false): FitRow[] {
   return rows;
 }
 
-if (process.argv[1]?.endsWith("collision-fit.ts")) {
+if (process.argv[1]?.endsWith("collision-fit.ts") && process.argv.includes("--write-docs")) {
+  const md = fitMarkdown(await fitTables());
+  const path = new URL("../docs/collision.md", import.meta.url);
+  const doc = readFileSync(path, "utf8");
+  const begin = "<!-- collision-fit-table: generated by `npx tsx scripts/collision-fit.ts --write-docs` -->", end = "<!-- /collision-fit-table -->";
+  const i = doc.indexOf(begin), j = doc.indexOf(end);
+  if (i < 0 || j < i) throw new Error("docs/collision.md: collision-fit-table markers not found");
+  writeFileSync(path, doc.slice(0, i + begin.length) + "\n" + md + "\n" + doc.slice(j));
+  console.log(md);
+} else if (process.argv[1]?.endsWith("collision-fit.ts")) {
   const stature = Number(process.argv.find((a, i) => i >= 2 && !a.startsWith("--")) ?? 1.75);
   const fitted = process.argv.includes("--fitted");
   if (fitted) {
