@@ -1,17 +1,39 @@
 /**
  * The avatar's collision capsules fitted to its mesh (src/formats/avatar/avatarCollisionFit.ts,
- * src/core/collision/fitCapsules.ts), on three generated test avatars (test/fixtures/avatars.ts:
- * T-pose 1.75 m, A-pose 1.95 m with long arms, 1.2 m child). The mesh vertices are checked against
- * the capsules `collisionModelOf` places at the avatar's rest, independently of the fit's report.
- * Bounds are the measured figures rounded up to 0.1 mm.
+ * src/core/collision/fitCapsules.ts), on the generated test avatars (test/fixtures/avatars.ts:
+ * VRM 1.0 T-pose 1.75 m, VRM 0.x facing −Z 1.6 m without upperChest, Mixamo in centimetres in
+ * A-pose, 1.2 m child). Coverage is checked against the capsules `collisionModelOf` places at the
+ * avatar's rest (the model every consumer uses), by segment distance, independently of the fit's
+ * own report. Bounds are the measured figures rounded up to 0.1 mm (overshoot, gap) or down to
+ * 0.1 % (coverage); the fit's criterion is 95 % of the counted vertices inside.
  */
+import fc from "fast-check";
 import { beforeAll, describe, expect, it } from "vitest";
-import { type BoneName, createFkData } from "../src/core/index.ts";
-import { type CollisionModel, collisionModelOf, createCapsulePlacement, createCollisionModel, fitCapsules, placeCapsulesFromPose, segmentDistanceSquared, segmentResult } from "../src/core/collision/index.ts";
-import { type AvatarFile, AVATAR_FIT_PARTS, readAvatar } from "../src/formats/avatar/index.ts";
+import { type BoneName, clonePose, createArmChain, createArmIk, createArticulator, createElevationIntervals, createFkData, forwardKinematics, solveArm } from "../src/core/index.ts";
+import {
+  type CapsuleShape,
+  type CollisionModel,
+  applyOverrides,
+  capsuleDepth,
+  collisionModelOf,
+  countedVertices,
+  createCapsulePlacement,
+  createCollisionModel,
+  feasibleElevationOutside,
+  fitCapsules,
+  measureCollisionFit,
+  penetrations,
+  placeCapsules,
+  placeCapsulesFromPose,
+  segmentDistanceSquared,
+  segmentResult,
+} from "../src/core/collision/index.ts";
+import { type AvatarFile, RADIUS_ONLY_FIT, avatarCollisionFit, readAvatar } from "../src/formats/avatar/index.ts";
 import { AVATAR_FIXTURES, writeAvatarFile } from "./fixtures/avatars.ts";
+import { intervalsContain } from "./support/limits.ts";
 
-const KEYS = ["vrm1", "tall", "child"] as const;
+const KEYS = ["vrm1", "vrm0", "mixamo", "child"] as const;
+type Key = (typeof KEYS)[number];
 const files = new Map<string, AvatarFile>();
 
 beforeAll(async () => {
@@ -21,71 +43,199 @@ beforeAll(async () => {
   }
 }, 120_000);
 
-/** Per fitted capsule, the mesh vertices of its joint (within twice the landmark radius): the share inside and the farthest outside/inside, mm. */
-function measure(file: AvatarFile, collision: CollisionModel, landmark: CollisionModel) {
+function setup(key: Key) {
+  const file = files.get(key)!;
   const model = file.avatar.model;
-  const fk = createFkData(model);
-  const placed = placeCapsulesFromPose(model, collision, file.avatar.restPose, fk, createCapsulePlacement(collision));
+  const fk = forwardKinematics(model, file.avatar.restPose, createFkData(model));
+  const landmark = createCollisionModel(model, null);
+  const vertices = model.joints.map((j) => file.skeleton.mesh?.[j.name as BoneName]);
+  return { file, model, fk, landmark, vertices, counted: countedVertices(landmark, fk, vertices) };
+}
+
+/** Share of `names`' counted vertices inside the union of `names`' capsules of `collision`, placed by FK at rest. */
+function coverage(key: Key, collision: CollisionModel, names: readonly string[]): number {
+  const { file, model, counted } = setup(key);
+  const placed = placeCapsulesFromPose(model, collision, file.avatar.restPose, createFkData(model), createCapsulePlacement(collision));
+  const members = collision.capsules.filter((c) => names.includes(c.name));
+  expect(members.length).toBe(names.length);
   const point = new Float64Array(6);
-  const rows: { name: string; inside: number; gap: number; overshoot: number }[] = [];
-  for (const c of collision.capsules) {
-    if (!(AVATAR_FIT_PARTS as readonly string[]).includes(c.part)) continue;
-    const pts = file.skeleton.mesh?.[model.joints[c.joint].name as BoneName];
-    if (!pts) continue;
-    let n = 0, inside = 0, gap = 0, near = Infinity;
+  let n = 0, inside = 0;
+  const seen = new Set<ArrayLike<number>>();
+  for (const name of names) {
+    const pts = counted.get(name);
+    if (!pts || seen.has(pts)) continue;
+    seen.add(pts);
     for (let i = 0; i < pts.length; i += 3) {
       point[0] = point[3] = pts[i];
       point[1] = point[4] = pts[i + 1];
       point[2] = point[5] = pts[i + 2];
-      segmentDistanceSquared(placed.ends, 6 * c.index, point, 0);
-      const d = Math.sqrt(segmentResult[0]);
-      if (d > 2 * landmark.capsules[c.index].radius) continue;
       n++;
-      if (d <= c.radius + 1e-9) inside++;
-      gap = Math.max(gap, d - c.radius);
-      near = Math.min(near, d);
+      if (
+        members.some((c) => {
+          segmentDistanceSquared(placed.ends, 6 * c.index, point, 0);
+          return Math.sqrt(segmentResult[0]) <= c.radius + 1e-9;
+        })
+      )
+        inside++;
     }
-    rows.push({ name: c.name, inside: inside / n, gap: 1000 * gap, overshoot: 1000 * (c.radius - near) });
   }
-  return rows;
+  return inside / n;
+}
+
+const TORSO = ["chest", "waist", "abdomen", "pelvis"];
+const FINGERS = ["Thumb", "Index", "Middle", "Ring", "Little"].flatMap((f) => (f === "Thumb" ? ["Metacarpal", "Proximal", "Distal"] : ["Proximal", "Intermediate", "Distal"]).map((b) => `${f}${b}`));
+
+function worst(rows: readonly { name: string; overshoot: number; gap: number }[], pick: (name: string) => boolean, key: "overshoot" | "gap") {
+  return Math.max(...rows.filter((r) => pick(r.name)).map((r) => r[key]));
 }
 
 describe("collision capsules fitted to an avatar's mesh", () => {
-  // Measured (mm): largest gap fitted / landmark-built, largest fitted overshoot — over the neck, head, arms and palms.
-  const bounds = { vrm1: [9.0, 21.3, 55.1], tall: [10.0, 23.8, 61.7], child: [6.2, 14.6, 37.8] } as const;
+  // Measured (mm): worst overshoot landmark-built / radius-only fit / fitted, for the torso and the head (head + face);
+  // fingers: worst gap landmark-built → fitted, worst fitted overshoot.
+  const bounds: Record<Key, { torso: [number, number, number]; head: [number, number, number]; fingerGap: [number, number]; fingerOvershoot: number }> = {
+    vrm1: { torso: [74.6, 74.6, 47.0], head: [42.6, 55.0, 15.7], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
+    vrm0: { torso: [65.0, 65.0, 52.4], head: [39.0, 50.3, 14.3], fingerGap: [3.7, 0], fingerOvershoot: 6.9 },
+    mixamo: { torso: [78.0, 78.0, 47.0], head: [42.9, 55.3, 15.6], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
+    child: { torso: [51.1, 51.1, 32.3], head: [29.2, 37.7, 10.8], fingerGap: [2.7, 0], fingerOvershoot: 5.2 },
+  };
 
   for (const key of KEYS) {
-    it(`${key}: collisionModelOf(avatar.model) is the fitted model; 95 % of each capsule's vertices inside, none more than ${bounds[key][0]} mm outside (landmark-built: ${bounds[key][1]} mm), overshoot at most ${bounds[key][2]} mm`, () => {
-      const file = files.get(key)!;
-      const model = file.avatar.model;
+    it(`${key}: the fitted torso, head + face and each finger bone cover ≥ 95 % of their vertices; torso and head overshoot less than landmark-built and radius-only`, () => {
+      const { file, model, fk, landmark, vertices } = setup(key);
       const fitted = collisionModelOf(model);
-      const landmark = createCollisionModel(model, null);
-      for (const r of file.collisionFit.fit) expect(fitted.capsules.find((c) => c.name === r.name)!.radius).toBe(r.fittedRadius);
-      const after = measure(file, fitted, landmark);
-      const before = measure(file, landmark, landmark);
-      expect(after.length).toBe(8);
-      const max = (rows: typeof after, k: "gap" | "overshoot") => Math.max(...rows.map((r) => r[k]));
-      for (const r of after) expect(r.inside, r.name).toBeGreaterThanOrEqual(0.95);
-      console.log(key, max(after, "gap").toFixed(2), max(before, "gap").toFixed(2), max(after, "overshoot").toFixed(2), max(before, "overshoot").toFixed(2), Math.min(...before.map((r) => r.inside)).toFixed(3));
-      expect(max(after, "gap")).toBeLessThanOrEqual(bounds[key][0]);
-      expect(max(before, "gap")).toBeGreaterThan(bounds[key][1] - 0.1);
-      expect(max(after, "overshoot")).toBeLessThanOrEqual(bounds[key][2]);
+      expect(fitted.capsules.length).toBe(landmark.capsules.length + 1);
+      const torso = TORSO.filter((n) => landmark.capsules.some((c) => c.name === n));
+      const covers = { torso: coverage(key, fitted, torso), head: coverage(key, fitted, ["head", "face"]) };
+      const fingers = (["left", "right"] as const).flatMap((s) => FINGERS.map((f) => coverage(key, fitted, [`${s}${f}`])));
+      const before = { torso: coverage(key, landmark, torso), head: coverage(key, landmark, ["head"]), fingers: Math.min(...(["left", "right"] as const).flatMap((s) => FINGERS.map((f) => coverage(key, landmark, [`${s}${f}`])))) };
+      expect(covers.torso).toBeGreaterThanOrEqual(0.95);
+      expect(covers.head).toBeGreaterThanOrEqual(0.95);
+      expect(Math.min(...fingers)).toBeGreaterThanOrEqual(0.95);
+      // The landmark-built capsules do not: they leave a fifth or more of each outside.
+      expect(before.torso).toBeLessThan(0.8);
+      expect(before.head).toBeLessThan(0.8);
+      expect(before.fingers).toBeLessThan(0.8);
+
+      const prev = avatarCollisionFit(file.avatar, file.skeleton, RADIUS_ONLY_FIT as never);
+      const m0 = measureCollisionFit(landmark, landmark.capsules, fk, vertices);
+      const m1 = measureCollisionFit(landmark, applyOverrides(landmark.capsules, prev.overrides), fk, vertices);
+      const m2 = measureCollisionFit(landmark, fitted.capsules as readonly CapsuleShape[], fk, vertices);
+      const isTorso = (n: string) => TORSO.includes(n), isHead = (n: string) => n === "head" || n === "face", isFinger = (n: string) => FINGERS.some((f) => n.endsWith(f));
+      const o = { torso: [m0, m1, m2].map((m) => worst(m, isTorso, "overshoot")), head: [m0, m1, m2].map((m) => worst(m, isHead, "overshoot")) };
+      const fingerGap = [worst(m0, isFinger, "gap"), worst(m2, isFinger, "gap")], fingerOvershoot = worst(m2, isFinger, "overshoot");
+      console.log(key, JSON.stringify({ covers, before, o, fingerGap, fingerOvershoot }));
+      expect(o.torso[2]).toBeLessThan(o.torso[0]);
+      expect(o.torso[2]).toBeLessThan(o.torso[1]);
+      expect(o.head[2]).toBeLessThan(o.head[0]);
+      expect(o.head[2]).toBeLessThan(o.head[1]);
+      expect(fingerGap[1]).toBeLessThan(fingerGap[0]);
+      const b = bounds[key];
+      expect(o.torso[0]).toBeGreaterThan(b.torso[0] - 0.1);
+      expect(o.torso[1]).toBeGreaterThan(b.torso[1] - 0.1);
+      expect(o.torso[2]).toBeLessThanOrEqual(b.torso[2] + 0.05);
+      expect(o.head[0]).toBeGreaterThan(b.head[0] - 0.1);
+      expect(o.head[1]).toBeGreaterThan(b.head[1] - 0.1);
+      expect(o.head[2]).toBeLessThanOrEqual(b.head[2] + 0.05);
+      expect(fingerGap[0]).toBeGreaterThan(b.fingerGap[0] - 0.1);
+      expect(fingerGap[1]).toBeLessThanOrEqual(b.fingerGap[1] + 0.05);
+      // A box finger: the radius that covers its corners stands out of its faces (landmark-built: ≤ 6.1 mm, but 9–71 % inside).
+      expect(fingerOvershoot).toBeLessThanOrEqual(b.fingerOvershoot + 0.05);
       // The report states the same fit.
-      expect(Math.max(...file.collisionFit.fit.map((r) => r.fittedGap))).toBeCloseTo(max(after, "gap"), 6);
-      // The landmark-built capsules leave the palm's and head's skin well outside: some capsule has fewer than 95 % inside.
-      expect(Math.min(...before.map((r) => r.inside))).toBeLessThan(0.95);
+      for (const r of file.collisionFit.fit) {
+        const m = m2.find((x) => x.name === r.name)!;
+        expect(r.fittedOvershoot).toBeCloseTo(m.overshoot, 9);
+        expect(r.fittedGap).toBeCloseTo(m.gap, 9);
+      }
     });
   }
 
-  it("fitCollision: false keeps the landmark-built capsules; the torso and fingers are never fitted", async () => {
+  it("fitCollision: false gives the unfitted model (no face capsule, landmark-built ends and radii)", async () => {
     const f = AVATAR_FIXTURES.vrm1;
     const file = await readAvatar(await writeAvatarFile(f), `${f.name}.vrm`, { fitCollision: false });
     const landmark = createCollisionModel(file.avatar.model, null);
-    expect(collisionModelOf(file.avatar.model).capsules.map((c) => c.radius)).toEqual(landmark.capsules.map((c) => c.radius));
-    expect(file.collisionFit.fit.map((r) => r.name).sort()).toEqual(["head", "leftForearm", "leftPalm", "leftUpperArm", "neck", "rightForearm", "rightPalm", "rightUpperArm"]);
+    const used = collisionModelOf(file.avatar.model);
+    expect(used.capsules.length).toBe(42);
+    expect(used.capsules.map((c) => [c.name, Array.from(c.a), Array.from(c.b), c.radius])).toEqual(landmark.capsules.map((c) => [c.name, Array.from(c.a), Array.from(c.b), c.radius]));
+    // The fit is still reported: every part, the face added.
+    const names = file.collisionFit.fit.map((r) => r.name);
+    for (const n of ["chest", "pelvis", "neck", "head", "face", "rightUpperArm", "leftPalm", "rightIndexDistal", "leftThumbMetacarpal"]) expect(names).toContain(n);
   }, 60_000);
 
-  it("fitCapsules: the radius is the percentile of the counted distances; vertices beyond reach are ignored; a bad percentile is refused naming it", () => {
+  it("the added face capsule is in the body, in the arms' pairs, and reported by penetrations", () => {
+    const { file, model } = setup("vrm1");
+    const collision = collisionModelOf(model);
+    const face = collision.capsules.find((c) => c.name === "face")!;
+    expect(face.index).toBe(42);
+    expect(face.part).toBe("head");
+    expect(Array.from(collision.body)).toContain(face.index);
+    const paired = new Set<number>();
+    for (let k = 0; k < collision.pairs.length; k += 2) if (collision.pairs[k + 1] === face.index) paired.add(collision.pairs[k]);
+    for (const side of ["left", "right"] as const) for (const i of [collision.arms[side].upperArm, collision.arms[side].forearm, ...collision.arms[side].hand]) expect(paired.has(i)).toBe(true);
+    // The right index tip put at the face capsule's front: reported against "face".
+    const fk = createFkData(model);
+    const placed = placeCapsules(collision, forwardKinematics(model, file.avatar.restPose, fk), createCapsulePlacement(collision));
+    const front = [placed.ends[6 * face.index + 3], placed.ends[6 * face.index + 4], placed.ends[6 * face.index + 5] + face.radius - 0.01];
+    const chain = createArmChain(model, "right");
+    const ik = createArmIk("right", createArticulator(model, "right", "rightIndexTip"));
+    ik.target.set(front);
+    const pose = clonePose(file.avatar.restPose);
+    solveArm(model, chain, pose, fk, ik);
+    const hits = penetrations(model, pose, fk);
+    expect(hits.some((h) => h.b === "face")).toBe(true);
+  });
+
+  it("collision-free elevation on the fitted avatar (43 capsules) agrees with a 0.05° brute-force grid except within 1e-6 rad of the ends (seed 169)", () => {
+    const { file, model } = setup("vrm1");
+    const collision = collisionModelOf(model);
+    const placement = createCapsulePlacement(collision);
+    const fk = createFkData(model);
+    const chain = createArmChain(model, "right");
+    const face = collision.capsules.find((c) => c.name === "face")!.index;
+    let faceOnly = 0;
+    const offset = fc.double({ min: -0.15, max: 0.15, noNaN: true });
+    fc.assert(
+      fc.property(fc.constantFrom("chin", "mouth", "forehead", "rightCheek", "sternum"), fc.tuple(offset, offset, offset), (landmark, d) => {
+        const pose = clonePose(file.avatar.restPose);
+        forwardKinematics(model, pose, fk);
+        const p = fk.landmarkPosition[model.landmarkIndex.get(landmark)!];
+        const ik = createArmIk("right", createArticulator(model, "right", "rightIndexTip"));
+        for (let k = 0; k < 3; k++) ik.target[k] = p[k] + d[k];
+        const set = createElevationIntervals();
+        feasibleElevationOutside(model, chain, pose, fk, ik, set, { limits: false });
+        let mismatches = 0;
+        for (let k = 0; k < 7200; k++) {
+          const e = (-180 + 0.05 * k) * (Math.PI / 180);
+          let near = false;
+          for (let i = 0; i < set.count; i++) if (Math.abs(e - set.from[i]) <= 1e-6 || Math.abs(e - set.to[i]) <= 1e-6) near = true;
+          if (near) continue;
+          ik.elevation = e;
+          solveArm(model, chain, pose, fk, ik);
+          forwardKinematics(model, pose, fk);
+          placeCapsules(collision, fk, placement);
+          const arm = collision.arms.right;
+          let blocked = false, byFace = false, byOther = false;
+          for (const i of [arm.upperArm, arm.forearm]) {
+            for (const j of collision.body) {
+              if (capsuleDepth(collision, placement, i, j) > 0) {
+                blocked = true;
+                if (j === face) byFace = true;
+                else byOther = true;
+              }
+            }
+          }
+          if (byFace && !byOther) faceOnly++;
+          if (!blocked !== intervalsContain(set, e)) mismatches++;
+        }
+        expect(mismatches).toBe(0);
+      }),
+      { seed: 169, numRuns: 8 },
+    );
+    console.log(`fitted avatar: ${faceOnly} grid points blocked by the face capsule alone`);
+    // The face capsule takes part: some elevations are blocked by it alone (180 measured).
+    expect(faceOnly).toBeGreaterThanOrEqual(180);
+  });
+
+  it("fitCapsules: a single capsule's radius is the percentile of the counted distances; vertices beyond reach are ignored; a bad percentile is refused naming it", () => {
     const model = files.get("vrm1")!.avatar.model;
     const collision = createCollisionModel(model, null);
     const neck = collision.capsules.find((c) => c.name === "neck")!;
@@ -106,6 +256,7 @@ describe("collision capsules fitted to an avatar's mesh", () => {
     expect(overrides.neck.radius).toBeCloseTo(neck.radius + 0.009, 12);
     expect(fit[0].fittedGap).toBeCloseTo(1, 9);
     expect(fit[0].gap).toBeCloseTo(10, 9);
+    expect(fit[0].fittedInside).toBeCloseTo(0.9, 12);
     expect(() => fitCapsules(collision, fk, vertices, { percentile: 0 })).toThrow(/percentile/);
   });
 });
