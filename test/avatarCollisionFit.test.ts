@@ -93,10 +93,10 @@ describe("collision capsules fitted to an avatar's mesh", () => {
   // Measured (mm): worst overshoot landmark-built / radius-only fit / fitted, for the torso and the head (head + face);
   // fingers: worst gap landmark-built → fitted, worst fitted overshoot.
   const bounds: Record<Key, { torso: [number, number, number]; head: [number, number, number]; fingerGap: [number, number]; fingerOvershoot: number }> = {
-    vrm1: { torso: [74.6, 74.6, 47.0], head: [42.6, 55.0, 15.7], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
-    vrm0: { torso: [65.0, 65.0, 52.4], head: [39.0, 50.3, 14.3], fingerGap: [3.7, 0], fingerOvershoot: 6.9 },
-    mixamo: { torso: [78.0, 78.0, 47.0], head: [42.9, 55.3, 15.6], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
-    child: { torso: [51.1, 51.1, 32.3], head: [29.2, 37.7, 10.8], fingerGap: [2.7, 0], fingerOvershoot: 5.2 },
+    vrm1: { torso: [74.6, 74.6, 35.1], head: [42.6, 55.0, 15.7], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
+    vrm0: { torso: [65.0, 65.0, 49.5], head: [39.0, 50.3, 14.3], fingerGap: [3.7, 0], fingerOvershoot: 6.9 },
+    mixamo: { torso: [78.0, 78.0, 40.9], head: [42.9, 55.3, 15.6], fingerGap: [4.0, 0], fingerOvershoot: 7.5 },
+    child: { torso: [51.1, 51.1, 24.1], head: [29.2, 37.7, 10.8], fingerGap: [2.7, 0], fingerOvershoot: 5.2 },
   };
 
   for (const key of KEYS) {

@@ -21,12 +21,13 @@
  * - *the torso* (its four horizontal capsules, shaped): a flattish torso is not round in section,
  *   so each capsule's axis is put through the middle of its slice — height and depth the middle of
  *   the central `percentile` of its vertices' heights and depths — with radius half that depth plus
- *   an inflation s, and lateral ends inset by the radius from the landmark-built outer extreme (what
- *   clears the hanging arm. A capsule as deep as the torso is also that tall, so the top and bottom
- *   ones stand out above the shoulders' line and below the hips (the overshoot the table states). s ≥ 0 is the least (bisection, to 0.1 mm) for which the union of
- *   the four covers the share of all the torso's counted vertices (one s for the four); it fills the
- *   grooves between the capsules. A half depth is the thinnest radius that reaches the front and
- *   back, so the overshoot there is s.
+ *   an inflation s (one for the four), and lateral ends inset by the radius from the landmark-built
+ *   outer extreme (what clears the hanging arm). s ≥ 0 is the least (bisection, to 0.1 mm) for
+ *   which the union of the four covers the share of all the torso's counted vertices; it fills
+ *   the grooves between the capsules. A capsule as deep as the torso is also that tall, so the top
+ *   and bottom ones stand out above the shoulders' line and below the hips: their axes are moved
+ *   inwards by k × what would stop that (k = 0, ⅛, …, 1, each with its own least s), and the k
+ *   whose fit has the least overshoot (`measureCapsuleFit`) is taken.
  * - *the head* (shaped): a head is narrower than it is deep or tall, so it becomes two capsules of
  *   one radius, half the head's width (the central `percentile` of its vertices' sideways
  *   positions) plus s: `head`, vertical through the middle of its depth, and `face` (added beside
@@ -144,7 +145,7 @@ export function fitCapsules(collision: CollisionModel, frames: RestFrames, verti
     d.sort((x, y) => x - y);
     overrides[c.name] = { radius: Math.max(MIN_RADIUS, d[Math.min(d.length - 1, Math.ceil(percentile * d.length) - 1)]) };
   }
-  if (shapes && fitted("torso")) Object.assign(overrides, fitTorso(collision, frames, counted, percentile));
+  if (shapes && fitted("torso")) Object.assign(overrides, fitTorso(collision, frames, counted, skin, percentile));
   if (shapes && fitted("head")) Object.assign(overrides, fitHead(collision, frames, counted, percentile));
 
   // The fit, before and after.
@@ -220,7 +221,7 @@ function leastInflation(hi: number, covers: (s: number) => boolean): number {
   return hi;
 }
 
-function fitTorso(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, share: number): Record<string, CapsuleOverride> {
+function fitTorso(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, skin: ReadonlyMap<string, Float64Array>, share: number): Record<string, CapsuleOverride> {
   const torso = collision.capsules.filter((c) => c.part === "torso" && (counted.get(c.name)?.length ?? 0) >= 3 * MIN_VERTICES);
   if (torso.length === 0) return {};
   const slices = torso.map((c) => {
@@ -229,24 +230,45 @@ function fitTorso(collision: CollisionModel, frames: RestFrames, counted: Readon
     const [y0, y1] = central(axis(pts, 1), share);
     const [z0, z1] = central(axis(pts, 2), share);
     const outer = 0.5 * Math.abs(c.b[0] - c.a[0]) + c.radius;
-    return { c, centre, y: 0.5 * (y0 + y1), z: 0.5 * (z0 + z1), half: Math.max(MIN_RADIUS, 0.5 * (z1 - z0)), outer };
+    const half = Math.max(MIN_RADIUS, 0.5 * (z1 - z0));
+    return { c, centre, y0, y1, y: 0.5 * (y0 + y1), z: 0.5 * (z0 + z1), half, outer, height: frames.worldPosition[c.joint][1] + 0.5 * (y0 + y1) };
   });
-  const shapeAt = (s: number): Record<string, CapsuleOverride> => {
+  const top = slices.reduce((m, t) => (t.height > m.height ? t : m));
+  const bottom = slices.reduce((m, t) => (t.height < m.height ? t : m));
+  // k: how far the top (bottom) capsule's axis is moved from its slice's middle towards where a
+  // capsule of half the depth would not stand out above (below) the slice, 0..1.
+  const shapeAt = (k: number, s: number): Record<string, CapsuleOverride> => {
     const o: Record<string, CapsuleOverride> = {};
     for (const t of slices) {
       const r = t.half + s;
       const e = Math.max(0, t.outer - r);
-      o[t.c.name] = { radius: r, a: [t.centre - e, t.y, t.z], b: [t.centre + e, t.y, t.z] };
+      let y = t.y;
+      if (slices.length > 1 && t === top) y += k * Math.min(0, t.y1 - t.half - t.y);
+      if (slices.length > 1 && t === bottom) y += k * Math.max(0, t.y0 + t.half - t.y);
+      o[t.c.name] = { radius: r, a: [t.centre - e, y, t.z], b: [t.centre + e, y, t.z] };
     }
     return o;
   };
   const all: number[] = [];
   for (const t of slices) for (const v of counted.get(t.c.name)!) all.push(v);
-  const covers = (s: number) => {
-    const caps = applyOverrides(collision.capsules, shapeAt(s));
-    return unionCoverage(all, caps, worldEnds(caps, frames), torso.map((c) => c.index)) >= share;
-  };
-  return shapeAt(leastInflation(0.3, covers));
+  const members = torso.map((c) => c.index);
+  let best: Record<string, CapsuleOverride> | null = null, bestOvershoot = Infinity;
+  for (let k = 0; k <= 1 + 1e-9; k += 0.125) {
+    const covers = (s: number) => {
+      const caps = applyOverrides(collision.capsules, shapeAt(k, s));
+      return unionCoverage(all, caps, worldEnds(caps, frames), members) >= share;
+    };
+    const s = leastInflation(0.3, covers);
+    if (k > 0 && !covers(s)) continue;
+    const shape = shapeAt(k, s);
+    const caps = applyOverrides(collision.capsules, shape).filter((c) => c.part === "torso");
+    const overshoot = Math.max(...measureCapsuleFit(caps, frames, counted, skin).map((r) => r.overshoot));
+    if (overshoot < bestOvershoot - 1e-9) {
+      best = shape;
+      bestOvershoot = overshoot;
+    }
+  }
+  return best ?? {};
 }
 
 function fitHead(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, share: number): Record<string, CapsuleOverride> {
