@@ -94,6 +94,25 @@ export async function fitTables(): Promise<FitTable[]> {
 export function fitMarkdown(tables: readonly FitTable[]): string {
   const out: string[] = [];
   const f = (v: number | undefined, d = 1) => (v === undefined ? "—" : v.toFixed(d));
+  // Summary: per mesh, the worst over the torso, the head (head + face) and the finger bones.
+  const groups: [string, (n: string) => boolean][] = [
+    ["torso", (n) => ["chest", "waist", "abdomen", "pelvis"].includes(n)],
+    ["head", (n) => n === "head" || n === "face"],
+    ["fingers", (n) => /(Thumb|Index|Middle|Ring|Little)/.test(n)],
+  ];
+  out.push("| mesh | part | least inside, % | worst gap, mm | worst overshoot, mm |", "| --- | --- | --- | --- | --- |");
+  for (const t of tables) {
+    for (const [part, pick] of groups) {
+      const rows = t.rows.filter((r) => pick(r[2].name));
+      const agg = (k: number, key: "gap" | "overshoot" | "inside") => {
+        const v = rows.map((r) => r[k]?.[key]).filter((x): x is number => x !== undefined);
+        return v.length === 0 ? undefined : key === "inside" ? 100 * Math.min(...v) : Math.max(...v);
+      };
+      const three = (key: "gap" | "overshoot" | "inside") => `${f(agg(0, key))} / ${f(agg(1, key))} / **${f(agg(2, key))}**`;
+      out.push(`| ${t.title.replace(/ \(.*$/, "")} | ${part} | ${three("inside")} | ${three("gap")} | ${three("overshoot")} |`);
+    }
+  }
+  out.push("", "(The torso's *inside* per capsule; the criterion is on the union of the four, 95 %.)", "");
   for (const t of tables) {
     out.push(`**${t.title}**`, "", "| capsule | vertices | inside, % | gap, mm | overshoot, mm |", "| --- | --- | --- | --- | --- |");
     const merged = new Map<string, (typeof t.rows)[number][]>();

@@ -12,6 +12,10 @@
  * Arms: shoulder → elbow, elbow → wrist, wrist → middle knuckle (palm), and one capsule per
  * finger bone (metacarpal, proximal, middle, distal) ending at the fingertip landmark.
  *
+ * An avatar's capsules are fitted to its mesh (`fitCapsules`, applied through
+ * `setCollisionOverrides`): the torso and head reshaped, and a `face` capsule added beside the
+ * head, after every built capsule.
+ *
  * Fit (the default 1.75 m figure, see docs/collision.md): a capsule is round in section, so the
  * head is 2 cm too deep at the sides and the torso's horizontal capsules leave shallow grooves
  * between them; the lateral ends of the torso are set so that the hanging arm just clears it.
