@@ -14,6 +14,7 @@ import {
   type CapsuleShape,
   type CollisionModel,
   applyOverrides,
+  articulatorCapsule,
   capsuleDepth,
   collisionModelOf,
   countedVertices,
@@ -89,6 +90,9 @@ function worst(rows: readonly { name: string; overshoot: number; gap: number }[]
   return Math.max(...rows.filter((r) => pick(r.name)).map((r) => r[key]));
 }
 
+/** Measured worst fitted palm overshoot, mm (radius-only fit: 34–35 mm on the adult avatars). */
+const PALM_OVERSHOOT: Record<Key, number> = { vrm1: 5.9, vrm0: 8.8, mixamo: 5.9, child: 4.0 };
+
 describe("collision capsules fitted to an avatar's mesh", () => {
   // Measured (mm): worst overshoot landmark-built / radius-only fit / fitted, for the torso and the head (head + face);
   // fingers: worst gap landmark-built → fitted, worst fitted overshoot.
@@ -103,7 +107,8 @@ describe("collision capsules fitted to an avatar's mesh", () => {
     it(`${key}: the fitted torso, head + face and each finger bone cover ≥ 95 % of their vertices; torso and head overshoot less than landmark-built and radius-only`, () => {
       const { file, model, fk, landmark, vertices } = setup(key);
       const fitted = collisionModelOf(model);
-      expect(fitted.capsules.length).toBe(landmark.capsules.length + 1);
+      // Added: the face, and beside each palm two more.
+      expect(fitted.capsules.length).toBe(landmark.capsules.length + 5);
       const torso = TORSO.filter((n) => landmark.capsules.some((c) => c.name === n));
       const covers = { torso: coverage(key, fitted, torso), head: coverage(key, fitted, ["head", "face"]) };
       const fingers = (["left", "right"] as const).flatMap((s) => FINGERS.map((f) => coverage(key, fitted, [`${s}${f}`])));
@@ -129,6 +134,14 @@ describe("collision capsules fitted to an avatar's mesh", () => {
       expect(o.head[2]).toBeLessThan(o.head[0]);
       expect(o.head[2]).toBeLessThan(o.head[1]);
       expect(fingerGap[1]).toBeLessThan(fingerGap[0]);
+      // The palm: three capsules side by side over a flat hand, ≥ 95 % inside, overshoot below both earlier fits.
+      for (const side of ["left", "right"] as const) expect(coverage(key, fitted, [`${side}Palm`, `${side}PalmRadial`, `${side}PalmUlnar`])).toBeGreaterThanOrEqual(0.95);
+      const isPalm = (n: string) => n.includes("Palm");
+      const palm = [m0, m1, m2].map((m) => worst(m, isPalm, "overshoot"));
+      console.log(key, "palm", JSON.stringify(palm));
+      expect(palm[2]).toBeLessThan(palm[0]);
+      expect(palm[2]).toBeLessThan(palm[1]);
+      expect(palm[2]).toBeLessThanOrEqual(PALM_OVERSHOOT[key] + 0.05);
       const b = bounds[key];
       expect(o.torso[0]).toBeGreaterThan(b.torso[0] - 0.1);
       expect(o.torso[1]).toBeGreaterThan(b.torso[1] - 0.1);
@@ -166,6 +179,8 @@ describe("collision capsules fitted to an avatar's mesh", () => {
     const collision = collisionModelOf(model);
     const face = collision.capsules.find((c) => c.name === "face")!;
     expect(face.index).toBe(42);
+    // The palm's added capsules are in its arm's hand list.
+    for (const side of ["left", "right"] as const) for (const edge of ["Radial", "Ulnar"]) expect(Array.from(collision.arms[side].hand)).toContain(collision.capsules.find((c) => c.name === `${side}Palm${edge}`)!.index);
     expect(face.part).toBe("head");
     expect(Array.from(collision.body)).toContain(face.index);
     const paired = new Set<number>();
@@ -184,24 +199,27 @@ describe("collision capsules fitted to an avatar's mesh", () => {
     expect(hits.some((h) => h.b === "face")).toBe(true);
   });
 
-  it("collision-free elevation on the fitted avatar (43 capsules) agrees with a 0.05° brute-force grid except within 1e-6 rad of the ends (seed 169)", () => {
+  it("collision-free elevation on the fitted avatar (47 capsules), with and without the hand, agrees with a 0.05° brute-force grid except within 1e-6 rad of the ends (seed 169)", () => {
     const { file, model } = setup("vrm1");
     const collision = collisionModelOf(model);
     const placement = createCapsulePlacement(collision);
     const fk = createFkData(model);
     const chain = createArmChain(model, "right");
     const face = collision.capsules.find((c) => c.name === "face")!.index;
-    let faceOnly = 0;
-    const offset = fc.double({ min: -0.15, max: 0.15, noNaN: true });
+    let faceOnly = 0, palmEdge = 0;
+    const edges = new Set(collision.capsules.filter((c) => c.name === "rightPalmRadial" || c.name === "rightPalmUlnar").map((c) => c.index));
+    expect(edges.size).toBe(2);
+    const offset = fc.double({ min: -0.2, max: 0.2, noNaN: true });
     fc.assert(
-      fc.property(fc.constantFrom("chin", "mouth", "forehead", "rightCheek", "sternum"), fc.tuple(offset, offset, offset), (landmark, d) => {
+      fc.property(fc.constantFrom("chin", "mouth", "forehead", "rightCheek", "sternum"), fc.tuple(offset, offset, offset), fc.boolean(), (landmark, d, withHand) => {
         const pose = clonePose(file.avatar.restPose);
         forwardKinematics(model, pose, fk);
         const p = fk.landmarkPosition[model.landmarkIndex.get(landmark)!];
         const ik = createArmIk("right", createArticulator(model, "right", "rightIndexTip"));
         for (let k = 0; k < 3; k++) ik.target[k] = p[k] + d[k];
         const set = createElevationIntervals();
-        feasibleElevationOutside(model, chain, pose, fk, ik, set, { limits: false });
+        const excused = articulatorCapsule(collision, "right", ik.articulator);
+        feasibleElevationOutside(model, chain, pose, fk, ik, set, { limits: false, hand: withHand ? { excused } : undefined });
         let mismatches = 0;
         for (let k = 0; k < 7200; k++) {
           const e = (-180 + 0.05 * k) * (Math.PI / 180);
@@ -213,26 +231,30 @@ describe("collision capsules fitted to an avatar's mesh", () => {
           forwardKinematics(model, pose, fk);
           placeCapsules(collision, fk, placement);
           const arm = collision.arms.right;
-          let blocked = false, byFace = false, byOther = false;
-          for (const i of [arm.upperArm, arm.forearm]) {
+          let blocked = false, byFace = false, byOther = false, byEdge = false;
+          const segments = withHand ? [arm.upperArm, arm.forearm, ...Array.from(arm.hand).filter((i) => i !== excused)] : [arm.upperArm, arm.forearm];
+          for (const i of segments) {
             for (const j of collision.body) {
               if (capsuleDepth(collision, placement, i, j) > 0) {
                 blocked = true;
                 if (j === face) byFace = true;
+                else if (edges.has(i)) byEdge = true;
                 else byOther = true;
               }
             }
           }
-          if (byFace && !byOther) faceOnly++;
+          if (byFace && !byOther && !byEdge) faceOnly++;
+          if (byEdge && !byOther && !byFace) palmEdge++;
           if (!blocked !== intervalsContain(set, e)) mismatches++;
         }
         expect(mismatches).toBe(0);
       }),
-      { seed: 169, numRuns: 8 },
+      { seed: 169, numRuns: 16 },
     );
-    console.log(`fitted avatar: ${faceOnly} grid points blocked by the face capsule alone`);
-    // The face capsule takes part: some elevations are blocked by it alone (180 measured).
-    expect(faceOnly).toBeGreaterThanOrEqual(180);
+    console.log(`fitted avatar: ${faceOnly} grid points blocked by the face capsule alone, ${palmEdge} by the palm's added capsules alone`);
+    // The added capsules take part: some elevations are blocked by them alone (measured 311 and 187).
+    expect(faceOnly).toBeGreaterThanOrEqual(300);
+    expect(palmEdge).toBeGreaterThanOrEqual(180);
   });
 
   it("fitCapsules: a single capsule's radius is the percentile of the counted distances; vertices beyond reach are ignored; a bad percentile is refused naming it", () => {

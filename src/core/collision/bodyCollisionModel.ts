@@ -13,8 +13,8 @@
  * finger bone (metacarpal, proximal, middle, distal) ending at the fingertip landmark.
  *
  * An avatar's capsules are fitted to its mesh (`fitCapsules`, applied through
- * `setCollisionOverrides`): the torso and head reshaped, and a `face` capsule added beside the
- * head, after every built capsule.
+ * `setCollisionOverrides`): the torso, head and palms reshaped, a `face` capsule added beside the
+ * head and two beside each palm, after every built capsule.
  *
  * Fit (the default 1.75 m figure, see docs/collision.md): a capsule is round in section, so the
  * head is 2 cm too deep at the sides and the torso's horizontal capsules leave shallow grooves

@@ -2,7 +2,8 @@
  * How well a set of collision capsules fits a mesh, per capsule (what `fitCapsules` reports and
  * docs/collision.md states). Everything in the mesh's rest, in world coordinates (metres in,
  * millimetres out). A capsule belongs to a *group*: the torso's capsules form one (`torso`), the
- * head's one (`head`: the head and, when fitted, the face capsule); every other capsule is a group
+ * head's one (`head`: the head and, when fitted, the face capsule), a palm's one (`hand`: the palm
+ * and, when fitted, the two beside it); every other capsule is a group
  * of its own. A group's *skin* is the union of its capsules' counted vertices (`countedVertices`;
  * for the torso also those beyond its lateral ends, which are not counted for coverage).
  *
@@ -49,9 +50,9 @@ export interface CapsuleMeasure {
   readonly overshoot: number;
 }
 
-/** A capsule's measuring group: `torso`, `head`, or its own name. */
+/** A capsule's measuring group: `torso`, `head`, `hand` (the palm's capsules; per side), or its own name. */
 export function capsuleGroup(c: { readonly name: string; readonly part: CollisionPart }): string {
-  return c.part === "torso" || c.part === "head" ? c.part : c.name;
+  return c.part === "torso" || c.part === "head" || c.part === "hand" ? c.part : c.name;
 }
 
 /** World point of joint-frame point v: p + q·v. */

@@ -15,7 +15,7 @@
  * union. For a capsule with a given axis the least radius covering a share is that percentile of
  * the vertices' distances from the axis, and a thinner capsule stands out of the skin less, so:
  *
- * - *a single capsule* (neck, upper arm, forearm, palm, each finger bone; the torso and head too
+ * - *a single capsule* (neck, upper arm, forearm, each finger bone; the torso, head and palm too
  *   with `shapes: false`): its axis stays the landmark-built one (joint → next joint) and its radius
  *   is the percentile of the counted vertices' distances from it;
  * - *the torso* (its four horizontal capsules, shaped): a flattish torso is not round in section,
@@ -36,7 +36,13 @@
  *   which their union covers the share of the head's counted vertices. The inflation thickens the
  *   cross where a narrow head is deep and tall at once (its diagonals).
  *
- * Both searches are monotone: with the outer extent fixed, a capsule with a larger radius contains
+ * - *the palm* (shaped): a hand is flat, so it becomes three capsules side by side along it (wrist
+ *   → knuckles): `<side>Palm` in the middle and `<side>PalmRadial` / `<side>PalmUlnar` added beside
+ *   it towards the index and the little finger, radius half the palm's thickness plus s, the outer
+ *   axes that radius in from its edges (the central `percentile` across and through it); s the
+ *   least for which the three cover the share of the palm's counted vertices.
+ *
+ * The searches are monotone: with the outer extent fixed, a capsule with a larger radius contains
  * the thinner one. A part whose counted vertices are too few (under 8) is left as it is.
  */
 import { FieldError } from "../fieldError.ts";
@@ -50,7 +56,7 @@ export interface FitCapsulesOptions {
   readonly reach?: number;
   /** Parts whose capsules are fitted; default all. */
   readonly parts?: readonly CollisionPart[];
-  /** Shape the torso and head (axes and ends from the vertices, a face capsule); false: radii only. Default true. */
+  /** Shape the torso, head and palms (axes and ends from the vertices, a face capsule, two beside each palm); false: radii only. Default true. */
   readonly shapes?: boolean;
 }
 
@@ -79,6 +85,8 @@ export interface CapsulesFit {
 }
 
 const MIN_RADIUS = 1e-3;
+/** The palm's added capsules: beside the index knuckle and beside the little finger's. */
+export const PALM_EDGES = ["Radial", "Ulnar"] as const;
 const MIN_VERTICES = 8;
 
 /**
@@ -115,6 +123,10 @@ export function countedVertices(collision: CollisionModel, frames: RestFrames, v
   }
   const head = out.get("head");
   if (head) out.set("face", head);
+  for (const side of ["left", "right"] as const) {
+    const palm = out.get(`${side}Palm`);
+    if (palm) for (const edge of PALM_EDGES) out.set(`${side}Palm${edge}`, palm);
+  }
   return out;
 }
 
@@ -132,7 +144,7 @@ export function fitCapsules(collision: CollisionModel, frames: RestFrames, verti
   const counted = countedVertices(collision, frames, vertices, reach);
   const skin = countedVertices(collision, frames, vertices, reach, false);
   const overrides: Record<string, CapsuleOverride> = {};
-  const shaped = (part: CollisionPart) => shapes && (part === "torso" || part === "head");
+  const shaped = (part: CollisionPart) => shapes && (part === "torso" || part === "head" || part === "hand");
 
   // Single capsules: the radius is the percentile of the distances from the landmark-built axis.
   const ends = worldEnds(collision.capsules, frames);
@@ -147,6 +159,7 @@ export function fitCapsules(collision: CollisionModel, frames: RestFrames, verti
   }
   if (shapes && fitted("torso")) Object.assign(overrides, fitTorso(collision, frames, counted, skin, percentile));
   if (shapes && fitted("head")) Object.assign(overrides, fitHead(collision, frames, counted, percentile));
+  if (shapes && fitted("hand")) for (const side of ["left", "right"] as const) Object.assign(overrides, fitPalm(collision, frames, counted, side, percentile));
 
   // The fit, before and after.
   const after = applyOverrides(collision.capsules, overrides);
@@ -294,6 +307,61 @@ function fitHead(collision: CollisionModel, frames: RestFrames, counted: Readonl
     return unionCoverage(world, caps, worldEnds(caps, frames), [head.index, caps.length - 1]) >= share;
   };
   return shapeAt(leastInflation(0.2, covers));
+}
+
+function fitPalm(collision: CollisionModel, frames: RestFrames, counted: ReadonlyMap<string, Float64Array>, side: "left" | "right", share: number): Record<string, CapsuleOverride> {
+  const palm = collision.capsules.find((c) => c.name === `${side}Palm`);
+  const index = collision.capsules.find((c) => c.name === `${side}IndexProximal`);
+  const little = collision.capsules.find((c) => c.name === `${side}LittleProximal`);
+  const world = counted.get(`${side}Palm`);
+  if (!palm || !index || !little || !world || world.length < 3 * MIN_VERTICES) return {};
+  const ends = worldEnds([palm], frames);
+  const a = [ends[0], ends[1], ends[2]];
+  const u = [ends[3] - a[0], ends[4] - a[1], ends[5] - a[2]];
+  const ul = Math.hypot(u[0], u[1], u[2]);
+  if (!(ul > 0)) return {};
+  for (let k = 0; k < 3; k++) u[k] /= ul;
+  // Across the palm: index knuckle → little knuckle, square to the axis; n through the palm.
+  const pi = frames.worldPosition[index.joint], pl = frames.worldPosition[little.joint];
+  const d = [pl[0] - pi[0], pl[1] - pi[1], pl[2] - pi[2]];
+  const du = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
+  const w = [d[0] - du * u[0], d[1] - du * u[1], d[2] - du * u[2]];
+  const wl = Math.hypot(w[0], w[1], w[2]);
+  if (!(wl > 0)) return {};
+  for (let k = 0; k < 3; k++) w[k] /= wl;
+  const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+  const across: number[] = [], through: number[] = [];
+  for (let i = 0; i + 2 < world.length; i += 3) {
+    const x = world[i] - a[0], y = world[i + 1] - a[1], z = world[i + 2] - a[2];
+    across.push(x * w[0] + y * w[1] + z * w[2]);
+    through.push(x * n[0] + y * n[1] + z * n[2]);
+  }
+  const [w0, w1] = central(across, share);
+  const [n0, n1] = central(through, share);
+  const half = Math.max(MIN_RADIUS, 0.5 * (n1 - n0));
+  // Three capsules side by side along the hand; the outer ones' axes half the thickness in from the edges.
+  const wc = 0.5 * (w0 + w1), nc = 0.5 * (n0 + n1);
+  const spread = Math.max(0, 0.5 * (w1 - w0) - half);
+  const end = (p: number[], off: number) => {
+    const out = new Float64Array(3);
+    toLocal(frames, palm.joint, p[0] + (wc + off) * w[0] + nc * n[0], p[1] + (wc + off) * w[1] + nc * n[1], p[2] + (wc + off) * w[2] + nc * n[2], out);
+    return [out[0], out[1], out[2]] as const;
+  };
+  const b = [ends[3], ends[4], ends[5]];
+  const shapeAt = (s: number): Record<string, CapsuleOverride> => {
+    const r = half + s;
+    return {
+      [palm.name]: { radius: r, a: end(a, 0), b: end(b, 0) },
+      [`${palm.name}${PALM_EDGES[0]}`]: { like: palm.name, radius: r, a: end(a, -spread), b: end(b, -spread) },
+      [`${palm.name}${PALM_EDGES[1]}`]: { like: palm.name, radius: r, a: end(a, spread), b: end(b, spread) },
+    };
+  };
+  const covers = (s: number) => {
+    const caps = applyOverrides(collision.capsules, shapeAt(s));
+    const members = caps.map((c, i) => (c.name.startsWith(palm.name) ? i : -1)).filter((i) => i >= 0);
+    return unionCoverage(world, caps, worldEnds(caps, frames), members) >= share;
+  };
+  return shapeAt(leastInflation(0.1, covers));
 }
 
 /**

@@ -3,8 +3,8 @@
  * bone that moves them most, placed in the joints' frames at the avatar's rest (FK of
  * `restPose`), and `fitCapsules` on the landmark-built capsules (its criterion: the least
  * overshoot covering 95 % of the counted vertices). Every part is fitted: the torso's four
- * capsules and the head (with an added `face` capsule) shaped to the mesh, the neck, arms, palms
- * and finger bones by radius.
+ * capsules, the head (with an added `face` capsule) and the palms (two capsules added beside each)
+ * shaped to the mesh, the neck, arms and finger bones by radius.
  */
 import { type AvatarModel, type AvatarSkeleton, type BoneName, createFkData, forwardKinematics } from "../../core/index.ts";
 import { type CapsulesFit, type FitCapsulesOptions, createCollisionModel, fitCapsules } from "../../core/collision/index.ts";
