@@ -94,10 +94,11 @@ export async function fitTables(): Promise<FitTable[]> {
 export function fitMarkdown(tables: readonly FitTable[]): string {
   const out: string[] = [];
   const f = (v: number | undefined, d = 1) => (v === undefined ? "—" : v.toFixed(d));
-  // Summary: per mesh, the worst over the torso, the head (head + face) and the finger bones.
+  // Summary: per mesh, the worst over the torso, the head (head + face), the palms and the finger bones.
   const groups: [string, (n: string) => boolean][] = [
     ["torso", (n) => ["chest", "waist", "abdomen", "pelvis"].includes(n)],
     ["head", (n) => n === "head" || n === "face"],
+    ["palm", (n) => n.includes("Palm")],
     ["fingers", (n) => /(Thumb|Index|Middle|Ring|Little)/.test(n)],
   ];
   out.push("| mesh | part | least inside, % | worst gap, mm | worst overshoot, mm |", "| --- | --- | --- | --- | --- |");
