@@ -41,7 +41,6 @@ import {
 import { type LimitModel, limitModelOf } from "../limits/limitModel.ts";
 import { type CollisionModel, collisionModelOf } from "./bodyCollisionModel.ts";
 import { type CapsulePlacement, createCapsulePlacement, placeCapsule } from "./capsulePlacement.ts";
-import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
 
 const TURN = 2 * Math.PI;
 /** Below this width (radians) a piece with a sign change is taken to hold one zero. */
@@ -150,32 +149,82 @@ function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData,
   }
 }
 
-// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, and in
-// `_pair` the sum of radii [0] and the bound ρmax [1] of |dg/dδ|. The doubles live in a typed array
-// (as every scalar handed between the functions below): a double in a module `let` or passed to
-// or returned from a call V8 does not inline is boxed on the heap, and this search makes
-// thousands of such steps per request.
+// The pair being searched: arm capsule ends (circle offsets o0 = 9·e0, o1 = 9·e1) and in `_pair`
+// the body capsule's axis [0, 3) (first end), [3, 6) (second − first), [6] its squared length,
+// [7] the sum of radii and [8] the bound ρmax of |dg/dδ|. The doubles live in a typed array (as
+// every scalar handed between the functions below): a double in a module `let` or passed to or
+// returned from a call V8 does not inline is boxed on the heap, and this search makes hundreds of
+// such steps per request.
 let _e0 = 0, _e1 = 0;
-const _pair = new Float64Array(2);
-const _armSegment = new Float64Array(6);
-const _bodySegment = new Float64Array(6);
-/** [δ in, g(δ) out] of `clearance`: passed through an array so that V8 boxes nothing. */
-const _g = new Float64Array(2);
+const _pair = new Float64Array(9);
+/** [δ in, g(δ) out, dg/dδ out] of `clearance`: passed through an array so that V8 boxes nothing. */
+const _g = new Float64Array(3);
 
-/** g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres). */
+/**
+ * g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres); and in
+ * _g[2] σ, the rate of change at δ of the distance between the two closest points found (the
+ * points held fixed on their segments while the arm turns; −ρmax where they coincide). The
+ * segment distance is `segmentDistanceSquared` written out, with the body segment's terms that
+ * do not depend on δ taken from `_pair`.
+ */
 function clearance(): void {
   const delta = _g[0];
   const c = Math.cos(delta), s = Math.sin(delta);
-  const C = _circles, A = _armSegment;
+  const C = _circles, P = _pair;
   const a = 9 * _e0, b = 9 * _e1;
-  A[0] = C[a] + c * C[a + 3] + s * C[a + 6];
-  A[1] = C[a + 1] + c * C[a + 4] + s * C[a + 7];
-  A[2] = C[a + 2] + c * C[a + 5] + s * C[a + 8];
-  A[3] = C[b] + c * C[b + 3] + s * C[b + 6];
-  A[4] = C[b + 1] + c * C[b + 4] + s * C[b + 7];
-  A[5] = C[b + 2] + c * C[b + 5] + s * C[b + 8];
-  segmentDistanceSquared(A, 0, _bodySegment, 0);
-  _g[1] = Math.sqrt(segmentResult[0]) - _pair[0];
+  const p0x = C[a] + c * C[a + 3] + s * C[a + 6];
+  const p0y = C[a + 1] + c * C[a + 4] + s * C[a + 7];
+  const p0z = C[a + 2] + c * C[a + 5] + s * C[a + 8];
+  const d1x = C[b] + c * C[b + 3] + s * C[b + 6] - p0x;
+  const d1y = C[b + 1] + c * C[b + 4] + s * C[b + 7] - p0y;
+  const d1z = C[b + 2] + c * C[b + 5] + s * C[b + 8] - p0z;
+  const d2x = P[3], d2y = P[4], d2z = P[5], e = P[6];
+  const rx = p0x - P[0], ry = p0y - P[1], rz = p0z - P[2];
+  const aa = d1x * d1x + d1y * d1y + d1z * d1z;
+  const f = d2x * rx + d2y * ry + d2z * rz;
+  const EPS = 1e-24;
+  let u: number, t: number;
+  if (aa <= EPS && e <= EPS) {
+    u = 0;
+    t = 0;
+  } else if (aa <= EPS) {
+    u = 0;
+    t = f / e;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+  } else {
+    const cc = d1x * rx + d1y * ry + d1z * rz;
+    if (e <= EPS) {
+      t = 0;
+      u = -cc / aa;
+      u = u < 0 ? 0 : u > 1 ? 1 : u;
+    } else {
+      const bb = d1x * d2x + d1y * d2y + d1z * d2z;
+      const denom = aa * e - bb * bb;
+      u = denom > EPS * aa * e ? (bb * f - cc * e) / denom : 0;
+      u = u < 0 ? 0 : u > 1 ? 1 : u;
+      t = (bb * u + f) / e;
+      if (t < 0) {
+        t = 0;
+        u = -cc / aa;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+      } else if (t > 1) {
+        t = 1;
+        u = (bb - cc) / aa;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+      }
+    }
+  }
+  const dx = rx + u * d1x - t * d2x, dy = ry + u * d1y - t * d2y, dz = rz + u * d1z - t * d2z;
+  const dist = Math.sqrt(dx * dx + dy * dy + dz * dz);
+  _g[1] = dist - P[7];
+  if (dist > 0) {
+    // Velocity of the arm point at u: (1 − u)·(−s·U₀ + c·V₀) + u·(−s·U₁ + c·V₁).
+    const w = 1 - u;
+    const vx = w * (c * C[a + 6] - s * C[a + 3]) + u * (c * C[b + 6] - s * C[b + 3]);
+    const vy = w * (c * C[a + 7] - s * C[a + 4]) + u * (c * C[b + 7] - s * C[b + 4]);
+    const vz = w * (c * C[a + 8] - s * C[a + 5]) + u * (c * C[b + 8] - s * C[b + 5]);
+    _g[2] = (dx * vx + dy * vy + dz * vz) / dist;
+  } else _g[2] = -P[8];
 }
 
 function clearanceAt(delta: number): number {
@@ -184,7 +233,9 @@ function clearanceAt(delta: number): number {
   return _g[1];
 }
 
-const STACK_DEPTH = 4 * 64;
+/** Entries of the search stack: [a, g(a), σ(a), b, g(b), σ(b)]. */
+const ENTRY = 6;
+const STACK_DEPTH = ENTRY * 64;
 const _stack = new Float64Array(STACK_DEPTH);
 /** Sign changes of the current pair, in increasing δ: position and whether g goes below zero there. */
 const _zeroAt = new Float64Array(64);
@@ -226,53 +277,102 @@ function refineZero(): void {
   _root[0] = 0.5 * (a + b);
 }
 
+/** Culling switches, for the tests that show each cull changes nothing (both on in use). */
+export const collisionFreeCulling = {
+  /** Skip a pair whose (h, ρ) bounds about the axis keep it apart (`pairApart`). */
+  pairs: true,
+  /** Skip a piece with both ends inside whose curvature bound keeps it inside (`staysInside`). */
+  inside: true,
+};
+
+/** [g(a), σ(a), g(b), σ(b), width] of `staysInside`. */
+const _inside = new Float64Array(5);
+
+/**
+ * Whether g < 0 on the whole piece [a, b] (both ends inside, g(a), g(b) < 0): an upper bound
+ * from each end. Held at the closest points found at a, the distance of the arm point from the
+ * body point is |x(δ)| with x moving on a circle of radius ρ ≤ ρmax (|x'| = |x''| = ρ), so
+ * |x|'' = (|x'|² − (x̂·x')²)/|x| + x̂·x'' ≤ ρ²/|x| + ρ ≤ K = ρ + ρ²/(d − ρ·w) over the piece
+ * (d = |x(a)| = g(a) + sum of radii, |x| ≥ d − ρ·|δ − a|). The axis distance is at most that
+ * distance, so g(a + τ) ≤ g(a) + σ(a)·τ + K·τ²/2, negative for τ < τa (the parabola's root); the
+ * same from b leftwards. The piece stays inside when τa + τb > w (with a margin for rounding).
+ */
+function staysInside(): boolean {
+  const L = _pair[8], R = _pair[7];
+  const ga = _inside[0], sa = _inside[1], gb = _inside[2], sb = _inside[3], w = _inside[4];
+  const da = ga + R - L * w, db = gb + R - L * w;
+  if (!(da > 0 && db > 0)) return false;
+  const Ka = L + (L * L) / da, Kb = L + (L * L) / db;
+  // Roots of g + σ·τ + K·τ²/2 = 0 (g < 0: one positive root), written without cancellation.
+  const ta = (-2 * ga) / (sa + Math.sqrt(sa * sa - 2 * Ka * ga));
+  const tb = (-2 * gb) / (-sb + Math.sqrt(sb * sb - 2 * Kb * gb));
+  return (ta + tb) * (1 - 1e-9) > w;
+}
+
 /** [from, length] of the arc `isolateZeros` searches. */
 const _arc = new Float64Array(2);
 
 /**
  * Finds every sign change of g on the arc [from, from + length] = `_arc` (see the file comment),
- * in increasing order, with L = `_pair[1]`. Returns whether g(from) < 0.
+ * in increasing order, with L = `_pair[8]`. Returns whether g(from) < 0.
  */
 function isolateZeros(): boolean {
-  const L = _pair[1], from = _arc[0], length = _arc[1];
+  const L = _pair[8], from = _arc[0], length = _arc[1];
+  const cullInside = collisionFreeCulling.inside;
   _zeroCount = 0;
   const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
   const step = length / pieces;
   const end = from + length;
   _g[0] = from;
   clearance();
-  const g0 = _g[1];
+  const g0 = _g[1], s0 = _g[2];
   let top = 0;
   // The pieces are pushed right to left, so that the stack hands them out left to right.
-  let gRight = g0; // on the whole circle g(π) = g(−π)
+  let gRight = g0, sRight = s0; // on the whole circle g(π) = g(−π)
   if (length < TURN) {
     _g[0] = end;
     clearance();
     gRight = _g[1];
+    sRight = _g[2];
   }
+  const S = _stack;
   for (let piece = pieces - 1; piece >= 0; piece--) {
     const a = from + piece * step;
     const b = piece === pieces - 1 ? end : a + step;
-    let ga = g0;
+    let ga = g0, sa = s0;
     if (piece > 0) {
       _g[0] = a;
       clearance();
       ga = _g[1];
+      sa = _g[2];
     }
-    _stack[top++] = a;
-    _stack[top++] = ga;
-    _stack[top++] = b;
-    _stack[top++] = gRight;
+    S[top] = a;
+    S[top + 1] = ga;
+    S[top + 2] = sa;
+    S[top + 3] = b;
+    S[top + 4] = gRight;
+    S[top + 5] = sRight;
+    top += ENTRY;
     gRight = ga;
+    sRight = sa;
   }
   while (top > 0) {
-    const gB = _stack[--top], b = _stack[--top], gA = _stack[--top], a = _stack[--top];
+    top -= ENTRY;
+    const a = S[top], gA = S[top + 1], sA = S[top + 2], b = S[top + 3], gB = S[top + 4], sB = S[top + 5];
     const w = b - a;
     const belowA = gA < 0, belowB = gB < 0;
     if (belowA === belowB) {
       const ma = Math.abs(gA), mb = Math.abs(gB);
       if (ma + mb > L * w || Math.min(ma, mb) > 2 * L * Math.sin(0.25 * w)) continue;
       if (w <= ISOLATION_WIDTH) continue; // a graze shallower than L·w/2: see the file comment
+      if (belowA && cullInside) {
+        _inside[0] = gA;
+        _inside[1] = sA;
+        _inside[2] = gB;
+        _inside[3] = sB;
+        _inside[4] = w;
+        if (staysInside()) continue;
+      }
     } else if (w <= ISOLATION_WIDTH) {
       if (_zeroCount < _zeroAt.length) {
         _root[0] = a;
@@ -285,19 +385,24 @@ function isolateZeros(): boolean {
       }
       continue;
     }
-    if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
+    if (top + 2 * ENTRY > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
     const m = 0.5 * (a + b);
     _g[0] = m;
     clearance();
-    const gm = _g[1];
-    _stack[top++] = m;
-    _stack[top++] = gm;
-    _stack[top++] = b;
-    _stack[top++] = gB;
-    _stack[top++] = a;
-    _stack[top++] = gA;
-    _stack[top++] = m;
-    _stack[top++] = gm;
+    const gm = _g[1], sm = _g[2];
+    S[top] = m;
+    S[top + 1] = gm;
+    S[top + 2] = sm;
+    S[top + 3] = b;
+    S[top + 4] = gB;
+    S[top + 5] = sB;
+    S[top + 6] = a;
+    S[top + 7] = gA;
+    S[top + 8] = sA;
+    S[top + 9] = m;
+    S[top + 10] = gm;
+    S[top + 11] = sm;
+    top += 2 * ENTRY;
   }
   return g0 < 0;
 }
@@ -392,14 +497,21 @@ function placementOf(collision: CollisionModel): CapsulePlacement {
   return p;
 }
 
-/** Makes (arm segment, body capsule) the current pair: its ends, `_pair` = [sum of radii, ρmax]. */
+/** Makes (arm segment, body capsule) the current pair: its ends and `_pair` (see `clearance`). */
 function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: number, body: number): void {
   _e0 = 2 * armSegment;
   _e1 = 2 * armSegment + 1;
-  _pair[0] = _armRadius[armSegment] + collision.capsules[body].radius;
-  const o = 6 * body;
-  for (let k = 0; k < 6; k++) _bodySegment[k] = ends[o + k];
-  _pair[1] = Math.max(_rho[_e0], _rho[_e1]);
+  const o = 6 * body, P = _pair;
+  P[0] = ends[o];
+  P[1] = ends[o + 1];
+  P[2] = ends[o + 2];
+  const x = ends[o + 3] - P[0], y = ends[o + 4] - P[1], z = ends[o + 5] - P[2];
+  P[3] = x;
+  P[4] = y;
+  P[5] = z;
+  P[6] = x * x + y * y + z * z;
+  P[7] = _armRadius[armSegment] + collision.capsules[body].radius;
+  P[8] = Math.max(_rho[_e0], _rho[_e1]);
 }
 
 /** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and b[j..j+3], into `_minNorm[0]`. */
@@ -483,40 +595,62 @@ function handCircles(collision: CollisionModel, placement: CapsulePlacement, han
   }
 }
 
-/**
- * Whether the current pair can never meet, whatever δ: in cylindrical coordinates about the axis
- * (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and along a segment h is
- * linear and ρ lies between the smallest distance of the segment from the axis and the larger of
- * its ends'. So the gap between the two (h, ρ) boxes bounds the distance from below.
- */
-function pairApart(): boolean {
-  if (!_axisKnown) return false;
-  const C = _circles, B = _bodySegment;
-  const h0 = _h[_e0], h1 = _h[_e1];
-  segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
-  const rMin = _minNorm[0];
-  const rMax = Math.max(_rho[_e0], _rho[_e1]);
+/** Most body capsules one check takes. */
+const MAX_BODY = 64;
+/** (h, ρ) boxes about the axis: arm segment k's [hMin, hMax, ρMin, ρMax] at 4k; body capsule i's (its index in `collision.body`) likewise at 5i, and its radius. */
+const _segmentBox = new Float64Array(4 * MAX_SEGMENTS);
+const _bodyBox = new Float64Array(5 * MAX_BODY);
+
+/** Arm segment k's (h, ρ) box, from its end circles (after `armCircles`/`handCircles`). */
+function segmentBox(k: number): void {
+  const e0 = 2 * k, e1 = e0 + 1, o = 4 * k;
+  const h0 = _h[e0], h1 = _h[e1];
+  segmentMinNorm(_circles, 9 * e0 + 3, _circles, 9 * e1 + 3);
+  _segmentBox[o] = Math.min(h0, h1);
+  _segmentBox[o + 1] = Math.max(h0, h1);
+  _segmentBox[o + 2] = _minNorm[0];
+  _segmentBox[o + 3] = Math.max(_rho[e0], _rho[e1]);
+}
+
+/** Body capsule `cap`'s (h, ρ) box about the axis and its radius, into slot i. */
+function bodyBox(collision: CollisionModel, ends: Float64Array, cap: number, i: number): void {
+  const nx = _n[0], ny = _n[1], nz = _n[2];
   let qh0 = 0, qh1 = 0;
   for (let e = 0; e < 2; e++) {
-    const o = 3 * e;
-    const x = B[o] - _shoulder[0], y = B[o + 1] - _shoulder[1], z = B[o + 2] - _shoulder[2];
-    const h = x * _n[0] + y * _n[1] + z * _n[2];
+    const o = 3 * e, q = 6 * cap + o;
+    const x = ends[q] - _shoulder[0], y = ends[q + 1] - _shoulder[1], z = ends[q + 2] - _shoulder[2];
+    const h = x * nx + y * ny + z * nz;
     if (e === 0) qh0 = h;
     else qh1 = h;
-    _perp[o] = x - h * _n[0];
-    _perp[o + 1] = y - h * _n[1];
-    _perp[o + 2] = z - h * _n[2];
+    _perp[o] = x - h * nx;
+    _perp[o + 1] = y - h * ny;
+    _perp[o + 2] = z - h * nz;
   }
   segmentMinNorm(_perp, 0, _perp, 3);
-  const qMin = _minNorm[0];
-  // The ends' own norms (segmentMinNorm of a point with itself).
+  const o = 5 * i;
+  _bodyBox[o + 4] = collision.capsules[cap].radius;
+  _bodyBox[o] = Math.min(qh0, qh1);
+  _bodyBox[o + 1] = Math.max(qh0, qh1);
+  _bodyBox[o + 2] = _minNorm[0];
+  // The ends' own norms.
   const q0 = Math.sqrt(_perp[0] * _perp[0] + _perp[1] * _perp[1] + _perp[2] * _perp[2]);
   const q1 = Math.sqrt(_perp[3] * _perp[3] + _perp[4] * _perp[4] + _perp[5] * _perp[5]);
-  const qMax = Math.max(q0, q1);
+  _bodyBox[o + 3] = Math.max(q0, q1);
+}
+
+/**
+ * Whether arm segment k and body capsule slot i can never meet, whatever δ: in cylindrical
+ * coordinates about the axis (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and
+ * along a segment h is linear and ρ lies between the smallest distance of the segment from the
+ * axis and the larger of its ends'. So the gap between the two (h, ρ) boxes bounds the distance
+ * from below.
+ */
+function pairApart(k: number, i: number): boolean {
+  const A = _segmentBox, B = _bodyBox, a = 4 * k, b = 5 * i;
+  const sumRadii = _armRadius[k] + B[b + 4];
   // The gaps between [lo1, hi1] and [lo2, hi2]: max(0, lo1 − hi2, lo2 − hi1), written out.
-  const dh = Math.max(0, Math.min(h0, h1) - Math.max(qh0, qh1), Math.min(qh0, qh1) - Math.max(h0, h1));
-  const dr = Math.max(0, rMin - qMax, qMin - rMax);
-  const sumRadii = _pair[0];
+  const dh = Math.max(0, A[a] - B[b + 1], B[b] - A[a + 1]);
+  const dr = Math.max(0, A[a + 2] - B[b + 3], B[b + 2] - A[a + 3]);
   return dh * dh + dr * dr > sumRadii * sumRadii;
 }
 
@@ -587,10 +721,15 @@ export function collisionFreeDeltaArcs(
   setFullCircle(out);
   _segments = 2;
   if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused, -hand.ik.elevation);
+  const cullPairs = collisionFreeCulling.pairs && _axisKnown && body.length <= MAX_BODY;
+  if (cullPairs) {
+    for (let segment = 0; segment < _segments; segment++) segmentBox(segment);
+    for (let i = 0; i < body.length; i++) bodyBox(collision, placement.ends, body[i], i);
+  }
   for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < body.length; i++) {
+      if (cullPairs && pairApart(segment, i)) continue;
       selectPair(collision, placement.ends, segment, body[i]);
-      if (pairApart()) continue;
       removeInside(out);
       if (out.count === 0) return out;
     }
