@@ -235,77 +235,94 @@ function clearanceAt(delta: number): number {
 
 /** Entries of the search stack: [a, g(a), σ(a), b, g(b), σ(b)]. */
 const ENTRY = 6;
-const STACK_DEPTH = ENTRY * 64;
+const STACK_DEPTH = ENTRY * 128;
 const _stack = new Float64Array(STACK_DEPTH);
 /** Sign changes of the current pair, in increasing δ: position and whether g goes below zero there. */
 const _zeroAt = new Float64Array(64);
 const _zeroEnters = new Uint8Array(64);
 let _zeroCount = 0;
-const _root = new Float64Array(4);
+/** [a, g(a), σ(a), b, g(b), σ(b)] of `refineZero`: the bracket in, the final bracket out. */
+const _root = new Float64Array(6);
 
 /**
- * The zero in [a, b] (g(a), g(b) of different signs) to machine precision, by the Illinois
- * variant of regula falsi (superlinear, and never leaves the bracket); into `_root[0]`.
+ * Narrows the bracket [a, b] = `_root` (g(a) < 0 and g(b) ≥ 0 or the reverse; g = 0 counts as
+ * outside) to machine precision, by the Illinois variant of regula falsi (superlinear, and never
+ * leaves the bracket); the final bracket, with g and σ at its ends, back into `_root`.
  */
 function refineZero(): void {
-  let a = _root[0], ga = _root[1], b = _root[2], gb = _root[3];
+  const R = _root;
+  let a = R[0], ga = R[1], sa = R[2], b = R[3], gb = R[4], sb = R[5];
+  let fa = ga, fb = gb; // the Illinois-scaled values
   let side = 0;
   for (let i = 0; i < 80; i++) {
-    let x = (a * gb - b * ga) / (gb - ga);
+    let x = (a * fb - b * fa) / (fb - fa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
     if (x <= a || x >= b) break;
     _g[0] = x;
     clearance();
-    const gx = _g[1];
-    if (gx === 0) {
-      a = b = x;
-      break;
-    }
+    const gx = _g[1], sx = _g[2];
     if (gx < 0 === gb < 0) {
       b = x;
-      gb = gx;
-      if (side === -1) ga *= 0.5;
+      gb = fb = gx;
+      sb = sx;
+      if (side === -1) fa *= 0.5;
       side = -1;
     } else {
       a = x;
-      ga = gx;
-      if (side === 1) gb *= 0.5;
+      ga = fa = gx;
+      sa = sx;
+      if (side === 1) fb *= 0.5;
       side = 1;
     }
     if (b - a <= 1e-15) break;
   }
-  _root[0] = 0.5 * (a + b);
+  R[0] = a;
+  R[1] = ga;
+  R[2] = sa;
+  R[3] = b;
+  R[4] = gb;
+  R[5] = sb;
 }
 
 /** Culling switches, for the tests that show each cull changes nothing (both on in use). */
 export const collisionFreeCulling = {
   /** Skip a pair whose (h, ρ) bounds about the axis keep it apart (`pairApart`). */
   pairs: true,
-  /** Skip a piece with both ends inside whose curvature bound keeps it inside (`staysInside`). */
-  inside: true,
+  /** Skip a piece whose curvature bound keeps it inside, or outside (`certified`). */
+  curvature: true,
 };
 
-/** [g(a), σ(a), g(b), σ(b), width] of `staysInside`. */
-const _inside = new Float64Array(5);
+/** [g(a), σ(a), g(b), σ(b), width] of `certified`. */
+const _piece = new Float64Array(5);
 
 /**
- * Whether g < 0 on the whole piece [a, b] (both ends inside, g(a), g(b) < 0): an upper bound
- * from each end. Held at the closest points found at a, the distance of the arm point from the
- * body point is |x(δ)| with x moving on a circle of radius ρ ≤ ρmax (|x'| = |x''| = ρ), so
- * |x|'' = (|x'|² − (x̂·x')²)/|x| + x̂·x'' ≤ ρ²/|x| + ρ ≤ K = ρ + ρ²/(d − ρ·w) over the piece
- * (d = |x(a)| = g(a) + sum of radii, |x| ≥ d − ρ·|δ − a|). The axis distance is at most that
- * distance, so g(a + τ) ≤ g(a) + σ(a)·τ + K·τ²/2, negative for τ < τa (the parabola's root); the
- * same from b leftwards. The piece stays inside when τa + τb > w (with a margin for rounding).
+ * Whether g keeps the sign of its ends on the whole piece [a, b] (both ends inside, or both
+ * outside), from a bound on its curvature; `inside` tells which. Held at the closest points found
+ * at any δ₀, the distance of the arm point from the body point is F(δ) = |x(δ)|, x moving on a
+ * circle of radius ρ ≤ ρmax (|x'| = |x''| = ρ), so F'' = (|x'|² − (x̂·x')²)/|x| + x̂·x'' ≤ ρ²/|x| + ρ.
+ * F ≥ g + (sum of radii) everywhere (g is the smallest such distance), and g ≥ (g(a) + g(b) − ρmax·w)/2
+ * on the piece (the Lipschitz bound), so over the piece F'' ≤ K = ρmax + ρmax²/Dmin with Dmin that
+ * bound plus the sum of radii. And g ≤ F − (sum of radii), with equality at δ₀. Hence:
+ * - inside (g(a), g(b) < 0): from a, g(a + τ) ≤ g(a) + σ(a)·τ + K·τ²/2 (F'(a) = σ(a)), negative for
+ *   τ < τa, the parabola's root; the same from b leftwards; the piece stays inside when τa + τb > w.
+ * - outside (g(a), g(b) ≥ 0, not both 0): were g ≤ 0 somewhere inside the piece, its minimum would
+ *   be at an inner point y, where F (at y's closest points) has a minimum too, F'(y) = 0; so
+ *   g(a) ≤ g(y) + K·(y − a)²/2 ≤ K·(y − a)²/2, and the same for b: √(2g(a)/K) + √(2g(b)/K) ≤ w.
+ *   The piece stays outside when that sum exceeds w.
+ * Both with a margin of 1e-9 (relative) for rounding.
  */
-function staysInside(): boolean {
+function certified(inside: boolean): boolean {
   const L = _pair[8], R = _pair[7];
-  const ga = _inside[0], sa = _inside[1], gb = _inside[2], sb = _inside[3], w = _inside[4];
-  const da = ga + R - L * w, db = gb + R - L * w;
-  if (!(da > 0 && db > 0)) return false;
-  const Ka = L + (L * L) / da, Kb = L + (L * L) / db;
-  // Roots of g + σ·τ + K·τ²/2 = 0 (g < 0: one positive root), written without cancellation.
-  const ta = (-2 * ga) / (sa + Math.sqrt(sa * sa - 2 * Ka * ga));
-  const tb = (-2 * gb) / (-sb + Math.sqrt(sb * sb - 2 * Kb * gb));
+  const ga = _piece[0], sa = _piece[1], gb = _piece[2], sb = _piece[3], w = _piece[4];
+  const low = Math.min(ga, gb, 0.5 * (ga + gb - L * w));
+  const dMin = R + low;
+  if (!(dMin > 0)) return false;
+  const K = L + (L * L) / dMin;
+  if (!inside) return (Math.sqrt((2 * ga) / K) + Math.sqrt((2 * gb) / K)) * (1 - 1e-9) > w;
+  // The positive roots of g + σ·τ + K·τ²/2 = 0 (g < 0), each in the form without cancellation.
+  const Da = Math.sqrt(sa * sa - 2 * K * ga), Db = Math.sqrt(sb * sb - 2 * K * gb);
+  const ta = sa <= 0 ? (Da - sa) / K : (-2 * ga) / (sa + Da);
+  const tb = sb >= 0 ? (Db + sb) / K : (-2 * gb) / (Db - sb);
   return (ta + tb) * (1 - 1e-9) > w;
 }
 
@@ -318,7 +335,7 @@ const _arc = new Float64Array(2);
  */
 function isolateZeros(): boolean {
   const L = _pair[8], from = _arc[0], length = _arc[1];
-  const cullInside = collisionFreeCulling.inside;
+  const cullCurvature = collisionFreeCulling.curvature;
   _zeroCount = 0;
   const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
   const step = length / pieces;
@@ -365,27 +382,46 @@ function isolateZeros(): boolean {
       const ma = Math.abs(gA), mb = Math.abs(gB);
       if (ma + mb > L * w || Math.min(ma, mb) > 2 * L * Math.sin(0.25 * w)) continue;
       if (w <= ISOLATION_WIDTH) continue; // a graze shallower than L·w/2: see the file comment
-      if (belowA && cullInside) {
-        _inside[0] = gA;
-        _inside[1] = sA;
-        _inside[2] = gB;
-        _inside[3] = sB;
-        _inside[4] = w;
-        if (staysInside()) continue;
+      if (cullCurvature) {
+        _piece[0] = gA;
+        _piece[1] = sA;
+        _piece[2] = gB;
+        _piece[3] = sB;
+        _piece[4] = w;
+        if (certified(belowA)) continue;
       }
-    } else if (w <= ISOLATION_WIDTH) {
+    } else {
+      // A sign change: its zero to machine precision, then what is left on either side of it is searched as any piece.
+      _root[0] = a;
+      _root[1] = gA;
+      _root[2] = sA;
+      _root[3] = b;
+      _root[4] = gB;
+      _root[5] = sB;
+      refineZero();
       if (_zeroCount < _zeroAt.length) {
-        _root[0] = a;
-        _root[1] = gA;
-        _root[2] = b;
-        _root[3] = gB;
-        refineZero();
-        _zeroAt[_zeroCount] = _root[0];
+        _zeroAt[_zeroCount] = 0.5 * (_root[0] + _root[3]);
         _zeroEnters[_zeroCount++] = belowB ? 1 : 0;
+      }
+      if (top + 2 * ENTRY > STACK_DEPTH) continue; // cannot happen: see below
+      if (_root[3] < b) {
+        for (let k = 0; k < 3; k++) S[top + k] = _root[3 + k];
+        S[top + 3] = b;
+        S[top + 4] = gB;
+        S[top + 5] = sB;
+        top += ENTRY;
+      }
+      if (_root[0] > a) {
+        S[top] = a;
+        S[top + 1] = gA;
+        S[top + 2] = sA;
+        for (let k = 0; k < 3; k++) S[top + 3 + k] = _root[k];
+        top += ENTRY;
       }
       continue;
     }
-    if (top + 2 * ENTRY > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
+    // Depth: each halving leaves at most one entry behind, each zero one more; ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1 + zeros.
+    if (top + 2 * ENTRY > STACK_DEPTH) continue;
     const m = 0.5 * (a + b);
     _g[0] = m;
     clearance();
@@ -403,6 +439,18 @@ function isolateZeros(): boolean {
     S[top + 10] = gm;
     S[top + 11] = sm;
     top += 2 * ENTRY;
+  }
+  // Zeros are found out of order (a zero before the pieces on either side of it): sort them.
+  for (let i = 1; i < _zeroCount; i++) {
+    const x = _zeroAt[i], e = _zeroEnters[i];
+    let j = i - 1;
+    while (j >= 0 && _zeroAt[j] > x) {
+      _zeroAt[j + 1] = _zeroAt[j];
+      _zeroEnters[j + 1] = _zeroEnters[j];
+      j--;
+    }
+    _zeroAt[j + 1] = x;
+    _zeroEnters[j + 1] = e;
   }
   return g0 < 0;
 }
@@ -753,6 +801,41 @@ export function armBodyDepthAt(delta: number): number {
     }
   }
   return worst;
+}
+
+/** Arm segments of the last `collisionFreeDeltaArcs` request (2, and the hand's capsules after them). */
+export function lastArmSegmentCount(): number {
+  return _segments;
+}
+
+/** g at δ for arm segment `segment` and body capsule `body` (an index into `collision.body`) of the last request (metres; for tests). */
+export function pairClearanceAt(segment: number, body: number, delta: number): number {
+  const collision = _lastCollision;
+  if (!collision) return Number.NaN;
+  selectPair(collision, placementOf(collision).ends, segment, collision.body[body]);
+  return clearanceAt(delta);
+}
+
+/**
+ * What the curvature certificate of the search says of the piece [a, b] for that pair of the last
+ * request (for tests): 1 proven outside, −1 proven inside, 0 neither (or ends of different signs).
+ */
+export function pieceCertified(segment: number, body: number, a: number, b: number): number {
+  const collision = _lastCollision;
+  if (!collision) return 0;
+  selectPair(collision, placementOf(collision).ends, segment, collision.body[body]);
+  _g[0] = a;
+  clearance();
+  _piece[0] = _g[1];
+  _piece[1] = _g[2];
+  _g[0] = b;
+  clearance();
+  _piece[2] = _g[1];
+  _piece[3] = _g[2];
+  _piece[4] = b - a;
+  const inside = _piece[0] < 0;
+  if (inside !== _piece[2] < 0) return 0;
+  return certified(inside) ? (inside ? -1 : 1) : 0;
 }
 
 const _family = createShoulderFamily();
