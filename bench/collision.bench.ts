@@ -2,7 +2,9 @@
  * Issue 16: the collision-free elevation intervals of one arm (target under 20 µs) — the arm's
  * upper arm and forearm against the torso, neck and head, with and without the joint limits —
  * cycling through 1024 seeded targets near the body (a face or chest landmark ± 20 cm) and 1024
- * reachable ones anywhere; and a playback frame with avoidance on both arms (target under 0.1 ms).
+ * reachable ones anywhere, with the palm and finger capsules too, and beside the search as it was
+ * before its speed-up (bench/baselines/collisionFreeBefore.ts); and a playback frame with
+ * avoidance on both arms, hands off and on (target under 0.1 ms).
  */
 import { readFileSync } from "node:fs";
 import {
@@ -18,7 +20,8 @@ import {
 } from "../src/core/index.ts";
 import { type Animation, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
-import { collisionModelOf, feasibleElevationOutside } from "../src/core/collision/index.ts";
+import { articulatorCapsule, collisionModelOf, feasibleElevationOutside } from "../src/core/collision/index.ts";
+import { feasibleElevationOutside as feasibleElevationOutsideBefore } from "./baselines/collisionFreeBefore.ts";
 import { armFixture, reachableTargets } from "./fixtures.ts";
 import { bench, seededRandom } from "./harness.ts";
 
@@ -42,28 +45,40 @@ function nearBodyTargets(count: number, seed: number): Float64Array {
   return targets;
 }
 
+const hand = { excused: articulatorCapsule(collisionModel, "right", f.ik.articulator) };
+const variants = [
+  { limits: false, hands: false },
+  { limits: true, hands: false },
+  { limits: true, hands: true },
+] as const;
 for (const [kind, targets] of [["near the body", nearBodyTargets(N, 165)], ["reachable", reachableTargets(f, N, 61)]] as const) {
-  for (const limits of [false, true]) {
-    const options = { limits, limitModel, collisionModel };
-    bench(
-      `feasibleElevationOutside, ${kind}${limits ? ", with limits" : ""}`,
-      (i) => {
-        const k = i & MASK;
-        f.ik.target[0] = targets[3 * k];
-        f.ik.target[1] = targets[3 * k + 1];
-        f.ik.target[2] = targets[3 * k + 2];
-        feasibleElevationOutside(f.model, f.chain, f.pose, f.data, f.ik, out, options);
-      },
-      { group: "collision", note: `collision-free elevation intervals, one arm, index fingertip, target ${kind}${limits ? ", ∩ joint limits" : ""}` },
-    );
+  for (const { limits, hands } of variants) {
+    const options = { limits, limitModel, collisionModel, hand: hands ? hand : undefined };
+    const label = `${kind}${limits ? ", with limits" : ""}${hands ? ", with hands" : ""}`;
+    const note = `collision-free elevation intervals, one arm, index fingertip, target ${kind}${limits ? ", ∩ joint limits" : ""}${hands ? ", palm and finger capsules too" : ""}`;
+    for (const [suffix, fn] of [["", feasibleElevationOutside], [" (before)", feasibleElevationOutsideBefore]] as const) {
+      // The old search only beside the cases the issue names (near the body, limits, ± hands; reachable with limits).
+      if (suffix && !limits) continue;
+      bench(
+        `feasibleElevationOutside, ${label}${suffix}`,
+        (i) => {
+          const k = i & MASK;
+          f.ik.target[0] = targets[3 * k];
+          f.ik.target[1] = targets[3 * k + 1];
+          f.ik.target[2] = targets[3 * k + 2];
+          fn(f.model, f.chain, f.pose, f.data, f.ik, out, options);
+        },
+        { group: "collision", note: suffix ? `${note}; the search before session 4's speed-up (bench/baselines/collisionFreeBefore.ts)` : note },
+      );
+    }
   }
 }
 
 // A playback frame with avoidance on both arms: CLOTHES (both arms in path mode, thumbs pinned to
 // the chest) and a clip whose right-arm path passes through the body, played in order at 1024
 // frames over the clip (so the continuity of the choice is exercised).
-function playbackCase(name: string, animation: Animation, note: string): void {
-  const evaluator = createEvaluator(animation.model, { collisions: "avoid", skinContacts: true });
+function playbackCase(name: string, animation: Animation, note: string, avoidHands = false): void {
+  const evaluator = createEvaluator(animation.model, { collisions: "avoid", skinContacts: true, avoidHands });
   const pose = createPose(animation.model);
   const end = animationDuration(animation);
   const times = Float64Array.from({ length: N }, (_, i) => (end * i) / (N - 1));
@@ -100,4 +115,7 @@ function throughTheBody(): Animation {
 
 const clothes = parseProject(readFileSync(new URL("../examples/signs/clothes.json", import.meta.url), "utf8")).animation;
 playbackCase("evaluate with avoidance, CLOTHES", clothes, "both arms path mode, collision-free elevation and skin contacts every frame");
-playbackCase("evaluate with avoidance, paths through the body", throughTheBody(), "both arms path mode through the torso's sides and back, avoidance every frame");
+const through = throughTheBody();
+playbackCase("evaluate with avoidance, paths through the body", through, "both arms path mode through the torso's sides and back, avoidance every frame");
+playbackCase("evaluate with avoidance, CLOTHES, hands on", clothes, "as CLOTHES, the palm and finger capsules kept outside too (avoidHands)", true);
+playbackCase("evaluate with avoidance, paths through the body, hands on", through, "as paths through the body, the palm and finger capsules kept outside too (avoidHands)", true);

@@ -609,11 +609,14 @@ function axisOfCircles(): void {
  * at δ₀ (in `placement`), turn rigidly about the same axis as the upper arm and forearm, so
  * p(δ) = S + h·n + cos(δ − δ₀)·p⊥ + sin(δ − δ₀)·(n × p⊥) — in the O + cos δ·U + sin δ·V form with
  * U = cos δ₀·p⊥ − sin δ₀·(n × p⊥), V = sin δ₀·p⊥ + cos δ₀·(n × p⊥). `excused`: a capsule left out
- * (the one resting on a contact), −1 for none.
+ * (the one resting on a contact), −1 for none. δ₀ in `_delta0[0]` (a double passed to a call V8 does
+ * not inline is boxed: 16 bytes a request, measured).
  */
-function handCircles(collision: CollisionModel, placement: CapsulePlacement, hand: Int32Array, excused: number, delta0: number): void {
+const _delta0 = new Float64Array(1);
+function handCircles(collision: CollisionModel, placement: CapsulePlacement, hand: Int32Array, excused: number): void {
   _segments = 2;
   if (!_axisKnown) return;
+  const delta0 = _delta0[0];
   const c0 = Math.cos(delta0), s0 = Math.sin(delta0);
   const C = _circles, e = placement.ends;
   const nx = _n[0], ny = _n[1], nz = _n[2];
@@ -768,7 +771,10 @@ export function collisionFreeDeltaArcs(
   _lastCollision = collision;
   setFullCircle(out);
   _segments = 2;
-  if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused, -hand.ik.elevation);
+  if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) {
+    _delta0[0] = -hand.ik.elevation;
+    handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused);
+  }
   const cullPairs = collisionFreeCulling.pairs && _axisKnown && body.length <= MAX_BODY;
   if (cullPairs) {
     for (let segment = 0; segment < _segments; segment++) segmentBox(segment);
