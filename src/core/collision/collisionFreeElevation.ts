@@ -244,37 +244,60 @@ let _zeroCount = 0;
 /** [a, g(a), σ(a), b, g(b), σ(b)] of `refineZero`: the bracket in, the final bracket out. */
 const _root = new Float64Array(6);
 
+/** Width (radians) to which a zero's bracket is narrowed. */
+const ZERO_WIDTH = 1e-14;
+
 /**
  * Narrows the bracket [a, b] = `_root` (g(a) < 0 and g(b) ≥ 0 or the reverse; g = 0 counts as
- * outside) to machine precision, by the Illinois variant of regula falsi (superlinear, and never
- * leaves the bracket); the final bracket, with g and σ at its ends, back into `_root`.
+ * outside) to `ZERO_WIDTH`, never leaving it: each step goes to the zero of the cubic that
+ * matches g and σ (g's derivative where the closest points are unique) at both ends, or to the
+ * secant's point when that zero is not found inside, and is a halving when two steps in a row
+ * have neither halved the bracket nor cut the smaller |g| at its ends to a quarter. Steps keep
+ * ZERO_WIDTH/2 from the ends, so that a one-sided Newton run closes the bracket. The final
+ * bracket, with g and σ at its ends, back into `_root`.
  */
 function refineZero(): void {
   const R = _root;
   let a = R[0], ga = R[1], sa = R[2], b = R[3], gb = R[4], sb = R[5];
-  let fa = ga, fb = gb; // the Illinois-scaled values
-  let side = 0;
-  for (let i = 0; i < 80; i++) {
-    let x = (a * fb - b * fa) / (fb - fa);
-    if (!(x > a && x < b)) x = 0.5 * (a + b);
-    if (x <= a || x >= b) break;
+  let slow = 0;
+  for (let i = 0; i < 100; i++) {
+    const w = b - a;
+    if (w <= ZERO_WIDTH) break;
+    let x: number;
+    if (slow >= 2) {
+      x = 0.5 * (a + b);
+      slow = 0;
+    } else {
+      // The zero of the cubic Hermite interpolant of g on [a, b] (g and σ at both ends), by
+      // Newton steps on the cubic from the secant's point; the secant's point if that fails.
+      const t0 = ga / (ga - gb);
+      const c1 = w * sa, c2 = 3 * (gb - ga) - w * (2 * sa + sb), c3 = 2 * (ga - gb) + w * (sa + sb);
+      let t = t0;
+      for (let k = 0; k < 4; k++) {
+        const dp = (3 * c3 * t + 2 * c2) * t + c1;
+        t -= (((c3 * t + c2) * t + c1) * t + ga) / dp;
+      }
+      if (!(t > 0 && t < 1)) t = t0;
+      x = a + t * w;
+      if (Number.isNaN(x)) x = 0.5 * (a + b);
+    }
+    const guard = 0.5 * ZERO_WIDTH;
+    if (x < a + guard) x = a + guard;
+    else if (x > b - guard) x = b - guard;
+    const before = Math.min(Math.abs(ga), Math.abs(gb));
     _g[0] = x;
     clearance();
     const gx = _g[1], sx = _g[2];
     if (gx < 0 === gb < 0) {
       b = x;
-      gb = fb = gx;
+      gb = gx;
       sb = sx;
-      if (side === -1) fa *= 0.5;
-      side = -1;
     } else {
       a = x;
-      ga = fa = gx;
+      ga = gx;
       sa = sx;
-      if (side === 1) fb *= 0.5;
-      side = 1;
     }
-    if (b - a <= 1e-15) break;
+    slow = b - a <= 0.5 * w || Math.abs(gx) <= 0.25 * before ? 0 : slow + 1;
   }
   R[0] = a;
   R[1] = ga;
