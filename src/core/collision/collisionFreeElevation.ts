@@ -13,13 +13,16 @@
  *   |g(δ₁) − g(δ₀)| ≤ ρmax·|δ₁ − δ₀|  and  ≤ 2·ρmax·sin(|δ₁ − δ₀|/2).
  *
  * So an interval [a, b] whose end values have one sign and satisfy |g(a)| + |g(b)| > ρmax·(b − a),
- * or min(|g(a)|, |g(b)|) > 2·ρmax·sin((b − a)/4), provably contains no zero. Starting from 16
- * pieces of the circle, pieces that cannot be excluded are halved (depth first, left to right);
- * a piece whose ends differ in sign and that has shrunk below `ISOLATION_WIDTH` holds the zero,
- * which is then bisected to machine precision. The zeros split the circle into runs of one sign:
- * the runs where g < 0 are removed from the circle. What this can miss is a graze inside one
- * piece narrower than `ISOLATION_WIDTH` with both ends outside: a dip of g below zero by less than
- * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see.
+ * or min(|g(a)|, |g(b)|) > 2·ρmax·sin((b − a)/4), provably contains no zero. Starting from 8
+ * pieces of the circle: a piece whose ends differ in sign is refined to its zero (`refineZero`)
+ * and what is left either side of the zero is searched like any piece; a piece of one sign that
+ * cannot be excluded is halved (depth first, left to right), unless the curvature certificate of
+ * `certified` shows it keeps its sign. The zeros (sorted) split the circle into runs of one sign:
+ * the runs where g < 0 are removed from the circle. A pair whose (h, ρ) boxes about the axis are
+ * apart is not searched (`pairApart`). What this can miss is a graze inside one piece narrower
+ * than `ISOLATION_WIDTH` with both ends outside: a dip of g below zero by less than
+ * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see. The
+ * culls skip only work: with them off (`collisionFreeCulling`) the result is the same bit for bit.
  */
 import type { ArmChain } from "../armChain.ts";
 import { type ArmIk, copyArmIk, createArmIk } from "../armIk.ts";
