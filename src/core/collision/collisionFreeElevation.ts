@@ -588,18 +588,6 @@ function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: n
   P[8] = Math.max(_rho[_e0], _rho[_e1]);
 }
 
-/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and b[j..j+3], into `_minNorm[0]`. */
-const _minNorm = new Float64Array(1);
-function segmentMinNorm(a: Float64Array, i: number, b: Float64Array, j: number): void {
-  const ux = a[i], uy = a[i + 1], uz = a[i + 2];
-  const dx = b[j] - ux, dy = b[j + 1] - uy, dz = b[j + 2] - uz;
-  const dd = dx * dx + dy * dy + dz * dz;
-  let s = dd > 0 ? -(ux * dx + uy * dy + uz * dz) / dd : 0;
-  s = s < 0 ? 0 : s > 1 ? 1 : s;
-  const x = ux + s * dx, y = uy + s * dy, z = uz + s * dz;
-  _minNorm[0] = Math.sqrt(x * x + y * y + z * z);
-}
-
 // The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
 const _n = vec3();
 const _h = new Float64Array(2 * MAX_SEGMENTS);
@@ -674,61 +662,95 @@ function handCircles(collision: CollisionModel, placement: CapsulePlacement, han
 
 /** Most body capsules one check takes. */
 const MAX_BODY = 64;
-/** (h, ρ) boxes about the axis: arm segment k's [hMin, hMax, ρMin, ρMax] at 4k; body capsule i's (its index in `collision.body`) likewise at 5i, and its radius. */
-const _segmentBox = new Float64Array(4 * MAX_SEGMENTS);
-const _bodyBox = new Float64Array(5 * MAX_BODY);
+/** Parts each segment's (h, ρ) box is also split into, for a tighter broad phase. */
+const PARTS = 4;
+/** Values per box set: the whole segment's box and its PARTS parts', each [hMin, hMax, ρMin, ρMax]. */
+const BOXES = 4 * (1 + PARTS);
+/** (h, ρ) boxes about the axis of arm segment k at BOXES·k; of body capsule i (its index in `collision.body`) at BOXES·i. */
+const _segmentBox = new Float64Array(BOXES * MAX_SEGMENTS);
+const _bodyBox = new Float64Array(BOXES * MAX_BODY);
+const _bodyRadius = new Float64Array(MAX_BODY);
+/** [h0, h1] of `boxesOf`. */
+const _hh = new Float64Array(2);
 
-/** Arm segment k's (h, ρ) box, from its end circles (after `armCircles`/`handCircles`). */
-function segmentBox(k: number): void {
-  const e0 = 2 * k, e1 = e0 + 1, o = 4 * k;
-  const h0 = _h[e0], h1 = _h[e1];
-  segmentMinNorm(_circles, 9 * e0 + 3, _circles, 9 * e1 + 3);
-  _segmentBox[o] = Math.min(h0, h1);
-  _segmentBox[o + 1] = Math.max(h0, h1);
-  _segmentBox[o + 2] = _minNorm[0];
-  _segmentBox[o + 3] = Math.max(_rho[e0], _rho[e1]);
+/**
+ * The (h, ρ) boxes of a segment whose ends have axial coordinates `_hh` and perpendicular
+ * vectors (from the axis) at P[i..i+3] and P[j..j+3], into out[o..o+BOXES): h is linear along the
+ * segment and ρ² = |(1 − s)·u + s·v|² a convex quadratic in s, so over [s₀, s₁] ρ lies between
+ * its value at the clamped vertex and the larger of its ends'.
+ */
+function boxesOf(P: Float64Array, i: number, j: number, out: Float64Array, o: number): void {
+  const ux = P[i], uy = P[i + 1], uz = P[i + 2], vx = P[j], vy = P[j + 1], vz = P[j + 2];
+  const A = ux * ux + uy * uy + uz * uz, B = ux * vx + uy * vy + uz * vz, C = vx * vx + vy * vy + vz * vz;
+  // ρ²(s) = A − 2(A − B)·s + (A − 2B + C)·s²
+  const c1 = -2 * (A - B), c2 = A - 2 * B + C;
+  const vertex = c2 > 0 ? -c1 / (2 * c2) : 0;
+  const h0 = _hh[0], dh = _hh[1] - h0;
+  for (let part = -1; part < PARTS; part++) {
+    const s0 = part < 0 ? 0 : part / PARTS, s1 = part < 0 ? 1 : (part + 1) / PARTS;
+    const ha = h0 + s0 * dh, hb = h0 + s1 * dh;
+    const qa = A + (c1 + c2 * s0) * s0, qb = A + (c1 + c2 * s1) * s1;
+    const sv = vertex < s0 ? s0 : vertex > s1 ? s1 : vertex;
+    const qv = A + (c1 + c2 * sv) * sv;
+    const k = o + 4 * (part + 1);
+    out[k] = Math.min(ha, hb);
+    out[k + 1] = Math.max(ha, hb);
+    out[k + 2] = Math.sqrt(Math.max(0, Math.min(qv, qa, qb)));
+    out[k + 3] = Math.sqrt(Math.max(0, qa, qb));
+  }
 }
 
-/** Body capsule `cap`'s (h, ρ) box about the axis and its radius, into slot i. */
+/** Arm segment k's (h, ρ) boxes, from its end circles (after `armCircles`/`handCircles`). */
+function segmentBox(k: number): void {
+  const e0 = 2 * k, e1 = e0 + 1;
+  _hh[0] = _h[e0];
+  _hh[1] = _h[e1];
+  boxesOf(_circles, 9 * e0 + 3, 9 * e1 + 3, _segmentBox, BOXES * k);
+}
+
+/** Body capsule `cap`'s (h, ρ) boxes about the axis and its radius, into slot i. */
 function bodyBox(collision: CollisionModel, ends: Float64Array, cap: number, i: number): void {
   const nx = _n[0], ny = _n[1], nz = _n[2];
-  let qh0 = 0, qh1 = 0;
   for (let e = 0; e < 2; e++) {
     const o = 3 * e, q = 6 * cap + o;
     const x = ends[q] - _shoulder[0], y = ends[q + 1] - _shoulder[1], z = ends[q + 2] - _shoulder[2];
     const h = x * nx + y * ny + z * nz;
-    if (e === 0) qh0 = h;
-    else qh1 = h;
+    _hh[e] = h;
     _perp[o] = x - h * nx;
     _perp[o + 1] = y - h * ny;
     _perp[o + 2] = z - h * nz;
   }
-  segmentMinNorm(_perp, 0, _perp, 3);
-  const o = 5 * i;
-  _bodyBox[o + 4] = collision.capsules[cap].radius;
-  _bodyBox[o] = Math.min(qh0, qh1);
-  _bodyBox[o + 1] = Math.max(qh0, qh1);
-  _bodyBox[o + 2] = _minNorm[0];
-  // The ends' own norms.
-  const q0 = Math.sqrt(_perp[0] * _perp[0] + _perp[1] * _perp[1] + _perp[2] * _perp[2]);
-  const q1 = Math.sqrt(_perp[3] * _perp[3] + _perp[4] * _perp[4] + _perp[5] * _perp[5]);
-  _bodyBox[o + 3] = Math.max(q0, q1);
+  boxesOf(_perp, 0, 3, _bodyBox, BOXES * i);
+  _bodyRadius[i] = collision.capsules[cap].radius;
+}
+
+/** The squared sum of radii `boxesApart` compares with (a double passed to a call V8 does not inline is boxed). */
+const _r2 = new Float64Array(1);
+
+/** Whether the (h, ρ) boxes at A[a..] and B[b..] are farther apart than the sum of radii (squared: `_r2[0]`). */
+function boxesApart(A: Float64Array, a: number, B: Float64Array, b: number): boolean {
+  const r2 = _r2[0];
+  // The gaps between [lo1, hi1] and [lo2, hi2]: max(0, lo1 − hi2, lo2 − hi1), written out.
+  const dh = Math.max(0, A[a] - B[b + 1], B[b] - A[a + 1]);
+  const dr = Math.max(0, A[a + 2] - B[b + 3], B[b + 2] - A[a + 3]);
+  return dh * dh + dr * dr > r2;
 }
 
 /**
  * Whether arm segment k and body capsule slot i can never meet, whatever δ: in cylindrical
- * coordinates about the axis (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and
- * along a segment h is linear and ρ lies between the smallest distance of the segment from the
- * axis and the larger of its ends'. So the gap between the two (h, ρ) boxes bounds the distance
- * from below.
+ * coordinates about the axis (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², so
+ * the gap between (h, ρ) boxes holding the two segments bounds their distance from below — the
+ * whole segments' boxes, or else every pair of their parts' boxes.
  */
 function pairApart(k: number, i: number): boolean {
-  const A = _segmentBox, B = _bodyBox, a = 4 * k, b = 5 * i;
-  const sumRadii = _armRadius[k] + B[b + 4];
-  // The gaps between [lo1, hi1] and [lo2, hi2]: max(0, lo1 − hi2, lo2 − hi1), written out.
-  const dh = Math.max(0, A[a] - B[b + 1], B[b] - A[a + 1]);
-  const dr = Math.max(0, A[a + 2] - B[b + 3], B[b + 2] - A[a + 3]);
-  return dh * dh + dr * dr > sumRadii * sumRadii;
+  const A = _segmentBox, B = _bodyBox, a = BOXES * k, b = BOXES * i;
+  const sumRadii = _armRadius[k] + _bodyRadius[i];
+  _r2[0] = sumRadii * sumRadii;
+  if (boxesApart(A, a, B, b)) return true;
+  for (let p = 1; p <= PARTS; p++) {
+    for (let q = 1; q <= PARTS; q++) if (!boxesApart(A, a + 4 * p, B, b + 4 * q)) return false;
+  }
+  return true;
 }
 
 let _lastCollision: CollisionModel | null = null;
