@@ -3,8 +3,9 @@
  * session 4 (src/core/collision/collisionFreeElevation.ts at commit b5e4d04, imports rewritten to
  * reach src/): no curvature cull of inside pieces, the segment distance through
  * `segmentDistance.ts`, the pair's (h, ρ) boxes recomputed per pair. Benchmarked beside today's
- * code in the same run (collision.bench.ts), so the ratio holds under any load. Goes when the
- * integrator has recorded both columns.
+ * code in the same run (collision.bench.ts), so the ratio holds under any load, and the oracle of
+ * test/collisionFreeCulling.test.ts (today's intervals agree with it within 1e-12 rad). Goes, with
+ * that test case, when the integrator has recorded both columns.
  */
 /**
  * The elevations at which one arm's upper arm and forearm stay outside the torso, neck and head,
