@@ -13,13 +13,16 @@
  *   |g(δ₁) − g(δ₀)| ≤ ρmax·|δ₁ − δ₀|  and  ≤ 2·ρmax·sin(|δ₁ − δ₀|/2).
  *
  * So an interval [a, b] whose end values have one sign and satisfy |g(a)| + |g(b)| > ρmax·(b − a),
- * or min(|g(a)|, |g(b)|) > 2·ρmax·sin((b − a)/4), provably contains no zero. Starting from 16
- * pieces of the circle, pieces that cannot be excluded are halved (depth first, left to right);
- * a piece whose ends differ in sign and that has shrunk below `ISOLATION_WIDTH` holds the zero,
- * which is then bisected to machine precision. The zeros split the circle into runs of one sign:
- * the runs where g < 0 are removed from the circle. What this can miss is a graze inside one
- * piece narrower than `ISOLATION_WIDTH` with both ends outside: a dip of g below zero by less than
- * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see.
+ * or min(|g(a)|, |g(b)|) > 2·ρmax·sin((b − a)/4), provably contains no zero. Starting from 8
+ * pieces of the circle: a piece whose ends differ in sign is refined to its zero (`refineZero`)
+ * and what is left either side of the zero is searched like any piece; a piece of one sign that
+ * cannot be excluded is halved (depth first, left to right), unless the curvature certificate of
+ * `certified` shows it keeps its sign. The zeros (sorted) split the circle into runs of one sign:
+ * the runs where g < 0 are removed from the circle. A pair whose (h, ρ) boxes about the axis are
+ * apart is not searched (`pairApart`). What this can miss is a graze inside one piece narrower
+ * than `ISOLATION_WIDTH` with both ends outside: a dip of g below zero by less than
+ * ρmax·ISOLATION_WIDTH/2 (under 1e-10 m for any arm) — never a penetration anyone can see. The
+ * culls skip only work: with them off (`collisionFreeCulling`) the result is the same bit for bit.
  */
 import type { ArmChain } from "../armChain.ts";
 import { type ArmIk, copyArmIk, createArmIk } from "../armIk.ts";
@@ -41,7 +44,6 @@ import {
 import { type LimitModel, limitModelOf } from "../limits/limitModel.ts";
 import { type CollisionModel, collisionModelOf } from "./bodyCollisionModel.ts";
 import { type CapsulePlacement, createCapsulePlacement, placeCapsule } from "./capsulePlacement.ts";
-import { segmentDistanceSquared, segmentResult } from "./segmentDistance.ts";
 
 const TURN = 2 * Math.PI;
 /** Below this width (radians) a piece with a sign change is taken to hold one zero. */
@@ -150,32 +152,82 @@ function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData,
   }
 }
 
-// The pair being searched: arm capsule ends (circles e0, e1), the body capsule's ends, and in
-// `_pair` the sum of radii [0] and the bound ρmax [1] of |dg/dδ|. The doubles live in a typed array
-// (as every scalar handed between the functions below): a double in a module `let` or passed to
-// or returned from a call V8 does not inline is boxed on the heap, and this search makes
-// thousands of such steps per request.
+// The pair being searched: arm capsule ends (circle offsets o0 = 9·e0, o1 = 9·e1) and in `_pair`
+// the body capsule's axis [0, 3) (first end), [3, 6) (second − first), [6] its squared length,
+// [7] the sum of radii and [8] the bound ρmax of |dg/dδ|. The doubles live in a typed array (as
+// every scalar handed between the functions below): a double in a module `let` or passed to or
+// returned from a call V8 does not inline is boxed on the heap, and this search makes hundreds of
+// such steps per request.
 let _e0 = 0, _e1 = 0;
-const _pair = new Float64Array(2);
-const _armSegment = new Float64Array(6);
-const _bodySegment = new Float64Array(6);
-/** [δ in, g(δ) out] of `clearance`: passed through an array so that V8 boxes nothing. */
-const _g = new Float64Array(2);
+const _pair = new Float64Array(9);
+/** [δ in, g(δ) out, dg/dδ out] of `clearance`: passed through an array so that V8 boxes nothing. */
+const _g = new Float64Array(3);
 
-/** g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres). */
+/**
+ * g(_g[0]) of the current pair, into _g[1]: axis distance minus the sum of radii (metres); and in
+ * _g[2] σ, the rate of change at δ of the distance between the two closest points found (the
+ * points held fixed on their segments while the arm turns; −ρmax where they coincide). The
+ * segment distance is `segmentDistanceSquared` written out, with the body segment's terms that
+ * do not depend on δ taken from `_pair`.
+ */
 function clearance(): void {
   const delta = _g[0];
   const c = Math.cos(delta), s = Math.sin(delta);
-  const C = _circles, A = _armSegment;
+  const C = _circles, P = _pair;
   const a = 9 * _e0, b = 9 * _e1;
-  A[0] = C[a] + c * C[a + 3] + s * C[a + 6];
-  A[1] = C[a + 1] + c * C[a + 4] + s * C[a + 7];
-  A[2] = C[a + 2] + c * C[a + 5] + s * C[a + 8];
-  A[3] = C[b] + c * C[b + 3] + s * C[b + 6];
-  A[4] = C[b + 1] + c * C[b + 4] + s * C[b + 7];
-  A[5] = C[b + 2] + c * C[b + 5] + s * C[b + 8];
-  segmentDistanceSquared(A, 0, _bodySegment, 0);
-  _g[1] = Math.sqrt(segmentResult[0]) - _pair[0];
+  const p0x = C[a] + c * C[a + 3] + s * C[a + 6];
+  const p0y = C[a + 1] + c * C[a + 4] + s * C[a + 7];
+  const p0z = C[a + 2] + c * C[a + 5] + s * C[a + 8];
+  const d1x = C[b] + c * C[b + 3] + s * C[b + 6] - p0x;
+  const d1y = C[b + 1] + c * C[b + 4] + s * C[b + 7] - p0y;
+  const d1z = C[b + 2] + c * C[b + 5] + s * C[b + 8] - p0z;
+  const d2x = P[3], d2y = P[4], d2z = P[5], e = P[6];
+  const rx = p0x - P[0], ry = p0y - P[1], rz = p0z - P[2];
+  const aa = d1x * d1x + d1y * d1y + d1z * d1z;
+  const f = d2x * rx + d2y * ry + d2z * rz;
+  const EPS = 1e-24;
+  let u: number, t: number;
+  if (aa <= EPS && e <= EPS) {
+    u = 0;
+    t = 0;
+  } else if (aa <= EPS) {
+    u = 0;
+    t = f / e;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+  } else {
+    const cc = d1x * rx + d1y * ry + d1z * rz;
+    if (e <= EPS) {
+      t = 0;
+      u = -cc / aa;
+      u = u < 0 ? 0 : u > 1 ? 1 : u;
+    } else {
+      const bb = d1x * d2x + d1y * d2y + d1z * d2z;
+      const denom = aa * e - bb * bb;
+      u = denom > EPS * aa * e ? (bb * f - cc * e) / denom : 0;
+      u = u < 0 ? 0 : u > 1 ? 1 : u;
+      t = (bb * u + f) / e;
+      if (t < 0) {
+        t = 0;
+        u = -cc / aa;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+      } else if (t > 1) {
+        t = 1;
+        u = (bb - cc) / aa;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+      }
+    }
+  }
+  const dx = rx + u * d1x - t * d2x, dy = ry + u * d1y - t * d2y, dz = rz + u * d1z - t * d2z;
+  const dist = Math.sqrt(dx * dx + dy * dy + dz * dz);
+  _g[1] = dist - P[7];
+  if (dist > 0) {
+    // Velocity of the arm point at u: (1 − u)·(−s·U₀ + c·V₀) + u·(−s·U₁ + c·V₁).
+    const w = 1 - u;
+    const vx = w * (c * C[a + 6] - s * C[a + 3]) + u * (c * C[b + 6] - s * C[b + 3]);
+    const vy = w * (c * C[a + 7] - s * C[a + 4]) + u * (c * C[b + 7] - s * C[b + 4]);
+    const vz = w * (c * C[a + 8] - s * C[a + 5]) + u * (c * C[b + 8] - s * C[b + 5]);
+    _g[2] = (dx * vx + dy * vy + dz * vz) / dist;
+  } else _g[2] = -P[8];
 }
 
 function clearanceAt(delta: number): number {
@@ -184,46 +236,120 @@ function clearanceAt(delta: number): number {
   return _g[1];
 }
 
-const STACK_DEPTH = 4 * 64;
+/** Entries of the search stack: [a, g(a), σ(a), b, g(b), σ(b)]. */
+const ENTRY = 6;
+const STACK_DEPTH = ENTRY * 128;
 const _stack = new Float64Array(STACK_DEPTH);
 /** Sign changes of the current pair, in increasing δ: position and whether g goes below zero there. */
 const _zeroAt = new Float64Array(64);
 const _zeroEnters = new Uint8Array(64);
 let _zeroCount = 0;
-const _root = new Float64Array(4);
+/** [a, g(a), σ(a), b, g(b), σ(b)] of `refineZero`: the bracket in, the final bracket out. */
+const _root = new Float64Array(6);
+
+/** Width (radians) to which a zero's bracket is narrowed. */
+const ZERO_WIDTH = 1e-14;
 
 /**
- * The zero in [a, b] (g(a), g(b) of different signs) to machine precision, by the Illinois
- * variant of regula falsi (superlinear, and never leaves the bracket); into `_root[0]`.
+ * Narrows the bracket [a, b] = `_root` (g(a) < 0 and g(b) ≥ 0 or the reverse; g = 0 counts as
+ * outside) to `ZERO_WIDTH`, never leaving it: each step goes to the zero of the cubic that
+ * matches g and σ (g's derivative where the closest points are unique) at both ends, or to the
+ * secant's point when that zero is not found inside, and is a halving when two steps in a row
+ * have neither halved the bracket nor cut the smaller |g| at its ends to a quarter. Steps keep
+ * ZERO_WIDTH/2 from the ends, so that a one-sided Newton run closes the bracket. The final
+ * bracket, with g and σ at its ends, back into `_root`.
  */
 function refineZero(): void {
-  let a = _root[0], ga = _root[1], b = _root[2], gb = _root[3];
-  let side = 0;
-  for (let i = 0; i < 80; i++) {
-    let x = (a * gb - b * ga) / (gb - ga);
-    if (!(x > a && x < b)) x = 0.5 * (a + b);
-    if (x <= a || x >= b) break;
+  const R = _root;
+  let a = R[0], ga = R[1], sa = R[2], b = R[3], gb = R[4], sb = R[5];
+  let slow = 0;
+  for (let i = 0; i < 100; i++) {
+    const w = b - a;
+    if (w <= ZERO_WIDTH) break;
+    let x: number;
+    if (slow >= 2) {
+      x = 0.5 * (a + b);
+      slow = 0;
+    } else {
+      // The zero of the cubic Hermite interpolant of g on [a, b] (g and σ at both ends), by
+      // Newton steps on the cubic from the secant's point; the secant's point if that fails.
+      const t0 = ga / (ga - gb);
+      const c1 = w * sa, c2 = 3 * (gb - ga) - w * (2 * sa + sb), c3 = 2 * (ga - gb) + w * (sa + sb);
+      let t = t0;
+      for (let k = 0; k < 4; k++) {
+        const dp = (3 * c3 * t + 2 * c2) * t + c1;
+        t -= (((c3 * t + c2) * t + c1) * t + ga) / dp;
+      }
+      if (!(t > 0 && t < 1)) t = t0;
+      x = a + t * w;
+      if (Number.isNaN(x)) x = 0.5 * (a + b);
+    }
+    const guard = 0.5 * ZERO_WIDTH;
+    if (x < a + guard) x = a + guard;
+    else if (x > b - guard) x = b - guard;
+    const before = Math.min(Math.abs(ga), Math.abs(gb));
     _g[0] = x;
     clearance();
-    const gx = _g[1];
-    if (gx === 0) {
-      a = b = x;
-      break;
-    }
+    const gx = _g[1], sx = _g[2];
     if (gx < 0 === gb < 0) {
       b = x;
       gb = gx;
-      if (side === -1) ga *= 0.5;
-      side = -1;
+      sb = sx;
     } else {
       a = x;
       ga = gx;
-      if (side === 1) gb *= 0.5;
-      side = 1;
+      sa = sx;
     }
-    if (b - a <= 1e-15) break;
+    slow = b - a <= 0.5 * w || Math.abs(gx) <= 0.25 * before ? 0 : slow + 1;
   }
-  _root[0] = 0.5 * (a + b);
+  R[0] = a;
+  R[1] = ga;
+  R[2] = sa;
+  R[3] = b;
+  R[4] = gb;
+  R[5] = sb;
+}
+
+/** Culling switches, for the tests that show each cull changes nothing (both on in use). */
+export const collisionFreeCulling = {
+  /** Skip a pair whose (h, ρ) bounds about the axis keep it apart (`pairApart`). */
+  pairs: true,
+  /** Skip a piece whose curvature bound keeps it inside, or outside (`certified`). */
+  curvature: true,
+};
+
+/** [g(a), σ(a), g(b), σ(b), width] of `certified`. */
+const _piece = new Float64Array(5);
+
+/**
+ * Whether g keeps the sign of its ends on the whole piece [a, b] (both ends inside, or both
+ * outside), from a bound on its curvature; `inside` tells which. Held at the closest points found
+ * at any δ₀, the distance of the arm point from the body point is F(δ) = |x(δ)|, x moving on a
+ * circle of radius ρ ≤ ρmax (|x'| = |x''| = ρ), so F'' = (|x'|² − (x̂·x')²)/|x| + x̂·x'' ≤ ρ²/|x| + ρ.
+ * F ≥ g + (sum of radii) everywhere (g is the smallest such distance), and g ≥ (g(a) + g(b) − ρmax·w)/2
+ * on the piece (the Lipschitz bound), so over the piece F'' ≤ K = ρmax + ρmax²/Dmin with Dmin that
+ * bound plus the sum of radii. And g ≤ F − (sum of radii), with equality at δ₀. Hence:
+ * - inside (g(a), g(b) < 0): from a, g(a + τ) ≤ g(a) + σ(a)·τ + K·τ²/2 (F'(a) = σ(a)), negative for
+ *   τ < τa, the parabola's root; the same from b leftwards; the piece stays inside when τa + τb > w.
+ * - outside (g(a), g(b) ≥ 0, not both 0): were g ≤ 0 somewhere inside the piece, its minimum would
+ *   be at an inner point y, where F (at y's closest points) has a minimum too, F'(y) = 0; so
+ *   g(a) ≤ g(y) + K·(y − a)²/2 ≤ K·(y − a)²/2, and the same for b: √(2g(a)/K) + √(2g(b)/K) ≤ w.
+ *   The piece stays outside when that sum exceeds w.
+ * Both with a margin of 1e-9 (relative) for rounding.
+ */
+function certified(inside: boolean): boolean {
+  const L = _pair[8], R = _pair[7];
+  const ga = _piece[0], sa = _piece[1], gb = _piece[2], sb = _piece[3], w = _piece[4];
+  const low = Math.min(ga, gb, 0.5 * (ga + gb - L * w));
+  const dMin = R + low;
+  if (!(dMin > 0)) return false;
+  const K = L + (L * L) / dMin;
+  if (!inside) return (Math.sqrt((2 * ga) / K) + Math.sqrt((2 * gb) / K)) * (1 - 1e-9) > w;
+  // The positive roots of g + σ·τ + K·τ²/2 = 0 (g < 0), each in the form without cancellation.
+  const Da = Math.sqrt(sa * sa - 2 * K * ga), Db = Math.sqrt(sb * sb - 2 * K * gb);
+  const ta = sa <= 0 ? (Da - sa) / K : (-2 * ga) / (sa + Da);
+  const tb = sb >= 0 ? (Db + sb) / K : (-2 * gb) / (Db - sb);
+  return (ta + tb) * (1 - 1e-9) > w;
 }
 
 /** [from, length] of the arc `isolateZeros` searches. */
@@ -231,73 +357,126 @@ const _arc = new Float64Array(2);
 
 /**
  * Finds every sign change of g on the arc [from, from + length] = `_arc` (see the file comment),
- * in increasing order, with L = `_pair[1]`. Returns whether g(from) < 0.
+ * in increasing order, with L = `_pair[8]`. Returns whether g(from) < 0.
  */
 function isolateZeros(): boolean {
-  const L = _pair[1], from = _arc[0], length = _arc[1];
+  const L = _pair[8], from = _arc[0], length = _arc[1];
+  const cullCurvature = collisionFreeCulling.curvature;
   _zeroCount = 0;
   const pieces = Math.max(1, Math.min(START_PIECES, Math.ceil((START_PIECES * length) / TURN)));
   const step = length / pieces;
   const end = from + length;
   _g[0] = from;
   clearance();
-  const g0 = _g[1];
+  const g0 = _g[1], s0 = _g[2];
   let top = 0;
   // The pieces are pushed right to left, so that the stack hands them out left to right.
-  let gRight = g0; // on the whole circle g(π) = g(−π)
+  let gRight = g0, sRight = s0; // on the whole circle g(π) = g(−π)
   if (length < TURN) {
     _g[0] = end;
     clearance();
     gRight = _g[1];
+    sRight = _g[2];
   }
+  const S = _stack;
   for (let piece = pieces - 1; piece >= 0; piece--) {
     const a = from + piece * step;
     const b = piece === pieces - 1 ? end : a + step;
-    let ga = g0;
+    let ga = g0, sa = s0;
     if (piece > 0) {
       _g[0] = a;
       clearance();
       ga = _g[1];
+      sa = _g[2];
     }
-    _stack[top++] = a;
-    _stack[top++] = ga;
-    _stack[top++] = b;
-    _stack[top++] = gRight;
+    S[top] = a;
+    S[top + 1] = ga;
+    S[top + 2] = sa;
+    S[top + 3] = b;
+    S[top + 4] = gRight;
+    S[top + 5] = sRight;
+    top += ENTRY;
     gRight = ga;
+    sRight = sa;
   }
   while (top > 0) {
-    const gB = _stack[--top], b = _stack[--top], gA = _stack[--top], a = _stack[--top];
+    top -= ENTRY;
+    const a = S[top], gA = S[top + 1], sA = S[top + 2], b = S[top + 3], gB = S[top + 4], sB = S[top + 5];
     const w = b - a;
     const belowA = gA < 0, belowB = gB < 0;
     if (belowA === belowB) {
       const ma = Math.abs(gA), mb = Math.abs(gB);
       if (ma + mb > L * w || Math.min(ma, mb) > 2 * L * Math.sin(0.25 * w)) continue;
       if (w <= ISOLATION_WIDTH) continue; // a graze shallower than L·w/2: see the file comment
-    } else if (w <= ISOLATION_WIDTH) {
+      if (cullCurvature) {
+        _piece[0] = gA;
+        _piece[1] = sA;
+        _piece[2] = gB;
+        _piece[3] = sB;
+        _piece[4] = w;
+        if (certified(belowA)) continue;
+      }
+    } else {
+      // A sign change: its zero to machine precision, then what is left on either side of it is searched as any piece.
+      _root[0] = a;
+      _root[1] = gA;
+      _root[2] = sA;
+      _root[3] = b;
+      _root[4] = gB;
+      _root[5] = sB;
+      refineZero();
       if (_zeroCount < _zeroAt.length) {
-        _root[0] = a;
-        _root[1] = gA;
-        _root[2] = b;
-        _root[3] = gB;
-        refineZero();
-        _zeroAt[_zeroCount] = _root[0];
+        _zeroAt[_zeroCount] = 0.5 * (_root[0] + _root[3]);
         _zeroEnters[_zeroCount++] = belowB ? 1 : 0;
+      }
+      if (top + 2 * ENTRY > STACK_DEPTH) continue; // cannot happen: see below
+      if (_root[3] < b) {
+        for (let k = 0; k < 3; k++) S[top + k] = _root[3 + k];
+        S[top + 3] = b;
+        S[top + 4] = gB;
+        S[top + 5] = sB;
+        top += ENTRY;
+      }
+      if (_root[0] > a) {
+        S[top] = a;
+        S[top + 1] = gA;
+        S[top + 2] = sA;
+        for (let k = 0; k < 3; k++) S[top + 3 + k] = _root[k];
+        top += ENTRY;
       }
       continue;
     }
-    if (top + 8 > STACK_DEPTH) continue; // cannot happen: depth ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1
+    // Depth: each halving leaves at most one entry behind, each zero one more; ≤ log2(2π/START_PIECES/ISOLATION_WIDTH) + 1 + zeros.
+    if (top + 2 * ENTRY > STACK_DEPTH) continue;
     const m = 0.5 * (a + b);
     _g[0] = m;
     clearance();
-    const gm = _g[1];
-    _stack[top++] = m;
-    _stack[top++] = gm;
-    _stack[top++] = b;
-    _stack[top++] = gB;
-    _stack[top++] = a;
-    _stack[top++] = gA;
-    _stack[top++] = m;
-    _stack[top++] = gm;
+    const gm = _g[1], sm = _g[2];
+    S[top] = m;
+    S[top + 1] = gm;
+    S[top + 2] = sm;
+    S[top + 3] = b;
+    S[top + 4] = gB;
+    S[top + 5] = sB;
+    S[top + 6] = a;
+    S[top + 7] = gA;
+    S[top + 8] = sA;
+    S[top + 9] = m;
+    S[top + 10] = gm;
+    S[top + 11] = sm;
+    top += 2 * ENTRY;
+  }
+  // Zeros are found out of order (a zero before the pieces on either side of it): sort them.
+  for (let i = 1; i < _zeroCount; i++) {
+    const x = _zeroAt[i], e = _zeroEnters[i];
+    let j = i - 1;
+    while (j >= 0 && _zeroAt[j] > x) {
+      _zeroAt[j + 1] = _zeroAt[j];
+      _zeroEnters[j + 1] = _zeroEnters[j];
+      j--;
+    }
+    _zeroAt[j + 1] = x;
+    _zeroEnters[j + 1] = e;
   }
   return g0 < 0;
 }
@@ -392,26 +571,21 @@ function placementOf(collision: CollisionModel): CapsulePlacement {
   return p;
 }
 
-/** Makes (arm segment, body capsule) the current pair: its ends, `_pair` = [sum of radii, ρmax]. */
+/** Makes (arm segment, body capsule) the current pair: its ends and `_pair` (see `clearance`). */
 function selectPair(collision: CollisionModel, ends: Float64Array, armSegment: number, body: number): void {
   _e0 = 2 * armSegment;
   _e1 = 2 * armSegment + 1;
-  _pair[0] = _armRadius[armSegment] + collision.capsules[body].radius;
-  const o = 6 * body;
-  for (let k = 0; k < 6; k++) _bodySegment[k] = ends[o + k];
-  _pair[1] = Math.max(_rho[_e0], _rho[_e1]);
-}
-
-/** Smallest norm of (1 − s)·u + s·v over s ∈ [0, 1], u and v at a[i..i+3] and b[j..j+3], into `_minNorm[0]`. */
-const _minNorm = new Float64Array(1);
-function segmentMinNorm(a: Float64Array, i: number, b: Float64Array, j: number): void {
-  const ux = a[i], uy = a[i + 1], uz = a[i + 2];
-  const dx = b[j] - ux, dy = b[j + 1] - uy, dz = b[j + 2] - uz;
-  const dd = dx * dx + dy * dy + dz * dz;
-  let s = dd > 0 ? -(ux * dx + uy * dy + uz * dz) / dd : 0;
-  s = s < 0 ? 0 : s > 1 ? 1 : s;
-  const x = ux + s * dx, y = uy + s * dy, z = uz + s * dz;
-  _minNorm[0] = Math.sqrt(x * x + y * y + z * z);
+  const o = 6 * body, P = _pair;
+  P[0] = ends[o];
+  P[1] = ends[o + 1];
+  P[2] = ends[o + 2];
+  const x = ends[o + 3] - P[0], y = ends[o + 4] - P[1], z = ends[o + 5] - P[2];
+  P[3] = x;
+  P[4] = y;
+  P[5] = z;
+  P[6] = x * x + y * y + z * z;
+  P[7] = _armRadius[armSegment] + collision.capsules[body].radius;
+  P[8] = Math.max(_rho[_e0], _rho[_e1]);
 }
 
 // The rotation axis (unit, world) and the arm ends' axial coordinates, for the pre-test.
@@ -449,11 +623,14 @@ function axisOfCircles(): void {
  * at δ₀ (in `placement`), turn rigidly about the same axis as the upper arm and forearm, so
  * p(δ) = S + h·n + cos(δ − δ₀)·p⊥ + sin(δ − δ₀)·(n × p⊥) — in the O + cos δ·U + sin δ·V form with
  * U = cos δ₀·p⊥ − sin δ₀·(n × p⊥), V = sin δ₀·p⊥ + cos δ₀·(n × p⊥). `excused`: a capsule left out
- * (the one resting on a contact), −1 for none.
+ * (the one resting on a contact), −1 for none. δ₀ in `_delta0[0]` (a double passed to a call V8 does
+ * not inline is boxed: 16 bytes a request, measured).
  */
-function handCircles(collision: CollisionModel, placement: CapsulePlacement, hand: Int32Array, excused: number, delta0: number): void {
+const _delta0 = new Float64Array(1);
+function handCircles(collision: CollisionModel, placement: CapsulePlacement, hand: Int32Array, excused: number): void {
   _segments = 2;
   if (!_axisKnown) return;
+  const delta0 = _delta0[0];
   const c0 = Math.cos(delta0), s0 = Math.sin(delta0);
   const C = _circles, e = placement.ends;
   const nx = _n[0], ny = _n[1], nz = _n[2];
@@ -483,41 +660,97 @@ function handCircles(collision: CollisionModel, placement: CapsulePlacement, han
   }
 }
 
+/** Most body capsules one check takes. */
+const MAX_BODY = 64;
+/** Parts each segment's (h, ρ) box is also split into, for a tighter broad phase. */
+const PARTS = 4;
+/** Values per box set: the whole segment's box and its PARTS parts', each [hMin, hMax, ρMin, ρMax]. */
+const BOXES = 4 * (1 + PARTS);
+/** (h, ρ) boxes about the axis of arm segment k at BOXES·k; of body capsule i (its index in `collision.body`) at BOXES·i. */
+const _segmentBox = new Float64Array(BOXES * MAX_SEGMENTS);
+const _bodyBox = new Float64Array(BOXES * MAX_BODY);
+const _bodyRadius = new Float64Array(MAX_BODY);
+/** [h0, h1] of `boxesOf`. */
+const _hh = new Float64Array(2);
+
 /**
- * Whether the current pair can never meet, whatever δ: in cylindrical coordinates about the axis
- * (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², and along a segment h is
- * linear and ρ lies between the smallest distance of the segment from the axis and the larger of
- * its ends'. So the gap between the two (h, ρ) boxes bounds the distance from below.
+ * The (h, ρ) boxes of a segment whose ends have axial coordinates `_hh` and perpendicular
+ * vectors (from the axis) at P[i..i+3] and P[j..j+3], into out[o..o+BOXES): h is linear along the
+ * segment and ρ² = |(1 − s)·u + s·v|² a convex quadratic in s, so over [s₀, s₁] ρ lies between
+ * its value at the clamped vertex and the larger of its ends'.
  */
-function pairApart(): boolean {
-  if (!_axisKnown) return false;
-  const C = _circles, B = _bodySegment;
-  const h0 = _h[_e0], h1 = _h[_e1];
-  segmentMinNorm(C, 9 * _e0 + 3, C, 9 * _e1 + 3);
-  const rMin = _minNorm[0];
-  const rMax = Math.max(_rho[_e0], _rho[_e1]);
-  let qh0 = 0, qh1 = 0;
-  for (let e = 0; e < 2; e++) {
-    const o = 3 * e;
-    const x = B[o] - _shoulder[0], y = B[o + 1] - _shoulder[1], z = B[o + 2] - _shoulder[2];
-    const h = x * _n[0] + y * _n[1] + z * _n[2];
-    if (e === 0) qh0 = h;
-    else qh1 = h;
-    _perp[o] = x - h * _n[0];
-    _perp[o + 1] = y - h * _n[1];
-    _perp[o + 2] = z - h * _n[2];
+function boxesOf(P: Float64Array, i: number, j: number, out: Float64Array, o: number): void {
+  const ux = P[i], uy = P[i + 1], uz = P[i + 2], vx = P[j], vy = P[j + 1], vz = P[j + 2];
+  const A = ux * ux + uy * uy + uz * uz, B = ux * vx + uy * vy + uz * vz, C = vx * vx + vy * vy + vz * vz;
+  // ρ²(s) = A − 2(A − B)·s + (A − 2B + C)·s²
+  const c1 = -2 * (A - B), c2 = A - 2 * B + C;
+  const vertex = c2 > 0 ? -c1 / (2 * c2) : 0;
+  const h0 = _hh[0], dh = _hh[1] - h0;
+  for (let part = -1; part < PARTS; part++) {
+    const s0 = part < 0 ? 0 : part / PARTS, s1 = part < 0 ? 1 : (part + 1) / PARTS;
+    const ha = h0 + s0 * dh, hb = h0 + s1 * dh;
+    const qa = A + (c1 + c2 * s0) * s0, qb = A + (c1 + c2 * s1) * s1;
+    const sv = vertex < s0 ? s0 : vertex > s1 ? s1 : vertex;
+    const qv = A + (c1 + c2 * sv) * sv;
+    const k = o + 4 * (part + 1);
+    out[k] = Math.min(ha, hb);
+    out[k + 1] = Math.max(ha, hb);
+    out[k + 2] = Math.sqrt(Math.max(0, Math.min(qv, qa, qb)));
+    out[k + 3] = Math.sqrt(Math.max(0, qa, qb));
   }
-  segmentMinNorm(_perp, 0, _perp, 3);
-  const qMin = _minNorm[0];
-  // The ends' own norms (segmentMinNorm of a point with itself).
-  const q0 = Math.sqrt(_perp[0] * _perp[0] + _perp[1] * _perp[1] + _perp[2] * _perp[2]);
-  const q1 = Math.sqrt(_perp[3] * _perp[3] + _perp[4] * _perp[4] + _perp[5] * _perp[5]);
-  const qMax = Math.max(q0, q1);
+}
+
+/** Arm segment k's (h, ρ) boxes, from its end circles (after `armCircles`/`handCircles`). */
+function segmentBox(k: number): void {
+  const e0 = 2 * k, e1 = e0 + 1;
+  _hh[0] = _h[e0];
+  _hh[1] = _h[e1];
+  boxesOf(_circles, 9 * e0 + 3, 9 * e1 + 3, _segmentBox, BOXES * k);
+}
+
+/** Body capsule `cap`'s (h, ρ) boxes about the axis and its radius, into slot i. */
+function bodyBox(collision: CollisionModel, ends: Float64Array, cap: number, i: number): void {
+  const nx = _n[0], ny = _n[1], nz = _n[2];
+  for (let e = 0; e < 2; e++) {
+    const o = 3 * e, q = 6 * cap + o;
+    const x = ends[q] - _shoulder[0], y = ends[q + 1] - _shoulder[1], z = ends[q + 2] - _shoulder[2];
+    const h = x * nx + y * ny + z * nz;
+    _hh[e] = h;
+    _perp[o] = x - h * nx;
+    _perp[o + 1] = y - h * ny;
+    _perp[o + 2] = z - h * nz;
+  }
+  boxesOf(_perp, 0, 3, _bodyBox, BOXES * i);
+  _bodyRadius[i] = collision.capsules[cap].radius;
+}
+
+/** The squared sum of radii `boxesApart` compares with (a double passed to a call V8 does not inline is boxed). */
+const _r2 = new Float64Array(1);
+
+/** Whether the (h, ρ) boxes at A[a..] and B[b..] are farther apart than the sum of radii (squared: `_r2[0]`). */
+function boxesApart(A: Float64Array, a: number, B: Float64Array, b: number): boolean {
+  const r2 = _r2[0];
   // The gaps between [lo1, hi1] and [lo2, hi2]: max(0, lo1 − hi2, lo2 − hi1), written out.
-  const dh = Math.max(0, Math.min(h0, h1) - Math.max(qh0, qh1), Math.min(qh0, qh1) - Math.max(h0, h1));
-  const dr = Math.max(0, rMin - qMax, qMin - rMax);
-  const sumRadii = _pair[0];
-  return dh * dh + dr * dr > sumRadii * sumRadii;
+  const dh = Math.max(0, A[a] - B[b + 1], B[b] - A[a + 1]);
+  const dr = Math.max(0, A[a + 2] - B[b + 3], B[b + 2] - A[a + 3]);
+  return dh * dh + dr * dr > r2;
+}
+
+/**
+ * Whether arm segment k and body capsule slot i can never meet, whatever δ: in cylindrical
+ * coordinates about the axis (h along it, ρ from it) |p − q|² ≥ (h_p − h_q)² + (ρ_p − ρ_q)², so
+ * the gap between (h, ρ) boxes holding the two segments bounds their distance from below — the
+ * whole segments' boxes, or else every pair of their parts' boxes.
+ */
+function pairApart(k: number, i: number): boolean {
+  const A = _segmentBox, B = _bodyBox, a = BOXES * k, b = BOXES * i;
+  const sumRadii = _armRadius[k] + _bodyRadius[i];
+  _r2[0] = sumRadii * sumRadii;
+  if (boxesApart(A, a, B, b)) return true;
+  for (let p = 1; p <= PARTS; p++) {
+    for (let q = 1; q <= PARTS; q++) if (!boxesApart(A, a + 4 * p, B, b + 4 * q)) return false;
+  }
+  return true;
 }
 
 let _lastCollision: CollisionModel | null = null;
@@ -586,11 +819,19 @@ export function collisionFreeDeltaArcs(
   _lastCollision = collision;
   setFullCircle(out);
   _segments = 2;
-  if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused, -hand.ik.elevation);
+  if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) {
+    _delta0[0] = -hand.ik.elevation;
+    handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused);
+  }
+  const cullPairs = collisionFreeCulling.pairs && _axisKnown && body.length <= MAX_BODY;
+  if (cullPairs) {
+    for (let segment = 0; segment < _segments; segment++) segmentBox(segment);
+    for (let i = 0; i < body.length; i++) bodyBox(collision, placement.ends, body[i], i);
+  }
   for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < body.length; i++) {
+      if (cullPairs && pairApart(segment, i)) continue;
       selectPair(collision, placement.ends, segment, body[i]);
-      if (pairApart()) continue;
       removeInside(out);
       if (out.count === 0) return out;
     }
@@ -614,6 +855,41 @@ export function armBodyDepthAt(delta: number): number {
     }
   }
   return worst;
+}
+
+/** Arm segments of the last `collisionFreeDeltaArcs` request (2, and the hand's capsules after them). */
+export function lastArmSegmentCount(): number {
+  return _segments;
+}
+
+/** g at δ for arm segment `segment` and body capsule `body` (an index into `collision.body`) of the last request (metres; for tests). */
+export function pairClearanceAt(segment: number, body: number, delta: number): number {
+  const collision = _lastCollision;
+  if (!collision) return Number.NaN;
+  selectPair(collision, placementOf(collision).ends, segment, collision.body[body]);
+  return clearanceAt(delta);
+}
+
+/**
+ * What the curvature certificate of the search says of the piece [a, b] for that pair of the last
+ * request (for tests): 1 proven outside, −1 proven inside, 0 neither (or ends of different signs).
+ */
+export function pieceCertified(segment: number, body: number, a: number, b: number): number {
+  const collision = _lastCollision;
+  if (!collision) return 0;
+  selectPair(collision, placementOf(collision).ends, segment, collision.body[body]);
+  _g[0] = a;
+  clearance();
+  _piece[0] = _g[1];
+  _piece[1] = _g[2];
+  _g[0] = b;
+  clearance();
+  _piece[2] = _g[1];
+  _piece[3] = _g[2];
+  _piece[4] = b - a;
+  const inside = _piece[0] < 0;
+  if (inside !== _piece[2] < 0) return 0;
+  return certified(inside) ? (inside ? -1 : 1) : 0;
 }
 
 const _family = createShoulderFamily();
