@@ -8,7 +8,9 @@ import { DocumentStore } from "../src/app/state/documentStore.ts";
 import { bindTarget } from "../src/app/state/ikEdits.ts";
 import { setJointAngles } from "../src/app/state/poseEdits.ts";
 import { Rig } from "../src/app/state/rig.ts";
-import { addKeyEdit, deleteKeysEdit, moveKeysEdit, pasteKeysEdit, setFpsEdit, setInterpolationEdit } from "../src/app/timeline/timelineEdits.ts";
+import { addKeyEdit, deleteKeysEdit, pasteKeysEdit, setFpsEdit, setInterpolationEdit } from "../src/app/timeline/timelineEdits.ts";
+import { retimeSelectionEdit } from "../src/app/timeline/selectionEdits.ts";
+import { editNames } from "../src/app/state/editRegistry.ts";
 
 function newStore(): DocumentStore {
   const model = createBodyModel();
@@ -27,7 +29,7 @@ describe("timeline edits in the app's store", () => {
     const armKey = two.find((k) => k.part === "rightArm" && k.time === 0.5)!;
     store.apply(setInterpolationEdit, { ids: [two[0].id], change: { mode: "path" } }); // a torso key: path is not for it
     expect(store.doc.project.keys[0].interpolation.mode).toBe("joint");
-    store.apply(moveKeysEdit, { ids: [armKey.id], delta: 0.25 });
+    store.apply(retimeSelectionEdit, { ids: [armKey.id], retime: { delta: 0.25 } });
     store.apply(pasteKeysEdit, { keys: store.doc.project.keys.filter((k) => k.id === armKey.id), time: 1.2 });
     store.apply(deleteKeysEdit, { ids: [two[0].id] });
     store.apply(setFpsEdit, { fps: 24 });
@@ -40,14 +42,24 @@ describe("timeline edits in the app's store", () => {
     expect(() => store.apply(setFpsEdit, { fps: 0 })).toThrow(/^fps:/);
   });
 
-  it("keys moved together keep each other; a key moved onto an unmoved one replaces it", () => {
+  it("keys moved together keep each other; a key moved onto an unmoved one is refused, naming track and frame, and nothing is lost", () => {
     const store = newStore();
     for (const time of [0, 0.2, 0.4]) store.apply(addKeyEdit, { part: "leftHand", time });
     const ids = store.doc.project.keys.map((k) => k.id);
-    store.apply(moveKeysEdit, { ids, delta: 0.2 });
+    store.apply(retimeSelectionEdit, { ids, retime: { delta: 0.2 } });
     expect(keysOf(store)).toEqual([0.2, 0.4, 0.6].map((time, i) => ({ id: ids[i], time, part: "leftHand" })));
-    store.apply(moveKeysEdit, { ids: [ids[0]], delta: 0.2 });
-    expect(keysOf(store)).toEqual([{ id: ids[0], time: 0.4, part: "leftHand" }, { id: ids[2], time: 0.6, part: "leftHand" }]);
+    const before = structuredClone(store.doc.project);
+    expect(() => store.apply(retimeSelectionEdit, { ids: [ids[0]], retime: { delta: 0.2 } })).toThrow(
+      /^keys: two leftHand keys would land at 0\.400 s \(frame 12\); nothing moved$/,
+    );
+    expect(store.doc.project).toEqual(before); // all three keys, each where it was
+    expect(store.undoLabel).toBe("Retime keys"); // the refused move is no undo step: undo takes back the first move
+    store.undo();
+    expect(keysOf(store).map((k) => k.time)).toEqual([0, 0.2, 0.4]);
+    // One retime edit serves the UI and scripts: the older replacing move is gone.
+    expect(editNames()).toContain("timeline.retimeSelection");
+    expect(editNames()).not.toContain("timeline.moveKeys");
+    expect(editNames()).not.toContain("face.moveKeys");
   });
 
   it("a target snapped to the chin becomes the key's contact, which holds while the head turns", () => {

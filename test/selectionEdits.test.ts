@@ -35,7 +35,7 @@ describe("selection edits", () => {
     s.apply(retimeSelectionEdit, { ids: [arm, brow], retime: { pivot: 0, factor: 0.5 } });
     expect(bodyKeys(s)).toEqual([["rightArm", 0], ["rightArm", 0.5]]);
     const before = structuredClone(s.doc.project);
-    expect(() => s.apply(retimeSelectionEdit, { ids: [arm], retime: { delta: -0.5 } })).toThrow(/^keys: two rightArm keys would land at 0\.000 s; nothing moved/);
+    expect(() => s.apply(retimeSelectionEdit, { ids: [arm], retime: { delta: -0.5 } })).toThrow(/^keys: two rightArm keys would land at 0\.000 s \(frame 0\); nothing moved/);
     expect(s.doc.project).toEqual(before);
     s.undo();
     s.undo();

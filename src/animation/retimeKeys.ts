@@ -56,9 +56,10 @@ export function scaleAbout(pivot: number, factor: number): (time: number) => num
 /**
  * Retimes the keys with `ids` (body `k…` and face `f…` ids; unknown ids are ignored) to
  * `snap(map(time))`. All or nothing: throws a FieldError (field `keys`) if a new time is not in
- * 0…3600 s or two keys of one track would share a time. Returns how many keys changed time.
+ * 0…3600 s or two keys of one track would share a time (the message names the track, the time
+ * and, given `fps`, the frame). Returns how many keys changed time.
  */
-export function retimeKeys(animation: Animation, face: FaceAnimation | null, ids: readonly string[], map: (time: number) => number, snap: (time: number) => number = (t) => t): number {
+export function retimeKeys(animation: Animation, face: FaceAnimation | null, ids: readonly string[], map: (time: number) => number, snap: (time: number) => number = (t) => t, fps?: number): number {
   const wanted = new Set(ids);
   const plans: { lane: Lane; times: number[] }[] = [];
   for (const lane of lanes(animation, face)) {
@@ -73,7 +74,10 @@ export function retimeKeys(animation: Animation, face: FaceAnimation | null, ids
     if (!any) continue;
     const sorted = times.slice().sort((a, b) => a - b);
     for (let i = 1; i < sorted.length; i++) {
-      if (sorted[i] === sorted[i - 1]) throw new FieldError("keys", `two ${lane.label} keys would land at ${sorted[i].toFixed(3)} s; nothing moved`);
+      if (sorted[i] === sorted[i - 1]) {
+        const frame = fps === undefined ? "" : ` (frame ${Math.round(sorted[i] * fps)})`;
+        throw new FieldError("keys", `two ${lane.label} keys would land at ${sorted[i].toFixed(3)} s${frame}; nothing moved`);
+      }
     }
     plans.push({ lane, times });
   }

@@ -12,7 +12,6 @@ import {
   keyExpression,
   keyGaze,
   removeFaceKey,
-  retimeFaceKeys,
 } from "../../animation/index.ts";
 import { type Project, projectFromJson, projectToJson } from "../../formats/projectDocument.ts";
 import { type EditContext, defineEdit } from "../state/editRegistry.ts";
@@ -47,14 +46,6 @@ export const deleteFaceKeysEdit = defineEdit<{ ids: readonly string[] }>({
     editProject(ctx, (p) => {
       for (const id of ids) removeFaceKey(p.face, id);
     });
-  },
-});
-
-export const moveFaceKeysEdit = defineEdit<{ ids: readonly string[]; delta: number }>({
-  name: "face.moveKeys",
-  label: "Move face keys",
-  apply(ctx, { ids, delta }) {
-    editProject(ctx, (p) => retimeFaceKeys(p.face, ids, delta, (t) => snapToFrame(t, p.fps)));
   },
 });
 

@@ -1,6 +1,7 @@
 /**
  * Edits of a key selection that spans body and face tracks: retime (move or scale, refused as a
- * whole when two keys of a track would meet), paste body and face keys together, mirror a time
+ * whole when two keys of a track would meet — the one edit that changes key times, for the UI
+ * and for scripts alike), paste body and face keys together, mirror a time
  * range left ↔ right, and key several parts at once (auto-key, the unkeyed-changes question).
  * Each is one undo step.
  */
@@ -18,7 +19,7 @@ export const retimeSelectionEdit = defineEdit<{ ids: readonly string[]; retime: 
   apply(ctx, { ids, retime }) {
     editProject(ctx, (p) => {
       const map = "delta" in retime ? (t: number) => t + retime.delta : scaleAbout(retime.pivot, retime.factor);
-      retimeKeys(p.animation, p.face, ids, map, (t) => snapToFrame(t, p.fps));
+      retimeKeys(p.animation, p.face, ids, map, (t) => snapToFrame(t, p.fps), p.fps);
     });
   },
 });

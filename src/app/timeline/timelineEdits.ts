@@ -76,21 +76,6 @@ export const deleteKeysEdit = defineEdit<{ ids: readonly string[] }>({
   },
 });
 
-export const moveKeysEdit = defineEdit<{ ids: readonly string[]; delta: number }>({
-  name: "timeline.moveKeys",
-  label: "Move keys",
-  apply(ctx, { ids, delta }) {
-    editProject(ctx, (project) => {
-      // All out first, then all in: keys moving past each other on one track must not replace each other.
-      const moved = ids.map((id) => removeKey(project.animation, id)).filter((k) => k !== undefined);
-      for (const key of moved) {
-        key.time = snapToFrame(key.time + delta, project.fps);
-        insertKey(project.animation, key);
-      }
-    });
-  },
-});
-
 /** Pastes copies of `keys` (key JSON of a project document) with the earliest at `time`. */
 export const pasteKeysEdit = defineEdit<{ keys: readonly unknown[]; time: number }>({
   name: "timeline.pasteKeys",
