@@ -3,71 +3,55 @@
  * frame rate (at most `MAX_SAMPLES` frames; a longer animation is sampled evenly at a lower rate)
  * and every sample whose deepest penetration (`penetrations` of the core, on the body shown,
  * `store.model`) is deeper than `MARK_DEPTH_MM` gets a red tick on the ruler, titled with the
- * pair and depth. Computed when the animation, the body model or the ruler's span changes — never
- * per played frame.
+ * pair and depth. Computed when the animation or the body model changes — never per played frame,
+ * and never on the edit path: the sampling runs in idle slices (`penetrationMarksJob.ts`) and the
+ * new marks replace the old ones when it is complete (`data-pending` is set on the layer until then).
  */
-import { type Animation, createEvaluator, evaluate } from "../../animation/index.ts";
+import type { Animation } from "../../animation/index.ts";
 import type { BodyModel } from "../../core/bodyModel.ts";
-import { penetrations } from "../../core/collision/index.ts";
-import { createFkData } from "../../core/forwardKinematics.ts";
-import { type Pose, clonePose } from "../../core/pose.ts";
+import type { Pose } from "../../core/pose.ts";
 import { el, fixed } from "../ui/dom.ts";
+import { type IdleScheduler, type PenetrationMark, PenetrationMarksJob, PenetrationMarksPass, browserIdle } from "./penetrationMarksJob.ts";
 
-/** A sample deeper than this (millimetres) is marked. */
-export const MARK_DEPTH_MM = 2;
-/** At most this many frames are sampled per animation. */
-export const MAX_SAMPLES = 2400;
+export { MARK_DEPTH_MM, MAX_SAMPLES, type PenetrationMark, penetrationMarks } from "./penetrationMarksJob.ts";
 
-export interface PenetrationMark {
-  readonly frame: number;
-  readonly time: number;
-  /** Millimetres, the deepest pair's. */
-  readonly depth: number;
-  readonly a: string;
-  readonly b: string;
-}
-
-/**
- * The marks of `animation` played on `model` from 0 to `duration` seconds (`playModel`: the
- * project's, which the evaluator solves on). `shown`: the document's pose, whose root placement
- * the animation plays from (as playback does: the keys do not carry it, and the IK targets are in
- * the world).
- */
-const _resting = new Int32Array(2);
-
-export function penetrationMarks(animation: Animation, playModel: BodyModel, model: BodyModel, shown: Pose, duration: number, fps: number): PenetrationMark[] {
-  if (!(duration > 0) || !(fps > 0)) return [];
-  // The shown body takes the played pose as is when it has the same degrees of freedom (an avatar's model does).
-  if (model.dofCount !== playModel.dofCount) model = playModel;
-  const frames = Math.round(duration * fps);
-  const step = Math.max(1, Math.ceil((frames + 1) / MAX_SAMPLES));
-  const evaluator = createEvaluator(playModel);
-  const pose = clonePose(shown);
-  const fk = createFkData(model);
-  const marks: PenetrationMark[] = [];
-  for (let frame = 0; frame <= frames; frame += step) {
-    const time = frame / fps;
-    evaluate(animation, time, pose, evaluator);
-    // A hand capsule resting on a contact is left out against the body (a fingertip on the lips is not a penetration).
-    _resting[0] = evaluator.avoidance.excused.left;
-    _resting[1] = evaluator.avoidance.excused.right;
-    const worst = penetrations(model, pose, fk, undefined, _resting)[0];
-    if (worst && worst.depth > MARK_DEPTH_MM) marks.push({ frame, time, depth: worst.depth, a: worst.a, b: worst.b });
-  }
-  return marks;
-}
-
-/** The marks' layer on the ruler: recomputed only when its inputs change. */
+/** The marks' layer on the ruler: recomputed (in idle slices) only when its inputs change. */
 export class PenetrationMarksLayer {
   readonly element = el("div", { class: "penetration-marks", "aria-label": "frames where the body is entered" });
-  private shown: { animation: Animation; model: BodyModel; span: number; fps: number; duration: number } | null = null;
+  private shown: { animation: Animation; model: BodyModel; fps: number; duration: number } | null = null;
+  private span = 1;
   marks: PenetrationMark[] = [];
+  private readonly job: PenetrationMarksJob;
+
+  constructor(idle: IdleScheduler = browserIdle) {
+    this.job = new PenetrationMarksJob((marks) => {
+      this.marks = marks;
+      delete this.element.dataset.pending;
+      this.render();
+    }, idle);
+  }
 
   update(animation: Animation, playModel: BodyModel, model: BodyModel, shown: Pose, duration: number, fps: number, span: number): void {
     const s = this.shown;
-    if (s && s.animation === animation && s.model === model && s.span === span && s.fps === fps && s.duration === duration) return;
-    this.shown = { animation, model, span, fps, duration };
-    this.marks = penetrationMarks(animation, playModel, model, shown, duration, fps);
+    const same = s !== null && s.animation === animation && s.model === model && s.fps === fps && s.duration === duration;
+    if (same && this.span === span) return;
+    this.span = span;
+    if (same) {
+      if (!this.job.pending) this.render(); // the ruler's span alone: the marks move, nothing is sampled
+      return;
+    }
+    this.shown = { animation, model, fps, duration };
+    this.element.dataset.pending = "true";
+    this.job.start(new PenetrationMarksPass(animation, playModel, model, shown, duration, fps));
+  }
+
+  /** Resolves when the marks of the latest change are shown. */
+  settled(): Promise<void> {
+    return this.job.settled();
+  }
+
+  private render(): void {
+    const span = this.span;
     this.element.replaceChildren(
       ...this.marks.map((m) =>
         el("span", {
