@@ -1,21 +1,13 @@
 // The adapter example page (examples/adapter): a skinned A-pose character with its own bone axes
 // follows the numeric IK target, the elevation slider and the FK sliders, with every bone where
 // the model's FK puts it.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp } from "./support/app.ts";
+import { beforeAll, describe, expect, it } from "vitest";
+import { useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
+const { app, page } = useApp({ path: "examples/adapter/index.html", reload: "never" });
 
 beforeAll(async () => {
-  app = await openApp({ path: "examples/adapter/index.html" });
-  page = app.page;
   await page.waitForFunction(() => "__adapterExample" in window);
-});
-
-afterAll(async () => {
-  await app?.close();
 });
 
 type Probe = { boneError(): number; targetError(): number; status(): string };

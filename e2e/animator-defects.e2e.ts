@@ -5,30 +5,15 @@
 // keys from anywhere (← → Home End I K) and their rows in the help overlay.
 import { readFileSync } from "node:fs";
 import path from "node:path";
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, ROOT, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { ROOT, settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 const FOOD = readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8");
 const DEG = Math.PI / 180;
 /** The issue asks for handles of at least 12 px on screen (the app's HANDLE_PICK_PX). */
 const HANDLE_PICK_PX = 12;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page, "Front");
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 const clock = async () => (await page.getByLabel("current time").textContent())!;
 const keyCount = () => page.locator(".key-marker").count();

@@ -1,23 +1,10 @@
 // The remaining controls: IK vs FK wrist, selecting a joint by clicking the body, the rotate
 // gizmo, handshapes, mirror/copy/reset and the help overlay.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 import { dist } from "./support/geometry.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page, "Front"));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 const state = () =>
   page.evaluate(() => {

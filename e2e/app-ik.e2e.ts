@@ -1,26 +1,13 @@
 // IK in the browser: dragging targets, picking the articulator, FK→IK without a jump, the elbow
 // elevation and targets that follow the body.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
-
-let app: OpenApp;
-let page: Page;
 
 const hook = <T>(fn: (h: NonNullable<Window["__elbowroom"]>) => T): Promise<T> =>
   page.evaluate(`(${fn.toString()})(window.__elbowroom)`) as Promise<T>;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page, "Front"));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 async function targetPixel(side: "left" | "right"): Promise<{ x: number; y: number }> {
   const t = await hook((h) => h.ik());

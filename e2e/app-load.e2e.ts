@@ -1,20 +1,10 @@
 // The app loads cleanly, draws the figure in every view, and labels every FK control.
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 import { figureCoverage } from "./support/figurePixels.ts";
 
-let app: OpenApp;
+const { app } = useApp();
 const page = () => app.page;
-
-beforeAll(async () => {
-  app = await openApp();
-});
-
-beforeEach(() => reloadApp(app.page));
-
-afterAll(async () => {
-  await app?.close();
-});
 
 describe("posing app: load and views", () => {
   it("loads with no console errors and no failed requests", async () => {

@@ -1,21 +1,8 @@
 // Undo and redo step through a sequence of mixed edits and give back the exact poses.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp();
 
 const snapshot = () => page.evaluate(() => ({ angles: window.__elbowroom!.angles(), settings: window.__elbowroom!.settings() }));
 

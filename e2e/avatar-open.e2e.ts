@@ -2,8 +2,7 @@
 // Mixamo glb made by code in this process (test/fixtures/avatars.ts); every tool on its model —
 // a target drag, picking the articulator on its skinned mesh, FK, key, play, undo — and the bad
 // files (corrupt, not a humanoid, too large) with the work untouched.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { AVATAR_FIXTURES, type AvatarFixtureKey, writeAvatarFile } from "../test/fixtures/avatars.ts";
 import { installFileReaderShim } from "../src/formats/gltf/nodeShims.ts";
 import { readAvatar } from "../src/formats/avatar/avatarFile.ts";
@@ -11,11 +10,9 @@ import { avatarRecord } from "../src/formats/avatarRecord.ts";
 import { createProject, projectToJson } from "../src/formats/projectDocument.ts";
 import { createPose } from "../src/core/pose.ts";
 import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { settled, useApp } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
 
-let app: OpenApp;
-let page: Page;
 const files = new Map<AvatarFixtureKey, Buffer>();
 
 const hook = <T>(fn: (h: NonNullable<Window["__elbowroom"]>) => T): Promise<T> => page.evaluate(`(${fn.toString()})(window.__elbowroom)`) as Promise<T>;
@@ -76,16 +73,7 @@ async function dragRightTarget(dx: number, dy: number): Promise<V3> {
   return [onPlane[0] + drag.grabOffset[0], onPlane[1] + drag.grabOffset[1], onPlane[2] + drag.grabOffset[2]];
 }
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page, "Front"));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 describe("opening an avatar", () => {
   it("VRM 1.0: the avatar's skinned mesh replaces the figure, its bones sit on the model's FK (1e-5 m), a target drag puts the articulator on the dropped point (1 mm) on the avatar's model, and the skin follows", async () => {

@@ -2,28 +2,13 @@
 // change where the torso is, and they follow the pose), and the timeline marks the frames where
 // the played animation enters the body by more than 2 mm — a key with the hand driven into the
 // chest is marked, a clean animation is not.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 import { canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
 
 type V3 = [number, number, number];
-let app: OpenApp;
-let page: Page;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page, "Front");
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 const project = (p: V3) => page.evaluate((p) => window.__elbowroom!.project(p), p);
 const landmark = async (name: string): Promise<V3> => (await page.evaluate(() => window.__elbowroom!.landmarks()))[name] as V3;
@@ -39,10 +24,12 @@ async function seekFrame(frames: number): Promise<void> {
   await settled(page);
 }
 
+/** Keys the pose, and waits for the marks: they are sampled in idle slices after the edit. */
 async function key(): Promise<void> {
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press("k");
   await settled(page);
+  await page.waitForFunction(() => document.querySelector(".penetration-marks")?.hasAttribute("data-pending") === false);
 }
 
 async function setTarget(target: V3): Promise<void> {

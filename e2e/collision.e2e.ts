@@ -1,23 +1,10 @@
 // Body awareness in the app: with "Avoid the body" on, a target behind the back keeps the forearm
 // outside the torso (the penetration report is empty), and the elevation slider's second bar
 // shows the stretch where the arm would enter the body.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { page } = useApp();
 
 async function setTarget(side: "right", target: [number, number, number]): Promise<void> {
   for (const [k, axis] of (["x", "y", "z"] as const).entries()) {

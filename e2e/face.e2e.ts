@@ -2,22 +2,11 @@
 // seeing the face change in the Front and Side views (pixels in the face region, none at the hips);
 // undo of a face key; a non-manual marker from the menu; opening a version-1 project.
 import { readFileSync } from "node:fs";
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { reloadApp, settled, useApp } from "./support/app.ts";
 import { changedPixels, regionPixels } from "./support/facePixels.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ reload: "never" });
 
 async function scrubTo(time: number): Promise<void> {
   const box = (await page.locator(".timeline-ruler").boundingBox())!;

@@ -1,20 +1,13 @@
 // The default figure in Chromium: close-up views of the face and hands, face morph targets that
 // change the face's pixels, FOOD's fingertip on the lips, O / flat O / F from the front and the
 // side, and the landmarks on the drawn surface. Screenshots in test-results/screenshots/figure-*.
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { reloadApp, settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-const page = () => app.page;
 type V3 = [number, number, number];
 
-beforeAll(async () => {
-  app = await openApp();
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app } = useApp({ reload: "never" });
+const page = () => app.page;
 
 async function view(name: string): Promise<void> {
   // Choose another view first: choosing the current one again changes nothing.

@@ -4,22 +4,10 @@
 // whole-body key at 0, 0.2, 0.4, 0.6 and 0.8 s (I/K), the playhead set by a click on the ruler.
 // Fewer than 19 actions, and at both tap keys the fingertip is on the mouth landmark exactly.
 // (FOOD, /work/shared/docs/anatomy.md: flat O, one hand, fingertips to the lips, tap twice.)
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-  await reloadApp(page, "Front");
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front", reload: "once" });
 
 /** Every user action goes through one of these, and is counted. */
 let actions = 0;

@@ -2,27 +2,15 @@
 // axis, click or Enter keeps, Esc or right-click cancels), R turns the rotate gizmo on the
 // selected joint on and off, F frames the selection, 1…7 choose the views; all listed in the
 // help overlay and in the toolbar's tooltips.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { beforeEach, describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 type V3 = [number, number, number];
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
+const { app, page } = useApp({ view: "Perspective" });
 
 beforeEach(async () => {
-  await reloadApp(page, "Perspective");
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
 });
 
 const rightTarget = () => page.evaluate(() => window.__elbowroom!.ik().right.target);

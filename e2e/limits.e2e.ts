@@ -1,22 +1,9 @@
 // Joint limits in the app: the elevation slider's feasible stretches, the limits toggle (IK
 // elevation clamped to the nearest feasible value), FK shoulder sliders that stop at the cone.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(() => reloadApp(page));
-
-afterAll(async () => {
-  await app?.close();
-});
+const { page } = useApp();
 
 async function setSlider(name: string, degrees: number): Promise<void> {
   await page.getByRole("slider", { name, exact: true }).fill(String(degrees));

@@ -2,29 +2,14 @@
 // least 12 px on screen at any zoom, highlighted under the pointer and while dragged. A drag on
 // the Z arrow changes only z (x and y bit-identical), a drag on a square keeps the third
 // coordinate, and the articulator follows the target (IK) to 1e-9 m.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 type V3 = [number, number, number];
 /** The issue asks for handles at least this wide on screen. */
 const MIN_PX = 12;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page, "Perspective");
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Perspective" });
 
 const gizmo = () => page.evaluate(() => window.__elbowroom!.moveGizmo());
 const project = (p: V3) => page.evaluate((q) => window.__elbowroom!.project(q), p);

@@ -4,27 +4,12 @@
 // file over the size limit is refused by its size before it is read.
 import { readFileSync } from "node:fs";
 import path from "node:path";
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, ROOT, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { ROOT, reloadApp, settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 const FOOD = JSON.parse(readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8"));
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page);
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp();
 
 const keyCount = () => page.locator(".key-marker").count();
 const angles = () => page.evaluate(() => window.__elbowroom!.angles());

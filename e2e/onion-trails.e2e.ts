@@ -2,28 +2,13 @@
 // pixels where the ghost is and hardly anywhere else, and are re-posed only when the playhead or
 // the animation changes; each contact point's trail passes exactly through the articulator at
 // every key and changes the pixels along it.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 import { type Disc, canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
 
 type V3 = [number, number, number];
-let app: OpenApp;
-let page: Page;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page, "Front");
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 const hook = () => page.evaluate(() => window.__elbowroom!.animatorViews()!);
 const rightTip = () => page.evaluate(() => window.__elbowroom!.articulators().right);

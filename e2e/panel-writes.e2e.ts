@@ -2,22 +2,10 @@
 // used to rebuild the IK readout, re-write the elevation bars of both arms, every toolbar
 // button's state and the footage layers on every pointer-move (10–16 ms of style and layout a
 // frame); now an unchanged value is never written, and the panels still show the pose.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-  await reloadApp(page, "Front");
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front", reload: "once" });
 
 describe("side panels during a target drag", () => {
   it("write only changed values, rebuild nothing, and still show the dragged arm", async () => {

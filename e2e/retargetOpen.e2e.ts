@@ -1,20 +1,9 @@
 // Opening a project made on another figure in Chromium: it is retargeted onto the app's figure and the report is shown.
 import { readFileSync } from "node:fs";
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ reload: "never" });
 
 describe("opening a project of another figure", () => {
   it("FOOD made on a 1.5 m figure opens retargeted onto the 1.75 m figure: the message reports the contacts, and at the tap the fingertip is on this figure's mouth", async () => {

@@ -1,26 +1,10 @@
 // Slider and number-field control (issue 13): the shoulder sliders against the cone limit (an IK
 // result outside the old −100…100 box shows its true value, the allowed stretch is drawn), Shift
 // for a tenth of the speed on a slider, and a sideways drag on a number field scrubbing it.
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
-
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page, "Front");
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp({ view: "Front" });
 
 async function angle(joint: string, dof: string): Promise<number> {
   return page.evaluate(

@@ -3,27 +3,12 @@
 // lanes, moving and scaling the selection (undoable, a collision refused); mirroring a time range;
 // copy / paste of face keys; auto-key; the changed mark and the question before the playhead
 // leaves unkeyed changes (Key / Discard / Cancel).
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 const DEG = Math.PI / 180;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page);
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp();
 
 interface Marker {
   id: string;

@@ -3,27 +3,12 @@
 // Every test starts from a freshly loaded app with empty storage and builds what it needs.
 import { readFileSync } from "node:fs";
 import path from "node:path";
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, ROOT, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { ROOT, reloadApp, settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 const FOOD = readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8");
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page);
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp();
 
 interface Marker {
   id: string;

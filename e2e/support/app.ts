@@ -2,11 +2,11 @@
  * Shared e2e support: builds the app once per source state (`vite build --mode test`, which keeps
  * the `window.__elbowroom` hook), serves the build from a tiny static server on a free localhost
  * port, and opens it in Debian's Chromium (headless, WebGL through SwiftShader) with console
- * errors and failed requests collected. Any e2e file can use it:
+ * errors and failed requests collected. An e2e file opens the app once and gets a fresh one per
+ * test with one line (`useApp`):
  *
- *   const app = await openApp();            // in beforeAll
- *   await app.page.click(...); app.errors   // in tests
- *   await app.close();                      // in afterAll
+ *   const { app, page } = useApp({ view: "Front" });   // open, reload before each test, close
+ *   await page.click(...); app.errors                   // in tests
  */
 import { execFileSync } from "node:child_process";
 import { createHash } from "node:crypto";
@@ -17,6 +17,7 @@ import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { type Browser, type Page, chromium } from "playwright-core";
+import { afterAll, beforeAll, beforeEach } from "vitest";
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 export const SCREENSHOTS = path.join(ROOT, "test-results", "screenshots");
@@ -213,4 +214,55 @@ export async function reloadApp(page: Page, view?: "Front" | "Side" | "Top" | "P
 
 export async function settled(page: Page): Promise<void> {
   await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}
+
+export interface UseAppOptions extends OpenOptions {
+  /** The camera view picked after each reload. */
+  readonly view?: "Front" | "Side" | "Top" | "Perspective";
+  /**
+   * "each" (default): a fresh app before every test (empty storage, `app.errors` cleared);
+   * "once": reloaded once after opening, the tests share it; "never": as opened (a page other
+   * than the app, or a file whose tests reload themselves).
+   */
+  readonly reload?: "each" | "once" | "never";
+}
+
+/** Forwards to the object `get` returns once the hooks have set it (methods bound to it). */
+function forwarder<T extends object>(what: string, get: () => T | undefined): T {
+  return new Proxy({} as T, {
+    get(_, prop) {
+      const target = get();
+      if (!target) throw new Error(`useApp: the ${what} is used before beforeAll opened it (use it inside tests or hooks)`);
+      const value: unknown = Reflect.get(target, prop, target);
+      return typeof value === "function" ? (value as (...a: unknown[]) => unknown).bind(target) : value;
+    },
+    set(_, prop, value) {
+      const target = get();
+      if (!target) throw new Error(`useApp: the ${what} is used before beforeAll opened it`);
+      return Reflect.set(target, prop, value, target);
+    },
+  });
+}
+
+/**
+ * The e2e setup of one file: opens the app in `beforeAll`, reloads it (see `reload`) and clears
+ * `app.errors` before each test, and closes it in `afterAll`. Returns the app and its page, usable
+ * inside tests and hooks (they forward to the ones opened).
+ */
+export function useApp(options: UseAppOptions = {}): { readonly app: OpenApp; readonly page: Page } {
+  const { view, reload = "each", ...open } = options;
+  let opened: OpenApp | undefined;
+  const fresh = async (): Promise<void> => {
+    await reloadApp(opened!.page, view);
+    opened!.errors.length = 0;
+  };
+  beforeAll(async () => {
+    opened = await openApp(open);
+    if (reload === "once") await fresh();
+  });
+  if (reload === "each") beforeEach(fresh);
+  afterAll(async () => {
+    await opened?.close();
+  });
+  return { app: forwarder("app", () => opened), page: forwarder("page", () => opened?.page) };
 }
