@@ -23,16 +23,13 @@
 //   gives the style and layout time over the same stretch, per frame drawn. (Input sent through
 //   CDP was held for seconds at a time under load on this machine, so the moves are made in the page.)
 import { openApp } from "../e2e/support/app.ts";
+import { installPointerDrag } from "./pointerDrag.ts";
 
 const argMoves = process.argv.indexOf("--moves");
 const MOVES = argMoves > 0 ? Number(process.argv[argMoves + 1]) : 3000;
 const WARMUP = 300;
 const argReal = process.argv.indexOf("--real");
 const REAL = argReal > 0 ? Number(process.argv[argReal + 1]) : 400;
-
-interface BenchWindow {
-  __bench: { canvas: HTMLCanvasElement; events: PointerEvent[]; times: Float64Array };
-}
 
 const app = await openApp({ isolated: true, chromiumArgs: ["--enable-precise-memory-info", "--js-flags=--expose-gc"] });
 try {
@@ -41,28 +38,8 @@ try {
   const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
   await page.mouse.move(p.x, p.y);
   await page.mouse.down();
-  await page.evaluate(
-    ({ x, y, moves, warmup }) => {
-      const canvas = document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement;
-      const hook = window.__elbowroom!;
-      const events: PointerEvent[] = [];
-      for (let i = 0; i < moves + warmup; i++) {
-        const a = (i / 120) * 2 * Math.PI;
-        const r = 25 + 15 * Math.sin(i / 37);
-        events.push(new PointerEvent("pointermove", { clientX: x + r * Math.cos(a), clientY: y + r * Math.sin(a), pointerId: 1, pointerType: "mouse", isPrimary: true, buttons: 1, bubbles: true }));
-      }
-      // The moves must really drive the arm: two moves apart, the articulator has moved.
-      canvas.dispatchEvent(events[0]);
-      const a0 = hook.articulators().right;
-      canvas.dispatchEvent(events[30]);
-      const a1 = hook.articulators().right;
-      const moved = Math.hypot(a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]);
-      if (!(moved > 1e-3)) throw new Error(`bench: synthetic moves did not move the articulator (${moved} m)`);
-      for (let i = 0; i < warmup; i++) canvas.dispatchEvent(events[i]);
-      (window as unknown as BenchWindow).__bench = { canvas, events, times: new Float64Array(moves) };
-    },
-    { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP },
-  );
+  await installPointerDrag(page);
+  await page.evaluate(({ x, y, moves, warmup }) => window.__pointerDrag!.prepare(x, y, moves, warmup, "articulator"), { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP });
   // Paced moves, frames by the browser: one move every ≈8 ms (a 125 Hz mouse) from a timer task.
   const cdp = await page.context().newCDPSession(page);
   await cdp.send("Performance.enable");
@@ -75,12 +52,10 @@ try {
   const finishGpu = () => page.evaluate(() => (document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement).getContext("webgl2")?.finish());
   await finishGpu();
   const m0 = await metric();
-  // tsx names the page function's inner closures with its `__name` helper, which the page lacks.
-  await page.evaluate("globalThis.__name = (f) => f");
   const real = await page.evaluate(
     ({ count, x, y }) =>
       new Promise<{ posed: number[]; framed: number[]; frames: number }>((resolve) => {
-        const canvas = document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement;
+        const { canvas, event } = window.__pointerDrag!;
         const rec = { posed: [] as number[], framed: [] as number[], frames: 0 };
         const pending: number[] = [];
         let scheduled = false;
@@ -93,10 +68,9 @@ try {
         };
         let i = 0;
         const move = () => {
-          const a = (i / 120) * 2 * Math.PI;
-          const r = 25 + 15 * Math.sin(i / 37);
+          const e = event(x, y, i);
           const t0 = performance.now();
-          canvas.dispatchEvent(new PointerEvent("pointermove", { clientX: x + r * Math.cos(a), clientY: y + r * Math.sin(a), pointerId: 1, pointerType: "mouse", isPrimary: true, buttons: 1, bubbles: true }));
+          canvas.dispatchEvent(e);
           rec.posed.push(performance.now() - t0);
           pending.push(t0);
           if (!scheduled) {
@@ -120,13 +94,8 @@ try {
   await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
   const heap0 = await heap();
   await page.evaluate((warmup) => {
-    const { canvas, events, times } = (window as unknown as BenchWindow).__bench;
     performance.mark("drag-start");
-    for (let i = 0; i < times.length; i++) {
-      const t0 = performance.now();
-      canvas.dispatchEvent(events[warmup + i]);
-      times[i] = performance.now() - t0;
-    }
+    window.__pointerDrag!.time(warmup);
     performance.mark("drag-end");
   }, WARMUP);
   const heap1 = await heap();
@@ -136,7 +105,7 @@ try {
   await page.evaluate(() => undefined);
   const idle1 = await heap();
   const result = await page.evaluate(() => {
-    const { canvas, events, times } = (window as unknown as BenchWindow).__bench;
+    const { canvas, events, times } = window.__pointerDrag!;
     const hook = window.__elbowroom!;
     const total = performance.measure("drag", "drag-start", "drag-end").duration;
     const frames = new Float64Array(200);
@@ -150,7 +119,7 @@ try {
   await finishGpu();
   // Per frame in parts, side panels open: move, then panel sync, draw, style + layout.
   const parts = await page.evaluate(() => {
-    const { canvas, events } = (window as unknown as BenchWindow).__bench;
+    const { canvas, events } = window.__pointerDrag!;
     const hook = window.__elbowroom!;
     const out = { panels: [] as number[], draw: [] as number[], styleLayout: [] as number[], update: [] as number[] };
     for (let i = 0; i < 300; i++) {

@@ -11,6 +11,7 @@
 // calls, no GPU wait; the GPU skinning runs in SwiftShader) is timed apart.
 import { AVATAR_FIXTURES, type AvatarFixtureKey, writeAvatarFile } from "../test/fixtures/avatars.ts";
 import { openApp } from "../e2e/support/app.ts";
+import { installPointerDrag } from "./pointerDrag.ts";
 
 const arg = (name: string, fallback: string) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -25,10 +26,6 @@ const fixture = { ...AVATAR_FIXTURES[KEY], detail: DETAIL };
 const bytes = Buffer.from(await writeAvatarFile(fixture));
 const fileName = `${fixture.name}.${fixture.format === "glb" ? "glb" : "vrm"}`;
 
-interface BenchWindow {
-  __bench: { canvas: HTMLCanvasElement; events: PointerEvent[]; times: Float64Array };
-}
-
 const app = await openApp({ isolated: true });
 try {
   const { page } = app;
@@ -42,35 +39,12 @@ try {
   const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
   await page.mouse.move(p.x, p.y);
   await page.mouse.down();
-  await page.evaluate(
-    ({ x, y, moves, warmup }) => {
-      const canvas = document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement;
-      const hook = window.__elbowroom!;
-      const events: PointerEvent[] = [];
-      for (let i = 0; i < moves + warmup; i++) {
-        const a = (i / 120) * 2 * Math.PI;
-        const r = 25 + 15 * Math.sin(i / 37);
-        events.push(new PointerEvent("pointermove", { clientX: x + r * Math.cos(a), clientY: y + r * Math.sin(a), pointerId: 1, pointerType: "mouse", isPrimary: true, buttons: 1, bubbles: true }));
-      }
-      // The moves must drive the avatar's own bones: two moves apart, its right hand bone has moved.
-      canvas.dispatchEvent(events[0]);
-      const b0 = hook.avatar.bones().rightHand;
-      canvas.dispatchEvent(events[30]);
-      const b1 = hook.avatar.bones().rightHand;
-      const moved = Math.hypot(b1[0] - b0[0], b1[1] - b0[1], b1[2] - b0[2]);
-      if (!(moved > 1e-3)) throw new Error(`bench: synthetic moves did not move the avatar's hand bone (${moved} m)`);
-      for (let i = 0; i < warmup; i++) canvas.dispatchEvent(events[i]);
-      (window as unknown as BenchWindow).__bench = { canvas, events, times: new Float64Array(moves) };
-    },
-    { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP },
-  );
-  const result = await page.evaluate(() => {
-    const { canvas, events, times } = (window as unknown as BenchWindow).__bench;
-    for (let i = 0; i < times.length; i++) {
-      const t0 = performance.now();
-      canvas.dispatchEvent(events[300 + i]);
-      times[i] = performance.now() - t0;
-    }
+  await installPointerDrag(page);
+  await page.evaluate(({ x, y, moves, warmup }) => window.__pointerDrag!.prepare(x, y, moves, warmup, "avatarHand"), { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP });
+  const result = await page.evaluate((warmup) => {
+    const drag = window.__pointerDrag!;
+    drag.time(warmup);
+    const { canvas, events, times } = drag;
     const hook = window.__elbowroom!;
     const frames = new Float64Array(100);
     for (let i = 0; i < frames.length; i++) {
@@ -78,7 +52,7 @@ try {
       frames[i] = hook.timeFrame();
     }
     return { isolated: crossOriginIsolated, times: Array.from(times), frames: Array.from(frames) };
-  });
+  }, WARMUP);
   await page.mouse.up();
   const q = (xs: number[], f: number) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(f * xs.length))];
   const ms = (v: number) => `${v.toFixed(3)} ms`;
