@@ -173,4 +173,35 @@ describe("motion trails", () => {
       else expect(onMouth).toBeGreaterThan(0.05);
     }
   });
+
+  it("follows the play range: set to frames 6–18 of FOOD, the trail covers exactly those frames and the keys inside; cleared, 0 to the last key again", async () => {
+    await page.locator("summary", { hasText: "Examples" }).click();
+    await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
+    await settled(page);
+    await page.getByRole("button", { name: "Motion trails" }).click();
+    await settled(page);
+    expect((await hook()).trails.right.times.map((t) => Math.round(t * 30))).toEqual(Array.from({ length: 25 }, (_, i) => i));
+    for (const [name, value] of [["range start", "6"], ["range end", "18"]]) {
+      await page.getByRole("spinbutton", { name }).fill(value);
+      await page.getByRole("spinbutton", { name }).press("Enter");
+    }
+    await settled(page);
+    const v = (await hook()).trails;
+    for (const side of ["right", "left"] as const) {
+      expect(v[side].times.map((t) => Math.round(t * 30))).toEqual(Array.from({ length: 13 }, (_, i) => 6 + i));
+      expect(v[side].points).toHaveLength(13);
+    }
+    expect(v.right.keyTimes).toEqual([0.2, 0.4, 0.6]);
+    // The trail's first sample is where playback puts the fingertip at the range's start (Home goes there).
+    await seekFrame(0);
+    const tip = (await page.evaluate(() => window.__elbowroom!.landmarks())).rightMiddleTip;
+    const s0 = v.right.points[0];
+    expect(Math.hypot(s0[0] - tip[0], s0[1] - tip[1], s0[2] - tip[2])).toBeLessThanOrEqual(1e-9);
+    await page.getByRole("button", { name: "clear range" }).click();
+    await settled(page);
+    const cleared = (await hook()).trails;
+    expect(cleared.right.times).toHaveLength(25);
+    expect(cleared.right.keyTimes).toEqual([0, 0.2, 0.4, 0.6, 0.8]);
+    expect(app.errors).toEqual([]);
+  });
 });

@@ -1,7 +1,8 @@
 /**
- * Motion trails: the path of each arm's contact point (articulator: the one its keys use) over the play range, one
- * sample a frame, with a marker at every key time of the tracks that move it (torso, that arm,
- * that hand). Drawn on top of the body. Re-sampled only when the animation or an articulator
+ * Motion trails: the path of each arm's contact point (articulator: the one its keys use) over the
+ * play range (the one set on the timeline, else 0 … the last key), one sample a frame, with a
+ * marker at every key time inside it of the tracks that move it (torso, that arm, that hand).
+ * Drawn on top of the body. Re-sampled only when the animation, the play range or an articulator
  * setting changes — not when the playhead moves, nor during a drag.
  */
 import * as THREE from "three";
@@ -11,6 +12,7 @@ import { vec3 } from "../../core/math/vec3.ts";
 import type { ProjectJson } from "../../formats/projectDocument.ts";
 import type { ArmSettings } from "../state/appDocument.ts";
 import type { DocumentStore } from "../state/documentStore.ts";
+import { type PlayRange, effectiveRange } from "../timeline/playRange.ts";
 import { playableProject } from "../timeline/playableProject.ts";
 import { PoseSampler } from "./poseSampler.ts";
 import type { Viewport } from "./viewport.ts";
@@ -19,6 +21,24 @@ import type { Viewport } from "./viewport.ts";
 export const MAX_TRAIL_SAMPLES = 2048;
 const COLORS: Record<Side, number> = { right: 0xffa040, left: 0x40c8ff };
 const SIDES: readonly Side[] = ["right", "left"];
+
+/**
+ * The sample times of a trail: every frame (at `fps`) of the play range — `range` when one is set,
+ * else 0 … `duration` — evenly thinned to at most `MAX_TRAIL_SAMPLES`, its last frame always in.
+ * None without keys.
+ */
+export function trailTimes(range: PlayRange | null, duration: number, fps: number, keyCount: number): number[] {
+  if (keyCount === 0) return [];
+  const r = effectiveRange(range, duration);
+  const first = Math.round(r.start * fps);
+  const last = Math.round(r.end * fps);
+  // At most MAX_TRAIL_SAMPLES - 1 steps, so the last frame added after them still fits.
+  const step = Math.max(1, Math.ceil((last - first) / (MAX_TRAIL_SAMPLES - 1)));
+  const times: number[] = [];
+  for (let f = first; f <= last; f += step) times.push(f / fps);
+  if (last >= first && times[times.length - 1] !== last / fps) times.push(last / fps);
+  return times;
+}
 
 interface Trail {
   readonly line: THREE.Line;
@@ -42,11 +62,14 @@ export class MotionTrails {
   private on = false;
   private sampledProject: ProjectJson | null = null;
   private sampledArms: readonly ArmSettings["articulator"][] = [];
+  private sampledRange: PlayRange | null = null;
 
+  /** `range`: the timeline's play range (null: none set). */
   constructor(
     model: BodyModel,
     private readonly store: DocumentStore,
     private readonly viewport: Viewport,
+    private readonly range: () => PlayRange | null = () => null,
   ) {
     this.sampler = new PoseSampler(model);
     this.group.name = "motion-trails";
@@ -95,26 +118,23 @@ export class MotionTrails {
     if (!this.on) return;
     const doc = this.store.doc;
     const arms = [doc.arms.left.articulator, doc.arms.right.articulator];
-    if (doc.project === this.sampledProject && arms[0] === this.sampledArms[0] && arms[1] === this.sampledArms[1]) return;
+    const range = this.range();
+    if (doc.project === this.sampledProject && arms[0] === this.sampledArms[0] && arms[1] === this.sampledArms[1] && range === this.sampledRange) return;
     this.sampledProject = doc.project;
     this.sampledArms = arms;
+    this.sampledRange = range;
     this.resamples++;
     const { project, keyCount } = playableProject(doc.project);
-    const end = keyCount > 0 ? this.sampler.duration(doc) : 0;
-    const fps = project.fps;
-    const frames = keyCount > 0 ? Math.round(end * fps) : -1;
-    const step = Math.max(1, Math.ceil((frames + 1) / MAX_TRAIL_SAMPLES));
-    const times: number[] = [];
-    for (let f = 0; f <= frames; f += step) times.push(f / fps);
-    if (frames >= 0 && times[times.length - 1] !== frames / fps) times.push(frames / fps);
+    const times = trailTimes(range, keyCount > 0 ? this.sampler.duration(doc) : 0, project.fps, keyCount);
+    const from = times.length > 0 ? times[0] : 0, to = times.length > 0 ? times[times.length - 1] : -1;
     const keyTimes = new Map<Side, number[]>();
     for (const side of SIDES) {
       const set = new Set<number>();
-      for (const track of ["torso", `${side}Arm`, `${side}Hand`] as const) for (const k of project.animation.tracks[track].keys) set.add(k.time);
+      for (const track of ["torso", `${side}Arm`, `${side}Hand`] as const) for (const k of project.animation.tracks[track].keys) if (k.time >= from && k.time <= to) set.add(k.time);
       keyTimes.set(side, [...set].sort((a, b) => a - b));
       const t = this.trails[side];
       t.points = [];
-      t.times = times.slice(0, MAX_TRAIL_SAMPLES);
+      t.times = times;
       t.keyTimes = keyTimes.get(side)!.slice(0, MAX_TRAIL_SAMPLES);
       t.keyPoints = [];
     }

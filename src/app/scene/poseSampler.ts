@@ -40,7 +40,7 @@ export class PoseSampler {
     return playableProject(doc.project).keyCount > 0;
   }
 
-  /** Seconds of the play range: from 0 to the last key. */
+  /** Seconds from 0 to the last key (the play range when none is set on the timeline). */
   duration(doc: AppDocument): number {
     return animationDuration(playableProject(doc.project).project.animation);
   }

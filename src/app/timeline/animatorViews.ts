@@ -36,9 +36,10 @@ export function mountAnimatorViews(app: App, state: TimelineState): AnimatorView
     time: () => state.value.time,
     fps: () => playableProject(app.store.doc.project).project.fps,
   });
-  const trails = new MotionTrails(app.model, app.store, app.viewport);
+  const trails = new MotionTrails(app.model, app.store, app.viewport, () => state.value.range);
   state.subscribe((changed) => {
     if (changed.has("time")) onion.playheadMoved();
+    if (changed.has("range") && trails.enabled) app.viewport.requestRender(); // the trails follow the play range
   });
 
   const onionButton = button("Onion skins", () => onion.setEnabled(!onion.enabled), {
