@@ -30,6 +30,23 @@ describe("posing app: load and views", () => {
     });
   }
 
+  it("fits the toolbar on one row at a 1440 × 900 window, every button named in full", async () => {
+    expect(app.page.viewportSize()).toEqual({ width: 1440, height: 900 });
+    const buttons = await app.page.getByRole("toolbar", { name: "Tools" }).getByRole("button").evaluateAll((bs) =>
+      bs.map((b) => ({ name: b.getAttribute("aria-label") ?? b.textContent ?? "", top: Math.round(b.getBoundingClientRect().top), right: b.getBoundingClientRect().right })),
+    );
+    expect(new Set(buttons.map((b) => b.top)).size).toBe(1); // one row
+    expect(Math.max(...buttons.map((b) => b.right))).toBeLessThanOrEqual(1440);
+    expect(buttons.map((b) => b.name)).toEqual([
+      "Front", "Side", "Top", "Perspective", "Face", "Right hand", "Left hand", "Front + Side",
+      "Undo", "Redo", "Reset", "Mirror L↔R", "Copy L→R", "Copy R→L",
+      "Joint limits", "Avoid the body", "Move gizmo", "Rotate gizmo", "Help", "Collision body",
+    ]);
+    // The header keeps the brand, the menus and the toolbar on its first row.
+    const top = async (sel: string) => Math.round((await app.page.locator(sel).boundingBox())!.y);
+    expect(Math.abs((await top(".menu-bar")) - (await top(".toolbar")))).toBeLessThanOrEqual(2);
+  });
+
   it("draws the figure in both halves of the split Front + Side view", async () => {
     await app.page.getByRole("button", { name: "Front + Side", exact: true }).click();
     await settled(app.page);

@@ -34,7 +34,8 @@ export class CollisionView {
     this.group.name = "collision-body";
     this.group.visible = false;
     this.group.renderOrder = 10;
-    this.button = button("Collision body", () => this.setShown(!this.shown), {
+    this.button = button("Capsules", () => this.setShown(!this.shown), {
+      "aria-label": "Collision body", // the toolbar shows the short label (toolbar.ts)
       "aria-pressed": "false",
       title: "Show the collision body: the capsules the penetration report and body avoidance test (torso, neck, head, arms, hands)",
     });

@@ -1,19 +1,30 @@
-/** The toolbar: camera views, undo/redo, reset, mirror, copy an arm, the rotate gizmo, help. */
+/**
+ * The toolbar: camera views, undo/redo, reset, mirror, copy an arm, the rotate gizmo, help. One
+ * row at a 1440 px window: buttons show short labels ("Persp.", "Limits") while their accessible
+ * names stay the full ones (`aria-label`: "Perspective", "Joint limits") and their tooltips say
+ * what they do and their key.
+ */
 import type { DocumentStore } from "../state/documentStore.ts";
 import { copyArm, mirrorPose, resetDocument } from "../state/poseEdits.ts";
 import type { CameraPreset, UiState } from "../state/uiState.ts";
 import { button, el, setAttr } from "./dom.ts";
 import { guarded } from "./statusBar.ts";
 
-const VIEWS: [CameraPreset, string, string][] = [
-  ["front", "Front", "1"],
-  ["side", "Side", "2 or S"],
-  ["top", "Top", "3 or T"],
-  ["perspective", "Perspective", "4 or P"],
-  ["face", "Face", "5"],
-  ["rightHand", "Right hand", "6"],
-  ["leftHand", "Left hand", "7"],
+/** Preset, accessible name, shown label, key. */
+const VIEWS: [CameraPreset, string, string, string][] = [
+  ["front", "Front", "Front", "1"],
+  ["side", "Side", "Side", "2 or S"],
+  ["top", "Top", "Top", "3 or T"],
+  ["perspective", "Perspective", "Persp.", "4 or P"],
+  ["face", "Face", "Face", "5"],
+  ["rightHand", "Right hand", "R hand", "6"],
+  ["leftHand", "Left hand", "L hand", "7"],
 ];
+
+/** A button showing `short` whose accessible name is `name`. */
+function compact(short: string, name: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
+  return button(short, onClick, { "aria-label": name, ...attrs });
+}
 
 export class Toolbar {
   readonly element: HTMLElement;
@@ -31,12 +42,12 @@ export class Toolbar {
     actions: { undo(): void; redo(): void; help(): void; preset?(camera: CameraPreset): void },
   ) {
     const views = el("div", { class: "group", role: "group", "aria-label": "Views" });
-    for (const [preset, label, key] of VIEWS) {
-      const b = button(label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false", title: `${label} view (${key}); F frames the selection` });
+    for (const [preset, label, short, key] of VIEWS) {
+      const b = compact(short, label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false", title: `${label} view (${key}); F frames the selection` });
       this.viewButtons.set(preset, b);
       views.append(b);
     }
-    const split = button("Front + Side", () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }), { "aria-pressed": "false", title: "Split Front + Side view (V)" });
+    const split = compact("F + S", "Front + Side", () => ui.update({ layout: ui.value.layout === "split" ? "single" : "split" }), { "aria-pressed": "false", title: "Split Front + Side view (V)" });
     this.viewButtons.set("split", split);
     views.append(split);
 
@@ -46,16 +57,17 @@ export class Toolbar {
       this.undoButton,
       this.redoButton,
       button("Reset", () => guarded(() => store.apply(resetDocument, {})), { title: "Shift+R" }),
-      button("Mirror L↔R", () => guarded(() => store.apply(mirrorPose, {})), { title: "M" }),
-      button("Copy L→R", () => guarded(() => store.apply(copyArm, { from: "left" })), { title: "Copy the left arm's pose to the right arm" }),
-      button("Copy R→L", () => guarded(() => store.apply(copyArm, { from: "right" })), { title: "Copy the right arm's pose to the left arm" }),
+      compact("Mirror", "Mirror L↔R", () => guarded(() => store.apply(mirrorPose, {})), { title: "Mirror the pose left ↔ right (M)" }),
+      compact("L→R", "Copy L→R", () => guarded(() => store.apply(copyArm, { from: "left" })), { title: "Copy the left arm's pose to the right arm" }),
+      compact("R→L", "Copy R→L", () => guarded(() => store.apply(copyArm, { from: "right" })), { title: "Copy the right arm's pose to the left arm" }),
     ]);
-    this.gizmoButton = button("Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view (R)" });
-    this.moveButton = button("Move gizmo", () => ui.update({ moveGizmo: !ui.value.moveGizmo }), {
+    this.gizmoButton = compact("Rotate", "Rotate gizmo", () => ui.update({ gizmo: !ui.value.gizmo }), { "aria-pressed": "false", title: "Rotate the selected joint in the view (R)" });
+    this.moveButton = compact("Move", "Move gizmo", () => ui.update({ moveGizmo: !ui.value.moveGizmo }), {
       "aria-pressed": "false",
       title: "Axis arrows and plane squares on the active arm's target: drag one to move only along it (G moves from the keyboard; X / Y / Z hold an axis)",
     });
-    this.limitsButton = button(
+    this.limitsButton = compact(
+      "Limits",
       "Joint limits",
       () => {
         store.rig.limits = store.rig.limits === "clamp" ? "off" : "clamp";
@@ -63,7 +75,8 @@ export class Toolbar {
       },
       { "aria-pressed": "false", title: "Keep IK solves and FK shoulder sliders within the anatomical joint limits" },
     );
-    this.avoidButton = button(
+    this.avoidButton = compact(
+      "Avoid",
       "Avoid the body",
       () => {
         store.rig.collisions = store.rig.collisions === "avoid" ? "ignore" : "avoid";
