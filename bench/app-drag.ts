@@ -116,6 +116,14 @@ try {
     const resolution = crossOriginIsolated ? "≈5 µs (cross-origin isolated)" : "100 µs (not isolated)";
     return { resolution, times: Array.from(times), frames: Array.from(frames), total, unreachable: hook.ik().right.status !== "ok" };
   });
+  // The same moves again: the heap growth of a pass whose code V8 has optimised. The first pass
+  // after the warm-up still runs the figure's per-joint update in lower tiers (on-stack-replaced
+  // code that deoptimises at each loop exit until TurboFan has compiled the whole function), where
+  // every double read is boxed: kilobytes per move, once (bench/drag-heap-profile.ts shows where).
+  await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
+  const again0 = await heap();
+  await page.evaluate((warmup) => window.__pointerDrag!.time(warmup), WARMUP);
+  const again1 = await heap();
   await finishGpu();
   // Per frame in parts, side panels open: move, then panel sync, draw, style + layout.
   const parts = await page.evaluate(() => {
@@ -142,7 +150,7 @@ try {
   console.log(`Chromium ${await app.browser.version()}, ${MOVES} pointer-moves (after ${WARMUP} warm-up), timer resolution ${result.resolution}`);
   console.log(`pointer-move (edit + recovery of both arms + scene update): median ${ms(q(result.times, 0.5))}, p95 ${ms(q(result.times, 0.95))}, max ${ms(Math.max(...result.times))}`);
   console.log(`  mean ${ms(result.total / MOVES)} (performance.measure over all ${MOVES}; the max is a GC or another process)`);
-  console.log(`  JS heap growth over the ${MOVES} moves: ${((heap1 - heap0) / 1024).toFixed(1)} KiB (an empty task: ${((idle1 - idle0) / 1024).toFixed(1)} KiB)`);
+  console.log(`  JS heap growth over the ${MOVES} moves: ${((heap1 - heap0) / 1024).toFixed(1)} KiB (an empty task: ${((idle1 - idle0) / 1024).toFixed(1)} KiB); the same moves again: ${((again1 - again0) / 1024).toFixed(1)} KiB (${((again1 - again0) / MOVES).toFixed(0)} B/move)`);
   console.log(`frame at the next rAF (panel sync + draw calls, no GPU wait): median ${ms(q(result.frames, 0.5))}, p95 ${ms(q(result.frames, 0.95))}`);
   const stat = (xs: number[]) => `median ${ms(q(xs, 0.5))}, p95 ${ms(q(xs, 0.95))}`;
   console.log(`side panels open, per frame in parts (${parts.update.length} frames after a synthetic move each):`);

@@ -26,6 +26,16 @@ describe("app document store", () => {
     for (const e of [setAngle, setTarget, setElevation, setIkWrist, setArticulator, bindTarget, mirrorPose, copyArm]) expect(findEdit(e.name)).toBe(e);
   });
 
+  it("a target that is not three finite numbers is refused naming the field, and nothing changes", () => {
+    const store = freshStore();
+    const before = structuredClone(store.doc);
+    for (const target of [[Number.NaN, 1, 0], [0, 1], [0, 1, Infinity]]) {
+      expect(() => store.apply(setTarget, { side: "right", target })).toThrow(/^target: expected three finite numbers \(metres\)$/);
+    }
+    expect(store.doc).toEqual(before);
+    expect(store.canUndo).toBe(false);
+  });
+
   it("FK edit → IK edit with the recovered target moves nothing (1e-9 m), seed 11", () => {
     fc.assert(
       fc.property(fc.double({ min: 10, max: 140, noNaN: true }), fc.double({ min: -60, max: 60, noNaN: true }), fc.double({ min: -8, max: 18, noNaN: true }), (elbow, wrist, spine) => {

@@ -111,7 +111,9 @@ class ArmHandles {
     }
     const a = rig.articulatorPosition[this.side];
     this.articulator.position.set(a[0], a[1], a[2]);
-    const on = Math.hypot(a[0] - t[0], a[1] - t[1], a[2] - t[2]) <= ON_TARGET;
+    // Not Math.hypot: its arguments cross into the builtin boxed (heap numbers on every move of a drag).
+    const dx = a[0] - t[0], dy = a[1] - t[1], dz = a[2] - t[2];
+    const on = dx * dx + dy * dy + dz * dz <= ON_TARGET * ON_TARGET;
     this.targetRing.material.opacity = on ? RING_FADED : RING_OPACITY;
     const chain = rig.chains[this.side];
     const e = rig.fk.worldPosition[chain.elbow];

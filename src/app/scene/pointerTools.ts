@@ -308,15 +308,17 @@ export class PointerTools {
   };
 
   private readonly onMove = (e: PointerEvent): void => {
-    this.hoverX = e.clientX;
-    this.hoverY = e.clientY;
+    // Read once: each read of a fractional clientX from the event is a new heap number.
+    const x = e.clientX, y = e.clientY;
+    this.hoverX = x;
+    this.hoverY = y;
     if (this.modal) return; // the document's listener moves it
     if (!this.tx) {
       if (e.buttons === 0) this.hover(e);
       return;
     }
     if (e.pointerId !== this.pointerId) return;
-    this.dragTo(e.clientX, e.clientY);
+    this.dragTo(x, y);
   };
 
   private dragTo(clientX: number, clientY: number): void {

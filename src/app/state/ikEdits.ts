@@ -27,7 +27,8 @@ export const setTarget = defineEdit<SetTargetPayload>({
   apply({ doc, rig }, p) {
     checkSide(p.side);
     const t = p.target;
-    assertFiniteVec3(t, "target", "three finite numbers (metres)");
+    // Checked inline on the hot path (a drag applies this per pointer move); the message from the core's check.
+    if (!(t && t.length === 3 && Number.isFinite(t[0]) && Number.isFinite(t[1]) && Number.isFinite(t[2]))) assertFiniteVec3(t, "target", "three finite numbers (metres)");
     if (doc.arms[p.side].binding.kind !== "free") doc.arms[p.side].binding = FREE_TARGET;
     rig.ik[p.side].target[0] = t[0];
     rig.ik[p.side].target[1] = t[1];

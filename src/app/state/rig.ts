@@ -39,6 +39,8 @@ export class Rig {
   private readonly held: Record<Side, boolean> = { left: false, right: false };
   private cache = new WeakMap<ArticulatorRef, Articulator>();
   private readonly scratch = vec3();
+  /** The solve's options, refreshed per solve: a literal there was an object per pointer move of a drag. */
+  private readonly solveOptions: { limits: LimitMode; collisions: CollisionMode } = { limits: "off", collisions: "ignore" };
   /**
    * Where the body model comes from (the avatar session: the document's project decides which
    * body is shown). Asked at every evaluate; must return the same object while nothing changed.
@@ -62,7 +64,10 @@ export class Rig {
   /** Solves `side` onto `ik.target` as it stands and keeps the request for display until the next settle ends. */
   solve(doc: AppDocument, side: Side): void {
     const ik = this.ik[side];
-    solveArmWithLimits(this.model, this.chains[side], doc.pose, this.fk, ik, { limits: this.limits, collisions: this.collisions });
+    const options = this.solveOptions;
+    options.limits = this.limits;
+    options.collisions = this.collisions;
+    solveArmWithLimits(this.model, this.chains[side], doc.pose, this.fk, ik, options);
     this.shownTarget[side].set(ik.target);
     this.reach[side].status = ik.status;
     this.reach[side].distance = ik.distance;
