@@ -178,7 +178,7 @@ describe("box select, move and scale", () => {
     const one = await centre('.key-marker[data-track="rightArm"][data-time="0.5"]');
     await drag(one.x, one.y, one.x - r.width / 4, one.y);
     expect((await markers()).map((m) => m.time)).toEqual(before.map((m) => m.time));
-    expect(await page.locator(".status-bar").textContent()).toMatch(/two rightArm keys would land at 0\.000 s; nothing moved/);
+    expect(await page.locator(".status-bar").textContent()).toMatch(/two rightArm keys would land at 0\.000 s \(frame 0\); nothing moved/);
   });
 });
 
