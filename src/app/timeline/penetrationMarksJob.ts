@@ -98,10 +98,19 @@ export function penetrationMarks(animation: Animation, playModel: BodyModel, mod
 /** Gives `slice` a budget: `more()` is true while the slice may go on. */
 export type IdleScheduler = (slice: (more: () => boolean) => void) => void;
 
-/** The browser's idle callbacks (a timeout so that marks still arrive while playing), slices of ≤ 8 ms. */
+/**
+ * The browser's idle callbacks: a slice runs while the idle period lasts; when the page is never
+ * idle (playing), the callback comes after 200 ms anyway and takes 4 ms, so the marks still arrive.
+ */
 export const browserIdle: IdleScheduler = (slice) => {
   if (typeof requestIdleCallback === "function") {
-    requestIdleCallback((deadline) => slice(() => deadline.timeRemaining() > 1), { timeout: 200 });
+    requestIdleCallback(
+      (deadline) => {
+        const end = performance.now() + 4;
+        slice(() => (deadline.didTimeout ? performance.now() < end : deadline.timeRemaining() > 1));
+      },
+      { timeout: 200 },
+    );
   } else {
     setTimeout(() => {
       const end = performance.now() + 8;
