@@ -3,27 +3,12 @@
 // lanes, moving and scaling the selection (undoable, a collision refused); mirroring a time range;
 // copy / paste of face keys; auto-key; the changed mark and the question before the playhead
 // leaves unkeyed changes (Key / Discard / Cancel).
-import type { Page } from "playwright-core";
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
-import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { describe, expect, it } from "vitest";
+import { settled, useApp } from "./support/app.ts";
 
-let app: OpenApp;
-let page: Page;
 const DEG = Math.PI / 180;
 
-beforeAll(async () => {
-  app = await openApp();
-  page = app.page;
-});
-
-beforeEach(async () => {
-  await reloadApp(page);
-  app.errors.length = 0;
-});
-
-afterAll(async () => {
-  await app?.close();
-});
+const { app, page } = useApp();
 
 interface Marker {
   id: string;
@@ -193,7 +178,7 @@ describe("box select, move and scale", () => {
     const one = await centre('.key-marker[data-track="rightArm"][data-time="0.5"]');
     await drag(one.x, one.y, one.x - r.width / 4, one.y);
     expect((await markers()).map((m) => m.time)).toEqual(before.map((m) => m.time));
-    expect(await page.locator(".status-bar").textContent()).toMatch(/two rightArm keys would land at 0\.000 s; nothing moved/);
+    expect(await page.locator(".status-bar").textContent()).toMatch(/two rightArm keys would land at 0\.000 s \(frame 0\); nothing moved/);
   });
 });
 
