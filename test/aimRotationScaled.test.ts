@@ -34,6 +34,61 @@ describe("aimRotationScaled (issue 17)", () => {
   });
 });
 
+describe("aimRotationScaled, spherical mode (issue 17)", () => {
+  /** The paper's form R_z(θa)·R_x(φa) from the angles, as aimRotation computes it. */
+  function reference(out: Float64Array, t: Float64Array): void {
+    const d = t[3], dx = t[0] / d, dy = t[1] / d, dz = t[2] / d;
+    const phi = Math.atan2(dz, Math.hypot(dx, dy)), theta = Math.atan2(-dx, dy);
+    const az = Math.sin(0.5 * theta), aw = Math.cos(0.5 * theta), bx = Math.sin(0.5 * phi), bw = Math.cos(0.5 * phi);
+    out.set([aw * bx, az * bx, az * bw, aw * bw]);
+  }
+  it("equals the angle form within 4.5e-16 from 0.1 rad down to 1e-11 rad from the poles (±z) and from θa = ±π (−y), any azimuth and distance", () => {
+    const ik = createArmIk("right", { joint: 0, offset: vec3() }, "spherical");
+    const t = new Float64Array(4), out = quat(), ref = quat();
+    let worst = 0;
+    for (const eps of [1e-1, 1e-3, 1e-5, 1e-7, 1e-9, 1e-11]) {
+      for (let k = 0; k < 200; k++) {
+        const az = (2 * Math.PI * k) / 200, d = 0.3 + 0.001 * k;
+        for (const where of ["up", "down", "behind"] as const) {
+          if (where === "behind") {
+            // θa near ±π: the target behind the shoulder (t_y < 0), just off the y–z plane
+            t[0] = d * Math.sin(eps) * Math.cos(az);
+            t[1] = -d * Math.cos(eps);
+            t[2] = d * Math.sin(eps) * Math.sin(az);
+          } else {
+            const s = where === "up" ? -1 : 1;
+            t[0] = d * Math.sin(eps) * Math.cos(az);
+            t[1] = d * Math.sin(eps) * Math.sin(az);
+            t[2] = s * d * Math.cos(eps);
+          }
+          t[3] = Math.hypot(t[0], t[1], t[2]);
+          aimRotationScaled(t, ik, out);
+          reference(ref, t);
+          // A rotation's quaternion up to sign (at θa = ±π exactly the two forms may take either).
+          const sign = out[0] * ref[0] + out[1] * ref[1] + out[2] * ref[2] + out[3] * ref[3] < 0 ? -1 : 1;
+          for (let i = 0; i < 4; i++) worst = Math.max(worst, Math.abs(sign * out[i] - ref[i]));
+          expect(Math.hypot(out[0], out[1], out[2], out[3])).toBeCloseTo(1, 15);
+          expect(Math.abs(ik.thetaA - Math.atan2(-t[0], t[1]))).toBeLessThanOrEqual(1e-15);
+        }
+      }
+    }
+    // Measured: 2.2e-16 (one unit in the last place).
+    expect(worst).toBeLessThanOrEqual(4.5e-16);
+  });
+  it("keeps the previous θa straight above the shoulder, never NaN", () => {
+    const ik = createArmIk("right", { joint: 0, offset: vec3() }, "spherical");
+    ik.thetaA = 0.7;
+    const out = quat(), ref = quat();
+    const t = Float64Array.of(0, 0, -0.4, 0.4);
+    aimRotationScaled(t, ik, out);
+    expect(ik.thetaA).toBe(0.7);
+    expect(ik.phiA).toBeCloseTo(-Math.PI / 2, 15);
+    const az = Math.sin(0.35), aw = Math.cos(0.35), bx = Math.sin(-Math.PI / 4), bw = Math.cos(-Math.PI / 4);
+    ref.set([aw * bx, az * bx, az * bw, aw * bw]);
+    for (let i = 0; i < 4; i++) expect(Math.abs(out[i] - ref[i])).toBeLessThanOrEqual(1e-15);
+  });
+});
+
 describe("swingTwistAngles without sin/cos (issue 17)", () => {
   const model = createBodyModel();
   const joint = createArmChain(model, "right").shoulderJoint;

@@ -175,8 +175,9 @@ export function alignRotationScaled(a0: Float64Array, ik: ArmIk, out: Quat): Qua
  *   ∝ (ŷ × t, d + t_y)                       for t_y ≥ 0,
  *   ∝ ((ŷ × t)·(d − t_y), |ŷ × t|²)           for t_y < 0,
  * normalised — the second form keeps full precision up to the singular direction −y, where the
- * plain half-angle form (1 + cos) loses half its digits. Four calls: ρ, φa, θa, the norm.
- * The singular direction itself, a target at the shoulder and the spherical mode go through
+ * plain half-angle form (1 + cos) loses half its digits. The spherical mode likewise builds
+ * R_z(θa)·R_x(φa) from half-angle forms of t (see there). Four calls in either mode: ρ, φa, θa,
+ * the norm. The swing mode's singular direction and a target at the shoulder go through
  * `aimRotation` as before.
  */
 export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
@@ -186,22 +187,41 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     return aimRotation(_dirS, ik.mode, ik, out);
   }
   if (ik.mode === "spherical") {
-    // aimRotation's spherical branch written out, same arithmetic to the bit: called, it passes
-    // θa and φa to rotationZQuat/rotationXQuat, and a double crossing a call V8 does not inline
-    // is boxed on the heap (32 bytes per solve in the full bench process).
-    const dx = tx / d, dy = ty / d, dz = tz / d;
-    const r2 = dx * dx + dy * dy;
-    const rho = r2 > 1e-280 && r2 < 1e280 ? Math.sqrt(r2) : Math.hypot(dx, dy); // hypot2
-    ik.phiA = Math.atan2(dz, rho);
-    if (rho > TINY) ik.thetaA = Math.atan2(-dx, dy);
-    const hz = 0.5 * ik.thetaA, hx = 0.5 * ik.phiA;
-    const az = Math.sin(hz), aw = Math.cos(hz), bx = Math.sin(hx), bw = Math.cos(hx);
-    // multiplyQuat(R_z(θa), R_x(φa)) with its zero components kept (the signs of zeros as before)
-    out[0] = aw * bx + 0 * bw + 0 * 0 - az * 0;
-    out[1] = aw * 0 - 0 * 0 + 0 * bw + az * bx;
-    out[2] = aw * 0 + 0 * 0 - 0 * bx + az * bw;
-    out[3] = aw * bw - 0 * bx - 0 * 0 - az * 0;
-    ik.aim.set(out);
+    // R_z(θa)·R_x(φa) from half-angle forms of t itself, up to a positive factor then normalised
+    // (no sin or cos; the doubles stay in this function, so none is boxed). With ρ = |(t_x, t_y)|:
+    //   R_x(φa) ∝ (sin φa/2, cos φa/2)·… = (t_z, d + ρ)               (φa ∈ [−π/2, π/2]),
+    //   R_z(θa) ∝ (−t_x, ρ + t_y)                                       for t_y ≥ 0,
+    //   R_z(θa) ∝ ±(ρ − t_y, −t_x), the sign of sin(θa/2) = sign(−t_x)  for t_y < 0
+    // (cos θa/2 ≥ 0 as rotationZQuat gives it for θa ∈ (−π, π]; the second form has no
+    // cancellation near θa = ±π). At the pole (ρ ≤ TINY·d) θa keeps its previous value.
+    const rr = tx * tx + ty * ty;
+    const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(tx, ty); // hypot2, written out
+    ik.phiA = Math.atan2(tz, rho);
+    let zs: number, zw: number;
+    if (rho > TINY * d) {
+      ik.thetaA = Math.atan2(-tx, ty);
+      if (ty >= 0) {
+        zs = -tx;
+        zw = rho + ty;
+      } else {
+        zs = tx < 0 || 1 / tx < 0 ? rho - ty : ty - rho; // θa > 0 iff −t_x > 0 (t_x = −0 too, as atan2 takes it)
+        zw = Math.abs(tx);
+      }
+    } else {
+      const hz = 0.5 * ik.thetaA; // (nearly) straight above or below the shoulder (rare)
+      zs = Math.sin(hz);
+      zw = Math.cos(hz);
+    }
+    const xs = tz, xw = d + rho;
+    // multiplyQuat(R_z, R_x) of (0, 0, zs, zw) and (xs, 0, 0, xw)
+    const qx = zw * xs, qy = zs * xs, qz = zs * xw, qw = zw * xw;
+    const nn = qx * qx + qy * qy + qz * qz + qw * qw;
+    const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : Math.hypot(qx, qy, qz, qw);
+    out[0] = qx / n;
+    out[1] = qy / n;
+    out[2] = qz / n;
+    out[3] = qw / n;
+    copyQuat(ik.aim, out);
     return out;
   }
   let x: number, z: number, w: number;
