@@ -158,7 +158,7 @@ const BEFORE: Impl = {
   code: "before issue 17",
   solve: preIssue17SolveArm as typeof solveArm,
   recover: preIssue17RecoverArm as typeof recoverArm,
-  fk: preIssue17ForwardKinematics as typeof forwardKinematics,
+  fk: preIssue17ForwardKinematics as unknown as typeof forwardKinematics,
   data: (f) => createPreIssue17FkData(f.model) as FkData,
 };
 

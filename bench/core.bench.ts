@@ -26,7 +26,7 @@ type ArmOp = (model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: A
 /** Today's code, and the same case on the pre-issue-17 code (bench/baselines/preIssue17.ts) beside it. */
 const VERSIONS = [
   { suffix: "", solve: solveArm as ArmOp, recover: recoverArm as ArmOp, fk: forwardKinematics, fkData: false },
-  { suffix: " (before issue 17)", solve: preIssue17SolveArm as ArmOp, recover: preIssue17RecoverArm as ArmOp, fk: preIssue17ForwardKinematics as typeof forwardKinematics, fkData: true },
+  { suffix: " (before issue 17)", solve: preIssue17SolveArm as ArmOp, recover: preIssue17RecoverArm as ArmOp, fk: preIssue17ForwardKinematics as unknown as typeof forwardKinematics, fkData: true },
 ] as const;
 
 const N = 1024;
