@@ -11,6 +11,7 @@ import {
   type FkData,
   type Pose,
   copyPose,
+  createFkData,
   createPose,
   forwardKinematics,
   jointRotation,
@@ -18,6 +19,7 @@ import {
   solveArm,
   swingTwistAngles,
 } from "../src/core/index.ts";
+import { shoulderFrame } from "../src/core/armGeometry.ts";
 import { bench } from "./harness.ts";
 import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
 import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
@@ -203,5 +205,69 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
       forwardKinematics(f.model, pose, f.data);
     },
     { group: "core", note: "full body after one slider move (the elbow)" },
+  );
+}
+
+{
+  // Issue 17: an IK drag with the torso posed — the torso, collar, wrist and fingers of one random
+  // pose held, the target moving through reachable points of that pose (FK of random shoulder
+  // and elbow angles with its wrist), so the frame memo (chain.frameMemo) and FK's joint memo hit.
+  // And the solve's hot pieces on their own: the shoulder frame with the memo hitting and missing.
+  const f = armFixture("right");
+  const sample = poseSampler(f.model, 31);
+  const held = sample(createPose(f.model));
+  const wristOffset = f.model.joints[f.chain.wrist].dofOffset;
+  f.ik.wrist.set(held.angles.subarray(wristOffset, wristOffset + 3));
+  const arm = poseSampler(f.model, 32, "right");
+  const scratch = createPose(f.model);
+  const targets = new Float64Array(3 * N);
+  const fkData = createFkData(f.model);
+  for (let k = 0; k < N; k++) {
+    arm(scratch, "arm");
+    const keep = scratch.angles.slice();
+    copyPose(scratch, held);
+    for (const j of [f.chain.shoulder, f.chain.elbow]) {
+      const first = f.model.joints[j].dofOffset, end = first + f.model.joints[j].dofs.length;
+      scratch.angles.set(keep.subarray(first, end), first);
+    }
+    forwardKinematics(f.model, scratch, fkData);
+    targets.set(fkData.landmarkPosition[f.tipLandmark], 3 * k);
+  }
+  copyPose(f.pose, held);
+  let unreachable = 0;
+  for (let k = 0; k < N; k++) {
+    f.ik.target.set(targets.subarray(3 * k, 3 * k + 3));
+    if (solveArm(f.model, f.chain, f.pose, f.data, f.ik).status !== "ok") unreachable++;
+  }
+  if (unreachable > 0) throw new Error(`bench: IK drag: ${unreachable} of ${N} targets unreachable`);
+  bench(
+    "solveArm, swing, posed torso held (IK drag)",
+    (i) => {
+      const k = i & MASK;
+      f.ik.target[0] = targets[3 * k];
+      f.ik.target[1] = targets[3 * k + 1];
+      f.ik.target[2] = targets[3 * k + 2];
+      f.ik.elevation = -1 + (2 * ((k * 7) & MASK)) / N;
+      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
+    },
+    { group: "core", note: `random torso, collar, wrist and fingers held; the target moves (all ${N} reachable)` },
+  );
+  const shoulder = new Float64Array(3);
+  bench(
+    "shoulderFrame, torso held (memo hit)",
+    () => {
+      shoulderFrame(f.model, f.chain, f.pose, f.data, shoulder);
+    },
+    { group: "core", note: "the solve's first step during an IK drag" },
+  );
+  const other = createPose(f.model);
+  const spine = f.chain.pathDofs[f.chain.pathDofs.length - 4]; // a spine angle below the collar
+  bench(
+    "shoulderFrame, one torso angle changed (memo miss)",
+    (i) => {
+      other.angles[spine] = 0.001 * (i & MASK);
+      shoulderFrame(f.model, f.chain, other, f.data, shoulder);
+    },
+    { group: "core", note: "the path placed again: one joint's rotation recomputed, every placement on the path" },
   );
 }

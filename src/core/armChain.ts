@@ -21,6 +21,15 @@ export interface ArmChain {
   readonly wrist: number;
   /** Joints from the root to the collar, parent-first: what the target is expressed through. */
   readonly pathToCollar: Int32Array;
+  /** The angle indices of those joints, in order (the key of `frameMemo`). */
+  readonly pathDofs: Int32Array;
+  /**
+   * The last shoulder frame `shoulderFrame` computed, keyed by what it depends on: the path's
+   * angles (pathDofs.length), the root position (3) and rotation (4); then the collar's world
+   * rotation (4) and position (3) it gave and the shoulder's world position (3). Scratch
+   * (mutable contents), NaN until the first call.
+   */
+  readonly frameMemo: Float64Array;
   /** The shoulder, elbow and wrist joints in right-arm form (axes and offsets reflected if mirrored). */
   readonly shoulderJoint: JointDef;
   readonly wristJoint: JointDef;
@@ -79,6 +88,8 @@ export function createArmChain(model: BodyModel, side: Side): ArmChain {
     elbow,
     wrist,
     pathToCollar: Int32Array.from(path),
+    pathDofs: Int32Array.from(path.flatMap((j) => model.joints[j].dofs.map((_, k) => model.joints[j].dofOffset + k))),
+    frameMemo: new Float64Array(path.reduce((n, j) => n + model.joints[j].dofs.length, 0) + 17).fill(Number.NaN),
     shoulderJoint,
     wristJoint,
     upperArm: length3(elbowJoint.offset),

@@ -41,10 +41,50 @@ const Y_AXIS = vec3(0, 1, 0);
  * rotation. The target is expressed through them, so the solve follows torso and collar.
  */
 export function shoulderFrame(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, outPosition: Vec3): Quat {
+  // Memoised by the angles and root it depends on (chain.frameMemo): repeated solves with the
+  // same torso and collar — an IK drag, the recovery and the solve after an FK edit, the limits'
+  // and the intervals' own calls — skip the path's placement. A hit also needs `data` to hold the
+  // memo's collar placement (it may have been placed for another pose since), so `data` is as
+  // up to date after a hit as after the computation.
+  const memo = chain.frameMemo, dofs = chain.pathDofs, angles = pose.angles;
+  const n = dofs.length;
+  const collar = chain.collar, c4 = 4 * collar, c3 = 3 * collar;
+  const W = data.worldRotationFlat, P = data.worldPositionFlat;
+  const rp = pose.rootPosition, rr = pose.rootRotation;
+  let hit =
+    memo[n] === rp[0] && memo[n + 1] === rp[1] && memo[n + 2] === rp[2] &&
+    memo[n + 3] === rr[0] && memo[n + 4] === rr[1] && memo[n + 5] === rr[2] && memo[n + 6] === rr[3] &&
+    memo[n + 7] === W[c4] && memo[n + 8] === W[c4 + 1] && memo[n + 9] === W[c4 + 2] && memo[n + 10] === W[c4 + 3] &&
+    memo[n + 11] === P[c3] && memo[n + 12] === P[c3 + 1] && memo[n + 13] === P[c3 + 2];
+  for (let i = 0; hit && i < n; i++) hit = memo[i] === angles[dofs[i]];
+  if (hit) {
+    outPosition[0] = memo[n + 14];
+    outPosition[1] = memo[n + 15];
+    outPosition[2] = memo[n + 16];
+    return data.worldRotation[collar];
+  }
   updateJointPath(model, pose, data, chain.pathToCollar);
-  const collarRotation = data.worldRotation[chain.collar];
+  const collarRotation = data.worldRotation[collar];
   rotateVec3(outPosition, collarRotation, model.joints[chain.shoulder].offset);
-  add3(outPosition, outPosition, data.worldPosition[chain.collar]);
+  add3(outPosition, outPosition, data.worldPosition[collar]);
+  for (let i = 0; i < n; i++) memo[i] = angles[dofs[i]];
+  memo[n] = rp[0];
+  memo[n + 1] = rp[1];
+  memo[n + 2] = rp[2];
+  memo[n + 3] = rr[0];
+  memo[n + 4] = rr[1];
+  memo[n + 5] = rr[2];
+  memo[n + 6] = rr[3];
+  memo[n + 7] = W[c4];
+  memo[n + 8] = W[c4 + 1];
+  memo[n + 9] = W[c4 + 2];
+  memo[n + 10] = W[c4 + 3];
+  memo[n + 11] = P[c3];
+  memo[n + 12] = P[c3 + 1];
+  memo[n + 13] = P[c3 + 2];
+  memo[n + 14] = outPosition[0];
+  memo[n + 15] = outPosition[1];
+  memo[n + 16] = outPosition[2];
   return collarRotation;
 }
 
