@@ -80,15 +80,19 @@ function benchSolve(mode: ElevationMode, n: number, impl: Impl = TODAY): Counted
   };
 }
 
-/** `fkFirst`: FK runs on the request's pose before the (counted) solve, so its memo is warm. */
-function posedSolve(mode: ElevationMode, n: number, fkFirst = false, impl: Impl = TODAY): CountedCase {
+/**
+ * `fkFirst`: FK runs on the request's pose before the (counted) solve, so its memo is warm.
+ * `drag`: the request is solved once uncounted first, then counted with another elevation — the
+ * second step of an IK drag, torso, collar, wrist and fingers unchanged.
+ */
+function posedSolve(mode: ElevationMode, n: number, fkFirst = false, impl: Impl = TODAY, drag = false): CountedCase {
   const right = armFixture("right", mode);
   const left = armFixture("left", mode, right.model);
   const datas = new Map([right, left].map((x) => [x, impl.data(x)]));
   const r = posedRequests(right.model, n, 21);
   let f = right;
   return {
-    operation: fkFirst ? "solveArm after FK" : "solveArm",
+    operation: drag ? "solveArm, IK drag step" : fkFirst ? "solveArm after FK" : "solveArm",
     set: "posed",
     mode,
     calls: n,
@@ -99,6 +103,10 @@ function posedSolve(mode: ElevationMode, n: number, fkFirst = false, impl: Impl 
       f.ik.target.set(r.targets.subarray(3 * k, 3 * k + 3));
       f.ik.wrist.set(r.wrists.subarray(3 * k, 3 * k + 3));
       f.ik.elevation = r.elevations[k];
+      if (drag) {
+        impl.solve(f.model, f.chain, f.pose, datas.get(f)!, f.ik);
+        f.ik.elevation = r.elevations[k] + 0.25;
+      }
     },
     run: () => impl.solve(f.model, f.chain, f.pose, datas.get(f)!, f.ik),
     failed: () => f.ik.status !== "ok",
@@ -174,6 +182,8 @@ report({
       posedSolve("swing", n),
       posedSolve("spherical", n),
       posedSolve("swing", n, true),
+      posedSolve("swing", n, false, TODAY, true),
+      posedSolve("spherical", n, false, TODAY, true),
       recoverCase("bench", "swing", n),
       recoverCase("posed", "swing", n),
       recoverCase("posed", "spherical", n),
@@ -183,6 +193,7 @@ report({
       benchSolve("swing", n, BEFORE),
       posedSolve("swing", n, false, BEFORE),
       posedSolve("swing", n, true, BEFORE),
+      posedSolve("swing", n, false, BEFORE, true),
       recoverCase("bench", "swing", n, false, BEFORE),
       recoverCase("posed", "swing", n, false, BEFORE),
       recoverCase("posed", "swing", n, true, BEFORE),
