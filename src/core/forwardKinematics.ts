@@ -122,7 +122,9 @@ export function forwardKinematics(model: BodyModel, pose: Pose, data: FkData): F
 /**
  * Computes joint `j` from its parent's already-computed world placement (its local rotation
  * memoised by its angles), over the flat arrays of `data`: one array's loads per quantity rather
- * than a view lookup per element (bench: FK 2.3–4× faster than through the views).
+ * than a view lookup per element. Measured alternating with the view-based loop in one process
+ * (load 8–9): FK after one DOF changed 15–18 % faster, full FK of random poses the same within
+ * noise (its time is the joints' trigonometry).
  */
 export function updateJoint(model: BodyModel, pose: Pose, data: FkData, j: number): void {
   const { parent, dofFirst, dofCount, offset } = data.layout;

@@ -1,0 +1,58 @@
+/**
+ * Alternating timing of two source trees in one process, so that the ratio holds under load:
+ * the core of another checkout (e.g. an earlier commit) against this tree's, round by round.
+ *
+ *   git archive <commit> src | tar -x -C /tmp/before && echo '{"type":"module"}' > /tmp/before/package.json
+ *   node --expose-gc --min-semi-space-size=64 --max-semi-space-size=64 --import tsx bench/compare-trees.ts /tmp/before
+ *
+ * (The package.json matters: loaded as CommonJS the other tree runs several times slower.)
+ * Not a *.bench.ts file: `npm run bench` does not run it. Prints medians and the median of the
+ * per-round ratios now/before.
+ */
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+import * as now from "../src/core/index.ts";
+
+const dir = process.argv[2];
+if (!dir) throw new Error("usage: compare-trees.ts <directory holding the other tree's src/>");
+const prev = (await import(pathToFileURL(path.resolve(dir, "src/core/index.ts")).href)) as typeof now;
+import { poseSampler, posedRequests } from "./fixtures.ts";
+type Lib = typeof now;
+const N = 1024, MASK = N - 1;
+function cases(L: Lib) {
+  const model = L.createBodyModel();
+  const mk = (side: "right" | "left", mode: "swing" | "spherical" = "swing") => ({ chain: L.createArmChain(model, side), pose: L.createPose(model), data: L.createFkData(model), ik: L.createArmIk(side, L.createArticulator(model, side, `${side}IndexTip`), mode) });
+  const tip = model.landmarkIndex.get("rightIndexTip")!;
+  // rest-torso targets with the wrist at rest
+  const s = poseSampler(model as never, 11, "right"); const tmp = L.createPose(model), td = L.createFkData(model);
+  const targets = new Float64Array(3 * N);
+  for (let k = 0; k < N; k++) { s(tmp as never, "arm"); const w = model.joints[model.jointIndex.rightHand].dofOffset; tmp.angles.fill(0, w, w + 3); L.forwardKinematics(model, tmp, td); targets.set(td.landmarkPosition[tip], 3 * k); }
+  const sw = mk("right"), sp = mk("right", "spherical");
+  // IK drag with posed torso held
+  const held = poseSampler(model as never, 31)(L.createPose(model) as never) as unknown as ReturnType<typeof L.createPose>;
+  const dr = mk("right"); L.copyPose(dr.pose, held);
+  const w = model.joints[dr.chain.wrist].dofOffset; dr.ik.wrist.set(held.angles.subarray(w, w + 3));
+  const dragT = new Float64Array(3 * N); const arm = poseSampler(model as never, 32, "right");
+  for (let k = 0; k < N; k++) { arm(tmp as never, "arm"); const keep = tmp.angles.slice(); L.copyPose(tmp, held); for (const j of [dr.chain.shoulder, dr.chain.elbow]) { const f = model.joints[j].dofOffset, e = f + model.joints[j].dofs.length; tmp.angles.set(keep.subarray(f, e), f); } L.forwardKinematics(model, tmp, td); dragT.set(td.landmarkPosition[tip], 3 * k); }
+  // recover after FK, posed
+  const r = posedRequests(model as never, N, 21);
+  const rr = mk("right"), rl = mk("left");
+  const fkPoses = Array.from({ length: N }, () => poseSampler(model as never, 23)(L.createPose(model) as never) as unknown as ReturnType<typeof L.createPose>);
+  const fkd = L.createFkData(model);
+  const one = L.createPose(model); L.copyPose(one, fkPoses[0]); const dof = model.joints[model.jointIndex.rightLowerArm].dofOffset;
+  return {
+    "solve swing (rest torso)": (i: number) => { const k = i & MASK; sw.ik.target[0] = targets[3 * k]; sw.ik.target[1] = targets[3 * k + 1]; sw.ik.target[2] = targets[3 * k + 2]; sw.ik.elevation = -1 + (2 * ((k * 7) & MASK)) / N; L.solveArm(model, sw.chain, sw.pose, sw.data, sw.ik); },
+    "solve spherical (rest torso)": (i: number) => { const k = i & MASK; sp.ik.target[0] = targets[3 * k]; sp.ik.target[1] = targets[3 * k + 1]; sp.ik.target[2] = targets[3 * k + 2]; sp.ik.elevation = -1 + (2 * ((k * 7) & MASK)) / N; L.solveArm(model, sp.chain, sp.pose, sp.data, sp.ik); },
+    "solve swing, posed torso held (IK drag)": (i: number) => { const k = i & MASK; dr.ik.target[0] = dragT[3 * k]; dr.ik.target[1] = dragT[3 * k + 1]; dr.ik.target[2] = dragT[3 * k + 2]; dr.ik.elevation = -1 + (2 * ((k * 7) & MASK)) / N; L.solveArm(model, dr.chain, dr.pose, dr.data, dr.ik); },
+    "recover after FK, posed (pair: FK + recover)": (i: number) => { const k = i & MASK; const f = r.sides[k] === "right" ? rr : rl; L.copyPose(f.pose, r.poses[k] as never); L.forwardKinematics(model, f.pose, f.data); L.recoverArm(model, f.chain, f.pose, f.data, f.ik); },
+    "recover, posed pose held": (i: number) => { rr.ik.elevation = i; L.recoverArm(model, dr.chain, dr.pose, dr.data, rr.ik); },
+    "FK full (random poses)": (i: number) => { L.forwardKinematics(model, fkPoses[i & MASK], fkd); },
+    "FK one DOF changed": (i: number) => { one.angles[dof] = 0.5 + 0.001 * (i & MASK); L.forwardKinematics(model, one, fkd); },
+  };
+}
+const A = cases(prev as unknown as Lib), B = cases(now);
+function time(f: (i: number) => void) { const n = 20000; for (let i = 0; i < 3000; i++) f(i); const t0 = process.hrtime.bigint(); for (let i = 0; i < n; i++) f(i); return Number(process.hrtime.bigint() - t0) / n; }
+const res: Record<string, { a: number[]; b: number[] }> = {};
+for (let round = 0; round < 11; round++) for (const name of Object.keys(B) as (keyof typeof B)[]) { (res[name] ??= { a: [], b: [] }); res[name].a.push(time(A[name])); res[name].b.push(time(B[name])); }
+const med = (v: number[]) => v.sort((x, y) => x - y)[v.length >> 1];
+for (const [k, v] of Object.entries(res)) { const a = med(v.a), b = med(v.b); const ratios = v.a.map((x, i) => v.b[i] / x); console.log(`${k.padEnd(46)} before ${a.toFixed(0).padStart(5)} ns  now ${b.toFixed(0).padStart(5)} ns  now/before (median of per-round ratios) ${med(ratios).toFixed(2)}`); }
