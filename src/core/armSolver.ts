@@ -14,7 +14,7 @@ import { TINY, aimRotationScaled, alignRotationScaled, forearmVectorPosed, shoul
 import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
 import { swingTwistAngles } from "./jointRotation.ts";
-import { multiplyQuat, quat } from "./math/quat.ts";
+import { quat } from "./math/quat.ts";
 import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { hypot2 } from "./math/hypot.ts";
@@ -246,10 +246,36 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
 
   // M = R_t · R_y(δ) · R_s, then the shoulder's local rotation q = K · M · G (unnormalised:
   // swingTwistAngles does not depend on the length).
-  multiplyQuat(_m, _rt, _ry);
-  multiplyQuat(_m, _m, _rs);
-  multiplyQuat(_m, chain.canonical, _m);
-  multiplyQuat(_m, _m, chain.childToCanonical);
+  // (the four products written out as multiplyQuat computes them, same operations in the same
+  // order so the same values: called, V8 kept them out of line — a profile of an IK drag showed them)
+  {
+    let ax = _rt[0], ay = _rt[1], az = _rt[2], aw = _rt[3];
+    let bx = _ry[0], by = _ry[1], bz = _ry[2], bw = _ry[3];
+    let x = aw * bx + ax * bw + ay * bz - az * by;
+    let y = aw * by - ax * bz + ay * bw + az * bx;
+    let z = aw * bz + ax * by - ay * bx + az * bw;
+    let w = aw * bw - ax * bx - ay * by - az * bz;
+    ax = x; ay = y; az = z; aw = w;
+    bx = _rs[0]; by = _rs[1]; bz = _rs[2]; bw = _rs[3];
+    x = aw * bx + ax * bw + ay * bz - az * by;
+    y = aw * by - ax * bz + ay * bw + az * bx;
+    z = aw * bz + ax * by - ay * bx + az * bw;
+    w = aw * bw - ax * bx - ay * by - az * bz;
+    const k = chain.canonical;
+    bx = x; by = y; bz = z; bw = w;
+    ax = k[0]; ay = k[1]; az = k[2]; aw = k[3];
+    x = aw * bx + ax * bw + ay * bz - az * by;
+    y = aw * by - ax * bz + ay * bw + az * bx;
+    z = aw * bz + ax * by - ay * bx + az * bw;
+    w = aw * bw - ax * bx - ay * by - az * bz;
+    const g = chain.childToCanonical;
+    ax = x; ay = y; az = z; aw = w;
+    bx = g[0]; by = g[1]; bz = g[2]; bw = g[3];
+    _m[0] = aw * bx + ax * bw + ay * bz - az * by;
+    _m[1] = aw * by - ax * bz + ay * bw + az * bx;
+    _m[2] = aw * bz + ax * by - ay * bx + az * bw;
+    _m[3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
   swingTwistAngles(angles, chain.shoulderJoint, _m, model.joints[chain.shoulder].dofOffset);
   angles[elbowIndex] = gamma;
   const m = chain.mirrored ? 3 : 0;
