@@ -13,7 +13,7 @@ import type { ArmIk } from "./armIk.ts";
 import { aimRotationScaled, alignRotationScaled, armLocalRotation, canonicalToWorld, forearmVectorPosed, shoulderFrame } from "./armGeometry.ts";
 import type { BodyModel } from "./bodyModel.ts";
 import { type FkData, localRotation } from "./forwardKinematics.ts";
-import { multiplyConjQuat, multiplyQuatConj, quat, rotateVec3 } from "./math/quat.ts";
+import { quat, rotateVec3 } from "./math/quat.ts";
 import { vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { assertArmSide } from "./armInput.ts";
@@ -28,7 +28,6 @@ const _q = quat();
 const _m = quat();
 const _rs = quat();
 const _rt = quat();
-const _r = quat();
 
 /**
  * Fills every IK parameter of `ik` from `pose` (articulator and mode are kept). Allocation-free.
@@ -74,8 +73,23 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
 
   // M = K⁻¹ · q · G⁻¹ from the shoulder's own rotation q.
   armLocalRotation(model, chain, pose, data, chain.shoulder, _q);
-  multiplyConjQuat(_m, chain.canonical, _q);
-  multiplyQuatConj(_m, _m, chain.childToCanonical);
+  // (multiplyConjQuat then multiplyQuatConj written out, the same operations: called, V8 kept
+  // them out of line, as in the solve)
+  {
+    const k = chain.canonical, g = chain.childToCanonical;
+    let ax = -k[0], ay = -k[1], az = -k[2], aw = k[3];
+    let bx = _q[0], by = _q[1], bz = _q[2], bw = _q[3];
+    const x = aw * bx + ax * bw + ay * bz - az * by;
+    const y = aw * by - ax * bz + ay * bw + az * bx;
+    const z = aw * bz + ax * by - ay * bx + az * bw;
+    const w = aw * bw - ax * bx - ay * by - az * bz;
+    ax = x; ay = y; az = z; aw = w;
+    bx = -g[0]; by = -g[1]; bz = -g[2]; bw = g[3];
+    _m[0] = aw * bx + ax * bw + ay * bz - az * by;
+    _m[1] = aw * by - ax * bz + ay * bw + az * bx;
+    _m[2] = aw * bz + ax * by - ay * bx + az * bw;
+    _m[3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
 
   rotateVec3(_t, _m, _a0); // t = M · A0
   _t[3] = d;
@@ -83,9 +97,21 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
 
   // R_y(δ) = R_t⁻¹ · M · R_s⁻¹, up to the positive factor R_s carries (δ and the residual do not
   // depend on it).
-  multiplyConjQuat(_r, _rt, _m);
-  multiplyQuatConj(_r, _r, _rs);
-  const rx = _r[0], ry = _r[1], rz = _r[2], rw = _r[3];
+  let rx: number, ry: number, rz: number, rw: number;
+  {
+    let ax = -_rt[0], ay = -_rt[1], az = -_rt[2], aw = _rt[3];
+    let bx = _m[0], by = _m[1], bz = _m[2], bw = _m[3];
+    const x = aw * bx + ax * bw + ay * bz - az * by;
+    const y = aw * by - ax * bz + ay * bw + az * bx;
+    const z = aw * bz + ax * by - ay * bx + az * bw;
+    const w = aw * bw - ax * bx - ay * by - az * bz;
+    ax = x; ay = y; az = z; aw = w;
+    bx = -_rs[0]; by = -_rs[1]; bz = -_rs[2]; bw = _rs[3];
+    rx = aw * bx + ax * bw + ay * bz - az * by;
+    ry = aw * by - ax * bz + ay * bw + az * bx;
+    rz = aw * bz + ax * by - ay * bx + az * bw;
+    rw = aw * bw - ax * bx - ay * by - az * bz;
+  }
   const sign = rw < 0 ? -1 : 1;
   const delta = 2 * Math.atan2(sign * ry, sign * rw);
   ik.elevation = -delta;
