@@ -64,7 +64,11 @@ export interface AnimationEvaluator {
 }
 
 export interface EvaluatorOptions {
-  /** Contacts put the articulator's skin on the body's skin (`contactTarget`), not its point on the landmark. Default false. */
+  /**
+   * Contacts put the articulator's skin on the skin of the body (torso, neck, head) or of the other
+   * hand (`contactTarget`: a fingertip end-on touches with its tip, across with its pad), not its
+   * point (a fingertip's bone end) on the landmark. Default true; `false` for the bare landmark point.
+   */
   readonly skinContacts?: boolean;
   /**
    * `"avoid"`: path and contact segments solve at the keyed elevation if it keeps the upper arm and
@@ -173,7 +177,7 @@ function sameArticulator(a: Articulator, b: Articulator): boolean {
 function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 {
   const arm = k.arm!;
   if (!arm.contact) return copy3(out, arm.target);
-  if (ev.options.skinContacts) return contactTarget(ev.model, pose, ev.fk, arm.contact, arm.articulator, out);
+  if (ev.options.skinContacts !== false) return contactTarget(ev.model, pose, ev.fk, arm.contact, arm.articulator, out);
   return contactPoint(ev.model, pose, ev.fk, arm.contact, out);
 }
 

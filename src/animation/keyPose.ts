@@ -2,7 +2,11 @@
  * Keying: the current pose (and each arm's articulator, elevation mode and contact) becomes keys
  * at a time, one per track of the chosen part. Arm keys get IK parameters by recovery from the
  * pose, so they describe the keyed pose exactly; a key with a contact is first solved onto the
- * contact point, so that the stored pose is the pinned one.
+ * contact's skin target (`contactTarget`, as the evaluator plays it), so that the stored pose is
+ * the pinned one. The skin target depends on the hand's orientation (a fingertip end-on needs no
+ * stand-off, across it a radius), which the solve changes: it is solved again from the pose it
+ * reached until the target stops moving (`SKIN_STEPS`, to `SKIN_TOLERANCE`), so the stored pose is
+ * one the evaluator, seeded by it, re-solves to itself.
  */
 import { createArmChain } from "../core/armChain.ts";
 import { type ElevationMode, createArmIk } from "../core/armIk.ts";
@@ -13,7 +17,9 @@ import type { Side } from "../core/boneNames.ts";
 import { createFkData } from "../core/forwardKinematics.ts";
 import { type Pose, clonePose } from "../core/pose.ts";
 import { type Animation, insertKey, newKeyId } from "./animation.ts";
+import { contactTarget } from "./skinContact.ts";
 import { type Contact, contactPoint } from "./contact.ts";
+import { distance3, vec3 } from "../core/math/vec3.ts";
 import { type Key, createArmKeyIk, createKey } from "./key.ts";
 import { type Interpolation, copyInterpolation } from "./interpolation.ts";
 import { type BodyPart, type TrackName, isArmTrack, sideOfTrack, tracksOfPart } from "./track.ts";
@@ -33,9 +39,17 @@ export interface KeyPoseOptions {
   readonly time: number;
   readonly pose: Pose;
   readonly arms?: Partial<Record<Side, ArmKeySettings>>;
+  /** Contacts put the articulator's skin on the body's (default true), as `createEvaluator`'s option. */
+  readonly skinContacts?: boolean;
   /** Outgoing segment settings per track (default: joint, inOut). */
   readonly interpolation?: Partial<Record<TrackName, Partial<Interpolation>>>;
 }
+
+/** At most this many solves onto a contact's skin target while it moves with the hand's orientation. */
+const SKIN_STEPS = 8;
+/** The skin target has settled when a solve moves it by no more than this (m). */
+const SKIN_TOLERANCE = 1e-10;
+const _next = vec3();
 
 /** Adds keys of `options.part` made from `options.pose` (the pose is not changed); returns them. */
 export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
@@ -54,8 +68,19 @@ export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
       const chain = createArmChain(model, side);
       recoverArm(model, chain, pose, fk, ik);
       if (settings.contact) {
-        contactPoint(model, pose, fk, settings.contact, ik.target);
-        solveArm(model, chain, pose, fk, ik);
+        if (options.skinContacts === false) {
+          contactPoint(model, pose, fk, settings.contact, ik.target);
+          solveArm(model, chain, pose, fk, ik);
+        } else {
+          contactTarget(model, pose, fk, settings.contact, articulator, ik.target);
+          solveArm(model, chain, pose, fk, ik);
+          for (let step = 1; step < SKIN_STEPS && ik.status === "ok"; step++) {
+            contactTarget(model, pose, fk, settings.contact, articulator, _next);
+            if (distance3(_next, ik.target) <= SKIN_TOLERANCE) break;
+            ik.target.set(_next);
+            solveArm(model, chain, pose, fk, ik);
+          }
+        }
         if (ik.status !== "ok") {
           throw new FieldError(`arms.${side}.contact`, `the ${side} arm cannot reach the contact point (${ik.distance.toFixed(3)} m short)`);
         }

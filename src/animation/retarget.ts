@@ -10,7 +10,8 @@
  *    new model by landmark name (a point given as { joint, offset } is scaled with its segment).
  * 2. **Solve again.** Every arm key is solved on the new model (`solveArm`, with the key's own
  *    elevation and wrist) onto its goal:
- *    - a contact key: the contact point on the new body (the new chin, the new palm);
+ *    - a contact key: the contact on the new body (the new chin, the new palm) as the evaluator
+ *      plays it (`contactTarget`: on the torso, neck or head the articulator's skin on the body's);
  *    - any other key: its target carried relative to the body — as an offset from an anchor
  *      landmark of the torso or head, in that landmark's joint frame, scaled by the ratio of the
  *      arms' reach. All keys of a run joined by `path` segments share one anchor, so a path (a
@@ -47,6 +48,7 @@ import { type ArmKeyIk, type Key, createArmKeyIk, createKey } from "./key.ts";
 import { copyInterpolation } from "./interpolation.ts";
 import { type TrackName, sideOfTrack, trackJoints, trackNames } from "./track.ts";
 import { sameContact } from "./contact.ts";
+import { contactTarget } from "./skinContact.ts";
 import { FieldError } from "../core/fieldError.ts";
 
 /** A goal error above this needs a look, mm. */
@@ -479,7 +481,7 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
     if (arm.contact) {
       goalKind = "contact";
       anchorName = contactName(target, arm.contact);
-      pointOf(outS.fk, arm.contact.joint, arm.contact.offset, goal);
+      contactTarget(target, pose, outS.fk, arm.contact, arm.articulator, goal);
     } else if (anchor) {
       goalKind = "body";
       anchorName = anchor.name;
@@ -569,7 +571,7 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
       const active = activeContactKey(keys, time);
       if (active) {
         const c = active.arm!.contact!;
-        pointOf(outS.fk, c.joint, c.offset, p);
+        contactTarget(target, outS.pose, outS.fk, c, active.arm!.articulator, p);
         pointOf(outS.fk, active.arm!.articulator.joint, active.arm!.articulator.offset, q);
         const e = worstActive.get(active) ?? { worst: 0, frames: 0 };
         e.worst = Math.max(e.worst, mm(distance3(p, q)));

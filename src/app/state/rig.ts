@@ -17,6 +17,8 @@ import { rotateVec3 } from "../../core/math/quat.ts";
 import { type Vec3, add3, vec3 } from "../../core/math/vec3.ts";
 import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.ts";
 import { FieldError } from "../../core/fieldError.ts";
+import { collisionModelOf } from "../../core/collision/bodyCollisionModel.ts";
+import { skinContactTarget } from "../../core/collision/skinContact.ts";
 
 export class Rig {
   /** The FK data, arm chains and IK state of `model`: replaced together when the model is (`useModel`). */
@@ -155,6 +157,11 @@ export class Rig {
   private followBinding(doc: AppDocument, side: Side): void {
     if (!this.bindingPoint(doc.arms[side].binding, this.scratch)) return;
     const ik = this.ik[side];
+    // The articulator's skin on the point (the body's or the other hand's), as keying and playback put it.
+    const joint = this.bindingJoint(doc.arms[side].binding);
+    const other: Side = side === "left" ? "right" : "left";
+    const on = this.model.joints[joint].side === "center" ? "body" : isInHand(this.model, other, joint) ? other : null;
+    if (on) skinContactTarget(this.model, doc.pose, this.fk, collisionModelOf(this.model), this.scratch, side, ik.articulator, this.scratch, on);
     ik.target.set(this.scratch);
     this.solve(doc, side);
     this.evaluate(doc);
