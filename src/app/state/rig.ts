@@ -14,7 +14,7 @@ import { type BodyModel, isInHand } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
 import { type FkData, createFkData, forwardKinematics } from "../../core/forwardKinematics.ts";
 import { rotateVec3 } from "../../core/math/quat.ts";
-import { type Vec3, add3, vec3 } from "../../core/math/vec3.ts";
+import { type Vec3, add3, distance3, vec3 } from "../../core/math/vec3.ts";
 import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { collisionModelOf } from "../../core/collision/bodyCollisionModel.ts";
@@ -41,6 +41,7 @@ export class Rig {
   private readonly held: Record<Side, boolean> = { left: false, right: false };
   private cache = new WeakMap<ArticulatorRef, Articulator>();
   private readonly scratch = vec3();
+  private readonly skin = vec3();
   /**
    * Where the body model comes from (the avatar session: the document's project decides which
    * body is shown). Asked at every evaluate; must return the same object while nothing changed.
@@ -161,9 +162,22 @@ export class Rig {
     const joint = this.bindingJoint(doc.arms[side].binding);
     const other: Side = side === "left" ? "right" : "left";
     const on = this.model.joints[joint].side === "center" ? "body" : isInHand(this.model, other, joint) ? other : null;
-    if (on) skinContactTarget(this.model, doc.pose, this.fk, collisionModelOf(this.model), this.scratch, side, ik.articulator, this.scratch, on);
-    ik.target.set(this.scratch);
-    this.solve(doc, side);
+    if (!on) {
+      ik.target.set(this.scratch);
+      this.solve(doc, side);
+    } else {
+      // The skin target turns with the hand (a fingertip end-on needs no stand-off): solved again
+      // from the pose reached until it settles, as keying does.
+      const collision = collisionModelOf(this.model);
+      skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, ik.target, on);
+      this.solve(doc, side);
+      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
+        skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, this.skin, on);
+        if (distance3(this.skin, ik.target) <= 1e-10) break;
+        ik.target.set(this.skin);
+        this.solve(doc, side);
+      }
+    }
     this.evaluate(doc);
   }
 
