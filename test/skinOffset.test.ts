@@ -31,36 +31,37 @@ const unit = (x: number, y: number, z: number) => {
 };
 
 describe("capsuleSkinOffset (closed form)", () => {
-  // A fingertip: the distal capsule from the joint at the origin to the tip at b, the articulator at b.
-  const a = vec3(0, 0, 0), b = vec3(0.024, 0, 0), r = 0.0086;
-  it("a fingertip end-on (the body faces its axis) is its own skin: 0 (|δ| ≤ 1e-18 m); a few degrees off, r(1 − cos θ)", () => {
-    expect(Math.abs(capsuleSkinOffset(a, b, r, true, b, unit(1, 0, 0)))).toBeLessThanOrEqual(1e-18);
-    for (const t of [1, 5, 20, 45, 80]) {
-      const got = capsuleSkinOffset(a, b, r, true, b, unit(Math.cos(t * deg), Math.sin(t * deg), 0));
+  // A fingertip: the last finger capsule from the joint at the origin, its cap ending on the tip
+  // landmark at L (the segment stops a radius short), the articulator on the tip.
+  const L = 0.024, r = 0.0086;
+  const a = vec3(0, 0, 0), b = vec3(L - r, 0, 0), tip = vec3(L, 0, 0);
+  it("a fingertip end-on (the body faces its axis) is its own skin: 0 (≤ 1e-18 m); θ off the axis, r(1 − cos θ) (1e-15 m)", () => {
+    expect(capsuleSkinOffset(a, b, r, tip, unit(1, 0, 0))).toBeLessThanOrEqual(1e-18);
+    for (const t of [1, 5, 20, 45, 80, 90]) {
+      const got = capsuleSkinOffset(a, b, r, tip, unit(Math.cos(t * deg), Math.sin(t * deg), 0));
       expect(Math.abs(got - r * (1 - Math.cos(t * deg)))).toBeLessThan(1e-15);
     }
   });
-  it("a fingertip across (pad or side touching) is a radius deep: r to 1e-15 m; a pad on its pad side is its depth under the skin", () => {
-    for (const u of [unit(0, -1, 0), unit(0, 0, 1), unit(0, 0.6, -0.8)]) expect(Math.abs(capsuleSkinOffset(a, b, r, true, b, u) - r)).toBeLessThan(1e-15);
-    const pad = vec3(0.6 * 0.024, -0.007, 0);
-    expect(Math.abs(capsuleSkinOffset(a, b, r, true, pad, unit(0, -1, 0)) - (r - 0.007))).toBeLessThan(1e-15);
-  });
-  it("without the fingertip rule (an inner bone) the cap counts: end-on is a radius too", () => {
-    expect(Math.abs(capsuleSkinOffset(a, b, r, false, b, unit(1, 0, 0)) - r)).toBeLessThan(1e-15);
+  it("a fingertip across (pad or side touching) is a radius off: r to 1e-15 m; a pad on its pad side is its depth under the skin; pointing away, capped at r", () => {
+    for (const u of [unit(0, -1, 0), unit(0, 0, 1), unit(0, 0.6, -0.8), unit(-1, 0, 0), unit(-0.2, 1, 0)]) expect(Math.abs(capsuleSkinOffset(a, b, r, tip, u) - r)).toBeLessThan(1e-15);
+    const pad = vec3(0.6 * L, -0.007, 0);
+    expect(Math.abs(capsuleSkinOffset(a, b, r, pad, unit(0, -1, 0)) - (r - 0.007))).toBeLessThan(1e-15);
   });
   it("never NaN: zero-length capsules, zero and non-finite directions, a point far outside", () => {
-    const cases: [boolean, Float64Array, Float64Array][] = [
-      [true, b, vec3(0, 0, 0)],
-      [true, b, vec3(Number.NaN, 0, 0)],
-      [false, vec3(1, 1, 1), unit(1, 0, 0)],
+    const cases: [Float64Array, Float64Array][] = [
+      [tip, vec3(0, 0, 0)],
+      [tip, vec3(Number.NaN, 0, 0)],
+      [vec3(1, 1, 1), unit(1, 0, 0)],
     ];
-    for (const [end, p, u] of cases) {
-      const got = capsuleSkinOffset(a, b, r, end, p, u);
+    for (const [p, u] of cases) {
+      const got = capsuleSkinOffset(a, b, r, p, u);
       expect(Number.isFinite(got)).toBe(true);
       expect(got).toBeGreaterThanOrEqual(0);
       expect(got).toBeLessThanOrEqual(r);
     }
-    expect(capsuleSkinOffset(a, a, r, true, a, unit(0.3, 0.4, 0.5))).toBe(r); // a sphere, its centre
+    expect(capsuleSkinOffset(a, a, r, a, unit(0.3, 0.4, 0.5))).toBe(r); // a sphere, its centre
+    expect(capsuleSkinOffset(a, a, r, vec3(r, 0, 0), unit(1, 0, 0))).toBe(0); // on a sphere's skin, facing out
+    expect(capsuleSkinOffset(a, b, Number.NaN, tip, unit(1, 0, 0))).toBe(0);
   });
 
   const coord = fc.double({ min: -0.03, max: 0.03, noNaN: true });
@@ -68,12 +69,12 @@ describe("capsuleSkinOffset (closed form)", () => {
   const dir = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })).filter(([x, y, z]) => Math.hypot(x, y, z) > 1e-3);
   it("within [0, r] and continuous in the direction: |δ(u) − δ(u′)| ≤ max(|a − p|, |b − p|)·|u − u′| (seed 1620)", () => {
     fc.assert(
-      fc.property(vec, vec, vec, fc.double({ min: 0, max: 0.02, noNaN: true }), fc.boolean(), dir, dir, fc.double({ min: 0, max: 1e-3, noNaN: true }), (a0, b0, p0, radius, end, u0, w0, h) => {
+      fc.property(vec, vec, vec, fc.double({ min: 0, max: 0.02, noNaN: true }), dir, dir, fc.double({ min: 0, max: 1e-3, noNaN: true }), (a0, b0, p0, radius, u0, w0, h) => {
         const A = vec3(...a0), B = vec3(...b0), P = vec3(...p0);
         const u = unit(...u0), w = unit(...w0);
         // u′ a short step from u toward w (an arc step of about h rad).
         const v = unit(u[0] + h * w[0], u[1] + h * w[1], u[2] + h * w[2]);
-        const d1 = capsuleSkinOffset(A, B, radius, end, P, u), d2 = capsuleSkinOffset(A, B, radius, end, P, v);
+        const d1 = capsuleSkinOffset(A, B, radius, P, u), d2 = capsuleSkinOffset(A, B, radius, P, v);
         expect(d1).toBeGreaterThanOrEqual(0);
         expect(d1).toBeLessThanOrEqual(radius);
         const lip = Math.max(Math.hypot(A[0] - P[0], A[1] - P[1], A[2] - P[2]), Math.hypot(B[0] - P[0], B[1] - P[1], B[2] - P[2]));
@@ -91,11 +92,10 @@ describe("skinContactTarget on the default figure", () => {
   const seg = new Float64Array(6), body = new Float64Array(6);
 
   /**
-   * The articulator's skin shape (its capsule, on a finger's last bone drawn in to end at the tip)
-   * moved with the hand so that the articulator is on `target`, against the body capsule nearest
+   * The articulator's capsule (its finger's last one, the cap ending on the tip) moved with the hand so that the articulator is on `target`, against the body capsule nearest
    * `point`: the gap between them (m; < 0 inside).
    */
-  function gap(pose: ReturnType<typeof createPose>, tip: string, point: Float64Array, target: Float64Array): number {
+  function gap(pose: ReturnType<typeof createPose>, tip: string, target: Float64Array): number {
     forwardKinematics(model, pose, fk);
     placeCapsules(collision, fk, placement);
     const art = createArticulator(model, "right", tip);
@@ -104,16 +104,14 @@ describe("skinContactTarget on the default figure", () => {
     for (let k = 0; k < 3; k++) world[k] += fk.worldPosition[art.joint][k];
     const c = collision.capsules.find((c) => c.name === tip.replace("Tip", "Distal"))!;
     const e = placement.ends, o = 6 * c.index;
-    const len = Math.hypot(e[o + 3] - e[o], e[o + 4] - e[o + 1], e[o + 5] - e[o + 2]);
     for (let k = 0; k < 3; k++) {
       const shift = target[k] - world[k];
       seg[k] = e[o + k] + shift;
-      seg[k + 3] = e[o + 3 + k] - (c.radius / len) * (e[o + 3 + k] - e[o + k]) + shift;
+      seg[k + 3] = e[o + 3 + k] + shift;
     }
     let best = Infinity;
     for (const j of collision.body) {
       for (let k = 0; k < 6; k++) body[k] = e[6 * j + k];
-      segmentDistanceSquared(body, 0, point.length === 6 ? point : Float64Array.of(...point, ...point), 0);
       segmentDistanceSquared(seg, 0, body, 0);
       best = Math.min(best, Math.sqrt(segmentResult[0]) - c.radius - collision.capsules[j].radius);
     }
@@ -136,7 +134,7 @@ describe("skinContactTarget on the default figure", () => {
         forwardKinematics(model, pose, fk);
         const point = fk.landmarkPosition[mouth].slice();
         const target = skinContactTarget(model, pose, fk, collision, point, "right", art, vec3());
-        const g = gap(pose, "rightMiddleTip", point, target);
+        const g = gap(pose, "rightMiddleTip", target);
         // The finger's axis against the body's normal: pointing away from the body (the far end of
         // the finger toward it, not a contact of the tip) the offset is capped at r and the shape does enter.
         const c = collision.capsules.find((c) => c.name === "rightMiddleDistal")!;
@@ -165,9 +163,9 @@ describe("skinContactTarget on the default figure", () => {
     const axis = vec3();
     rotateVec3(axis, fk.worldRotation[c.joint], unit(c.b[0] - c.a[0], c.b[1] - c.a[1], c.b[2] - c.a[2]));
     const normal = vec3(-axis[0], -axis[1], -axis[2]);
-    expect(articulatorSkinOffset(model, fk, collision, "right", art, normal)).toBeLessThanOrEqual(1e-9);
+    expect(articulatorSkinOffset(fk, collision, "right", art, normal)).toBeLessThanOrEqual(1e-9);
     const across = unit(axis[1], -axis[0], 0);
-    expect(Math.abs(articulatorSkinOffset(model, fk, collision, "right", art, across) - c.radius)).toBeLessThan(1e-12);
+    expect(Math.abs(articulatorSkinOffset(fk, collision, "right", art, across) - c.radius)).toBeLessThan(1e-12);
   });
 });
 
@@ -193,7 +191,7 @@ describe("contacts on the other hand and the app's snapping (the two bugs of the
     const toTarget = Math.hypot(...[0, 1, 2].map((k) => target[k] - centre[k]));
     const normal = unit(...([0, 1, 2].map((k) => point[k] - centre[k]) as [number, number, number]));
     const depthIn = collision.capsules[palm].radius - Math.hypot(...[0, 1, 2].map((k) => point[k] - centre[k]));
-    const offset = articulatorSkinOffset(model, fk, collision, "right", art, normal);
+    const offset = articulatorSkinOffset(fk, collision, "right", art, normal);
     expect(offset).toBeGreaterThan(0);
     expect(Math.abs(toTarget - (collision.capsules[palm].radius + offset))).toBeLessThan(1e-12);
     expect(depthIn).toBeGreaterThanOrEqual(-1e-12);

@@ -10,7 +10,9 @@
  * navel, pelvis), their fronts through the sternum / navel. Neck: neck joint → head joint. Head:
  * a vertical capsule whose front passes through the mouth and whose top is the top of the head.
  * Arms: shoulder → elbow, elbow → wrist, wrist → middle knuckle (palm), and one capsule per
- * finger bone (metacarpal, proximal, middle, distal) ending at the fingertip landmark.
+ * finger bone (metacarpal, proximal, middle, distal), the last one's cap ending on the fingertip
+ * landmark (its segment stops a radius short of it, as the drawn figure's fingertip does), so a
+ * fingertip landmark is the skin at the end of the finger.
  *
  * Fit (the default 1.75 m figure, see docs/collision.md): a capsule is round in section, so the
  * head is 2 cm too deep at the sides and the torso's horizontal capsules leave shallow grooves
@@ -140,6 +142,18 @@ export function createCollisionModel(model: BodyModel, overrides: CollisionOverr
       radius: f?.radius !== undefined && Number.isFinite(f.radius) && f.radius > 0 ? f.radius : radius,
     });
   };
+  /** A finger's last bone: its cap ends on the fingertip landmark (the segment stops a radius short), as the drawn fingertip does. */
+  const drawIn = (i: number, overridden: boolean) => {
+    const c = capsules[i];
+    if (overridden) return;
+    const dx = c.b[0] - c.a[0], dy = c.b[1] - c.a[1], dz = c.b[2] - c.a[2];
+    const length = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    if (!(length > 0)) return;
+    const k = Math.min(c.radius, length) / length;
+    c.b[0] -= k * dx;
+    c.b[1] -= k * dy;
+    c.b[2] -= k * dz;
+  };
 
   const shoulderWidth = distance3(R("leftUpperArm"), R("rightUpperArm"));
   const upperArmLength = distance3(R("rightUpperArm"), R("rightLowerArm"));
@@ -202,6 +216,7 @@ export function createCollisionModel(model: BodyModel, overrides: CollisionOverr
         if (!next) continue;
         hand.push(capsules.length);
         add(`${side}${finger}${bones[k]}`, "finger", side, J(bone), R(bone), next, radius);
+        if (k === bones.length - 1) drawIn(capsules.length - 1, overrides?.[`${side}${finger}${bones[k]}`]?.b !== undefined);
       }
     }
     arms[side] = { upperArm, forearm, palm, hand: Int32Array.from(hand), joints: new Int32Array(0) };

@@ -1,31 +1,29 @@
 /**
  * Contacts on the skin. A body landmark is a point of the skin, and an articulator is a point of
- * the hand that may lie inside the hand's flesh (a fingertip landmark is the bone's end, on the
- * finger's axis). For the articulator to touch the body instead of sinking in, its target is moved
- * off the body's surface, along the surface's normal, by the articulator's skin offset in that
- * direction:
+ * the hand that may lie inside the hand's flesh (a pad landmark lies a little under the finger
+ * capsule's surface, a knuckle or an arbitrary point anywhere). For the articulator's skin to touch
+ * the body instead of sinking in, its target is moved off the surface, along the surface's normal,
+ * by the articulator's skin offset in the direction of the contact:
  *
  *   target = s + n · δ(−n),  s: the landmark (or, if the landmark lies inside the collision model,
  *                             the nearest point of the surface of the capsule it is deepest in),
  *                          n: that capsule's outward normal there,
- *                          δ(u): how far the articulator lies behind its finger's skin facing u
- *                             (`capsuleSkinOffset`).
+ *                          δ(u): how far the articulator lies behind the skin of its hand capsule
+ *                             facing u (`capsuleSkinOffset`).
  *
- * δ(u) is the distance from the articulator to the plane that touches its skin shape K with
- * outward normal u (K's support plane): with the articulator at s + n·δ(−n) that plane is the
- * body's tangent plane at s, so K touches the body's tangent plane at s and, both being convex,
- * lies outside the body capsule. K is the hand capsule that carries the articulator (segment a–b,
- * radius r), except that on a finger's last bone the end b is drawn in by r: the drawn fingertip
- * ends on the tip landmark (figure/bodyGeometry.ts shortens the last phalanx by its tip radius),
- * while the collision capsule's cap reaches a radius past it. In closed form
+ * δ(u) is the distance from the articulator p to the plane that touches its capsule (segment a–b,
+ * radius r) with outward normal u — the capsule's support plane:
  *
- *   δ(u) = clamp(r + max(u·(a − p), u·(b′ − p)), 0, r),   b′ = b − min(r, |b − a|)·(b − a)/|b − a|,
+ *   δ(u) = clamp(r + max(u·(a − p), u·(b − p)), 0, r).
  *
- * p the articulator. A fingertip gets r·(1 − max(0, cos θ)), θ the angle between the finger's axis
- * and u: 0 end-on, r across (pad or side touching). A pad on its pad side gets its depth under the
- * skin (≈ 1.6 mm). The clamp: an articulator outside K is its own skin (0); more than r (the nail or
- * the far end of the finger facing the body: not a contact of this articulator) is capped at r so
- * that δ stays bounded. δ is continuous in u (a support function, min/max of continuous terms).
+ * With the articulator at s + n·δ(−n) that plane is the body's tangent plane at s: the finger
+ * capsule touches it and, both capsules being convex, lies outside the body capsule. A fingertip
+ * landmark is the apex of its finger's last capsule (the collision model ends that cap on the
+ * landmark), so δ = r·(1 − cos θ) for θ ≤ 90° between the finger's axis and u: 0 end-on (the tip is
+ * the skin there), r across (pad or side touching), continuous and smooth in between. The clamp: an
+ * articulator outside its capsule is its own skin (0); more than r — the nail or the far end of the
+ * finger facing the body, not a contact of this articulator — is capped at r so that δ stays
+ * bounded. δ is continuous in u (the support function is Lipschitz, with constant max(|a − p|, |b − p|)).
  */
 import type { Articulator } from "../articulator.ts";
 import type { BodyModel } from "../bodyModel.ts";
@@ -75,8 +73,8 @@ function deepestHandCapsule(collision: CollisionModel, side: Side, articulator: 
 
 /**
  * How far the articulator lies inside the hand capsules of its own joint (metres, 0 if outside
- * all of them): the fingertip landmark at a bone's end gives the finger's radius, a pad or the
- * palm landmark (already on the skin) little or nothing.
+ * all of them): the least of its skin offsets over all directions. A pad ≈ 1.6 mm; a fingertip
+ * (the apex of its finger's cap) or the palm landmark (already on the skin) 0.
  */
 export function articulatorSkinRadius(collision: CollisionModel, side: Side, articulator: Articulator): number {
   deepestHandCapsule(collision, side, articulator);
@@ -94,34 +92,15 @@ export function articulatorCapsule(collision: CollisionModel, side: Side, articu
 /**
  * The articulator's skin offset δ(u) (metres, in [0, r]; see the file comment): how far the point
  * `p` lies behind the skin shape of the capsule a–b of radius `radius` facing the unit direction
- * `u` (from the articulator toward the body), all in one frame. `fingerEnd`: the capsule is a
- * finger's last bone, its end `b` the fingertip (the skin ends there, not a radius past it).
- * Never NaN: a non-finite `u` gives the isotropic depth's bound, `radius`.
+ * `u` (from the articulator toward the body), all in one frame. Never NaN: a non-finite `u`
+ * gives the bound, `radius`.
  */
-export function capsuleSkinOffset(a: ReadonlyVec3, b: ReadonlyVec3, radius: number, fingerEnd: boolean, p: ReadonlyVec3, u: ReadonlyVec3): number {
-  let bx = b[0], by = b[1], bz = b[2];
-  if (fingerEnd) {
-    const dx = bx - a[0], dy = by - a[1], dz = bz - a[2];
-    const length = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (length > 0) {
-      const k = Math.min(radius, length) / length;
-      bx -= k * dx;
-      by -= k * dy;
-      bz -= k * dz;
-    }
-  }
+export function capsuleSkinOffset(a: ReadonlyVec3, b: ReadonlyVec3, radius: number, p: ReadonlyVec3, u: ReadonlyVec3): number {
   const ua = u[0] * (a[0] - p[0]) + u[1] * (a[1] - p[1]) + u[2] * (a[2] - p[2]);
-  const ub = u[0] * (bx - p[0]) + u[1] * (by - p[1]) + u[2] * (bz - p[2]);
+  const ub = u[0] * (b[0] - p[0]) + u[1] * (b[1] - p[1]) + u[2] * (b[2] - p[2]);
   const s = radius + Math.max(ua, ub);
-  if (!Number.isFinite(s)) return radius;
+  if (!Number.isFinite(s)) return radius > 0 && radius < Infinity ? radius : 0;
   return s <= 0 ? 0 : s < radius ? s : radius;
-}
-
-/** Whether joint `j` has no child: a finger's last bone (its capsule ends at the fingertip). */
-function isLastBone(model: BodyModel, j: number): boolean {
-  const joints = model.joints;
-  for (let i = 0; i < joints.length; i++) if (joints[i].parent === j) return false;
-  return true;
 }
 
 const _u = new Float64Array(3);
@@ -132,7 +111,7 @@ const _u = new Float64Array(3);
  * capsule's joint frame. Reads the joint's world rotation from `data` (place the hand first).
  * 0 when its joint has no hand capsule.
  */
-export function articulatorSkinOffset(model: BodyModel, data: FkData, collision: CollisionModel, side: Side, articulator: Articulator, normal: ReadonlyVec3): number {
+export function articulatorSkinOffset(data: FkData, collision: CollisionModel, side: Side, articulator: Articulator, normal: ReadonlyVec3): number {
   const i = deepestHandCapsule(collision, side, articulator);
   if (i < 0) return 0;
   const c = collision.capsules[i];
@@ -140,7 +119,7 @@ export function articulatorSkinOffset(model: BodyModel, data: FkData, collision:
   _u[1] = -normal[1];
   _u[2] = -normal[2];
   rotateVec3Inverse(_u, data.worldRotation[c.joint], _u);
-  return capsuleSkinOffset(c.a, c.b, c.radius, c.part === "finger" && isLastBone(model, c.joint), articulator.offset, _u);
+  return capsuleSkinOffset(c.a, c.b, c.radius, articulator.offset, _u);
 }
 
 const placements = new WeakMap<CollisionModel, CapsulePlacement>();
@@ -206,7 +185,7 @@ export function skinContactTarget(
   _normal[1] = ny;
   _normal[2] = nz;
   updateJointPath(model, pose, data, collision.arms[side].joints);
-  const skin = articulatorSkinOffset(model, data, collision, side, articulator, _normal);
+  const skin = articulatorSkinOffset(data, collision, side, articulator, _normal);
   const surface = bestSigned < 0 ? collision.capsules[best].radius : d; // pushed out to the surface if inside
   out[0] = cx + nx * (surface + skin);
   out[1] = cy + ny * (surface + skin);
