@@ -2,7 +2,7 @@
 // after FK edits, targets that follow the body, mirroring and handshapes.
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { createBodyModel, distance3, dofIndex } from "../src/core/index.ts";
+import { createBodyModel, createFkData, distance3, dofIndex } from "../src/core/index.ts";
 import { handshapes, writeHandshape } from "../src/animation/handshapes.ts";
 import { createAppDocument } from "../src/app/state/appDocument.ts";
 import { DocumentStore } from "../src/app/state/documentStore.ts";
@@ -10,6 +10,8 @@ import { findEdit } from "../src/app/state/editRegistry.ts";
 import { bindTarget, setArticulator, setElevation, setIkWrist, setTarget } from "../src/app/state/ikEdits.ts";
 import { copyArm, mirrorPose, setAngle } from "../src/app/state/poseEdits.ts";
 import { Rig } from "../src/app/state/rig.ts";
+import { createContact } from "../src/animation/index.ts";
+import { contactTarget } from "../src/animation/skinContact.ts";
 
 const model = createBodyModel();
 const deg = Math.PI / 180;
@@ -20,6 +22,9 @@ function freshStore(): DocumentStore {
 
 const elbowOf = (s: DocumentStore) => s.rig.fk.worldPosition[s.rig.chains.right.elbow].slice();
 const artOf = (s: DocumentStore) => s.rig.articulatorPosition.right.slice();
+/** Where the right articulator's skin is on `landmark` at the store's pose (contacts land on the skin, as keying and playback put them). */
+const skinOn = (s: DocumentStore, landmark: string) =>
+  contactTarget(model, s.doc.pose, createFkData(model), createContact(model, { landmark }, "contact", "right"), s.rig.ik.right.articulator, new Float64Array(3));
 
 describe("app document store", () => {
   it("registers every edit by name", () => {
@@ -76,27 +81,25 @@ describe("app document store", () => {
     expect(s.doc.pose.angles).toEqual(after);
   });
 
-  it("a target bound to the chin follows the spine and neck (1e-9 m); an FK edit of that elbow frees it", () => {
+  it("a target bound to the chin follows the spine and neck, the articulator's skin on it (1e-9 m); an FK edit of that elbow frees it", () => {
     const s = freshStore();
     s.apply(bindTarget, { side: "right", binding: { kind: "landmark", name: "chin" } });
-    const chin = model.landmarkIndex.get("chin")!;
-    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[chin])).toBeLessThan(1e-9);
+    expect(distance3(artOf(s), skinOn(s, "chin"))).toBeLessThan(1e-9);
     s.apply(setAngle, { dof: dofIndex(model, "chest", "flexion"), value: 15 * deg });
     s.apply(setAngle, { dof: dofIndex(model, "head", "twist"), value: 20 * deg });
-    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[chin])).toBeLessThan(1e-9);
+    expect(distance3(artOf(s), skinOn(s, "chin"))).toBeLessThan(1e-9);
     s.apply(setAngle, { dof: dofIndex(model, "rightLowerArm", "flexion"), value: 40 * deg });
     expect(s.doc.arms.right.binding.kind).toBe("free");
   });
 
-  it("a hand bound to the other hand follows it when that arm is dragged (1e-9 m)", () => {
+  it("a hand bound to the other hand follows it when that arm is dragged, its skin on it (1e-9 m)", () => {
     const s = freshStore();
     s.apply(bindTarget, { side: "right", binding: { kind: "landmark", name: "leftHandBack" } });
-    const back = model.landmarkIndex.get("leftHandBack")!;
-    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[back])).toBeLessThan(1e-9);
+    expect(distance3(artOf(s), skinOn(s, "leftHandBack"))).toBeLessThan(1e-9);
     const t = s.rig.ik.left.target.slice();
     s.apply(setTarget, { side: "left", target: [t[0] + 0.04, t[1] + 0.05, t[2] - 0.02] });
     expect(s.rig.reach.left.status).toBe("ok");
-    expect(distance3(artOf(s), s.rig.fk.landmarkPosition[back])).toBeLessThan(1e-9);
+    expect(distance3(artOf(s), skinOn(s, "leftHandBack"))).toBeLessThan(1e-9);
     expect(s.doc.arms.right.binding.kind).toBe("landmark");
   });
 

@@ -1,7 +1,8 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { type FkData, createFkData, createPose, distance3, forwardKinematics } from "../src/core/index.ts";
-import { animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
+import { type FkData, type Pose, clonePose, createArticulator, createFkData, createPose, distance3, forwardKinematics } from "../src/core/index.ts";
+import { animationDuration, createContact, createEvaluator, evaluate } from "../src/animation/index.ts";
+import { contactTarget } from "../src/animation/skinContact.ts";
 import { type Project, parseProject, serializeProject } from "../src/formats/projectDocument.ts";
 import { buildSigns } from "../scripts/make-examples.ts";
 import { createFaceSampler } from "../src/formats/sampleFace.ts";
@@ -14,6 +15,12 @@ interface Sampled {
   times: number[];
   /** Landmark positions per frame, by name. */
   at: (frame: number, landmark: string) => Float64Array;
+  /**
+   * How far the right hand's articulator landmark `tip` is from its skin target on `landmark` at a
+   * frame (`contactTarget`: contacts put the tip's skin on the body — 0 off the landmark end-on, up
+   * to the finger's radius across). Metres.
+   */
+  skinGap: (frame: number, tip: string, landmark: string) => number;
 }
 
 function sample(name: string): Sampled {
@@ -23,6 +30,7 @@ function sample(name: string): Sampled {
   const pose = createPose(model);
   const fk: FkData = createFkData(model);
   const frames: Float64Array[][] = [];
+  const poses: Pose[] = [];
   const times: number[] = [];
   const end = animationDuration(animation);
   for (let i = 0; i <= Math.round(end * FPS); i++) {
@@ -32,9 +40,14 @@ function sample(name: string): Sampled {
     expect(evaluator.status.right).not.toBe("unreachable");
     forwardKinematics(model, pose, fk);
     frames.push(fk.landmarkPosition.map((p) => p.slice()));
+    poses.push(clonePose(pose));
     times.push(t);
   }
-  return { project, times, at: (f, l) => frames[f][model.landmarkIndex.get(l)!] };
+  const at = (f: number, l: string) => frames[f][model.landmarkIndex.get(l)!];
+  const goal = new Float64Array(3);
+  const skinGap = (f: number, tip: string, l: string) =>
+    distance3(at(f, tip), contactTarget(model, poses[f], fk, createContact(model, { landmark: l }), createArticulator(model, "right", tip), goal));
+  return { project, times, at, skinGap };
 }
 
 function expectSameJson(a: unknown, b: unknown, where: string): void {
@@ -61,7 +74,7 @@ function episodes(count: number, inside: (frame: number) => boolean): [number, n
 
 function expectTaps(name: string, articulators: string[], target: string) {
   const s = sample(name);
-  const gap = (f: number) => Math.min(...articulators.map((a) => distance3(s.at(f, a), s.at(f, target))));
+  const gap = (f: number) => Math.min(...articulators.map((a) => s.skinGap(f, a, target)));
   const touches = episodes(s.times.length, (f) => gap(f) < 0.01);
   expect(touches.length).toBe(2);
   // Apart between the taps, and the taps ≈0.4 s apart.
@@ -98,7 +111,7 @@ describe("sign examples, checked by their contacts", () => {
   it("IDEA: the little fingertip starts at the side of the forehead and moves forward and up, ≈0.7 s", () => {
     const s = sample("idea");
     const last = s.times.length - 1;
-    expect(distance3(s.at(0, "rightLittleTip"), s.at(0, "rightTemple"))).toBeLessThan(0.01);
+    expect(s.skinGap(0, "rightLittleTip", "rightTemple")).toBeLessThan(0.01);
     const start = s.at(0, "rightLittleTip"), end = s.at(last, "rightLittleTip");
     expect(end[2] - start[2]).toBeGreaterThan(0.1);
     expect(end[1] - start[1]).toBeGreaterThan(0.05);
@@ -136,7 +149,7 @@ describe("sign examples, checked by their contacts", () => {
   it("THANK-YOU: the flat hand's fingertips start at the chin and move forward and down", () => {
     const s = sample("thank-you");
     const last = s.times.length - 1;
-    expect(distance3(s.at(0, "rightMiddleTip"), s.at(0, "chin"))).toBeLessThan(0.01);
+    expect(s.skinGap(0, "rightMiddleTip", "chin")).toBeLessThan(0.01);
     const start = s.at(0, "rightMiddleTip"), end = s.at(last, "rightMiddleTip");
     expect(end[2] - start[2]).toBeGreaterThan(0.15);
     expect(start[1] - end[1]).toBeGreaterThan(0.05);
@@ -162,7 +175,7 @@ describe("sign examples with non-manual markers, checked by their face and head"
   it("FOOD: the mouth opens as the hand arrives — rising on each approach, ≥ 0.5 open whenever the fingertips are at the lips, ≤ 0.15 when away", () => {
     const s = sample("food");
     const frames = faceFrames("food", 0.8);
-    const gap = (f: number) => Math.min(distance3(s.at(f, "rightIndexTip"), s.at(f, "mouth")), distance3(s.at(f, "rightMiddleTip"), s.at(f, "mouth")));
+    const gap = (f: number) => Math.min(s.skinGap(f, "rightIndexTip", "mouth"), s.skinGap(f, "rightMiddleTip", "mouth"));
     let touching = 0;
     for (const f of frames) {
       if (f.i < s.times.length && gap(f.i) < 0.01) {

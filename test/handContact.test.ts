@@ -2,6 +2,7 @@
 import { describe, expect, it } from "vitest";
 import { type Side, createArmChain, createArmIk, createArticulator, createBodyModel, createFkData, createPose, distance3, forwardKinematics, setAngle, solveArm } from "../src/core/index.ts";
 import { createContact, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { contactTarget } from "../src/animation/skinContact.ts";
 import { DocumentError } from "../src/formats/documentError.ts";
 import { type Project, createProject, parseProject, projectToJson, serializeProject } from "../src/formats/projectDocument.ts";
 import { retargetProject } from "../src/formats/retargetProject.ts";
@@ -50,10 +51,18 @@ function palmProject(base: Side = "left"): Project {
   return project;
 }
 
+/**
+ * The worst distance of the dominant index tip from its skin target on the base palm (`contactTarget`:
+ * the palm landmark moved along the palm capsule's normal by the tip's skin offset, 0 end-on, the
+ * finger's radius across) at the played pose, over a second at 120 fps; and how far the palm travels.
+ */
 function worstOnPalm(project: Project, base: Side = "left"): { worst: number; travel: number } {
   const dom: Side = base === "left" ? "right" : "left";
   const { model, animation } = project;
   const ev = createEvaluator(model), pose = createPose(model), fk = createFkData(model);
+  const contact = createContact(model, { landmark: `${base}Palm` }, "contact", dom);
+  const articulator = createArticulator(model, dom, `${dom}IndexTip`);
+  const goal = new Float64Array(3);
   const tip = model.landmarkIndex.get(`${dom}IndexTip`)!, palm = model.landmarkIndex.get(`${base}Palm`)!;
   let worst = 0;
   let first: Float64Array | null = null;
@@ -61,8 +70,9 @@ function worstOnPalm(project: Project, base: Side = "left"): { worst: number; tr
   for (let f = 0; f <= 120; f++) {
     evaluate(animation, f / 120, pose, ev);
     expect(ev.status[dom]).toBe("ok");
+    contactTarget(model, pose, fk, contact, articulator, goal);
     forwardKinematics(model, pose, fk);
-    worst = Math.max(worst, distance3(fk.landmarkPosition[tip], fk.landmarkPosition[palm]));
+    worst = Math.max(worst, distance3(fk.landmarkPosition[tip], goal));
     first ??= fk.landmarkPosition[palm].slice();
     travel = Math.max(travel, distance3(first, fk.landmarkPosition[palm]));
   }
@@ -70,15 +80,17 @@ function worstOnPalm(project: Project, base: Side = "left"): { worst: number; tr
 }
 
 describe("contacts on the other hand", () => {
-  it("the right index tip pinned to the left palm follows it along the left hand's spline path (1e-9 m, 120 fps)", () => {
+  it("the right index tip pinned to the left palm follows it along the left hand's spline path, on its skin target (1e-9 m, 120 fps; measured 1e-10)", () => {
     const { worst, travel } = worstOnPalm(palmProject());
     expect(travel).toBeGreaterThan(0.1);
+    console.log(`index tip from its skin target on the palm: ${worst} m`);
     expect(worst).toBeLessThan(1e-9);
   });
 
   it("the mirror image: the left index on the right palm (the right arm is then evaluated first)", () => {
     const { worst, travel } = worstOnPalm(palmProject("right"), "right");
     expect(travel).toBeGreaterThan(0.1);
+    console.log(`index tip from its skin target on the palm: ${worst} m`);
     expect(worst).toBeLessThan(1e-9);
   });
 

@@ -17,7 +17,7 @@ import type { BodyModel } from "../core/bodyModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { type FkData, createFkData } from "../core/forwardKinematics.ts";
 import { slerpQuat } from "../core/math/quat.ts";
-import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, copy3, distance3, vec3 } from "../core/math/vec3.ts";
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
@@ -207,8 +207,23 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     a.depth[side] = _choice[1];
   }
   solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+  if (onContact && ev.options.skinContacts !== false) {
+    // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
+    // radius), and the solve turns the hand: solved again from the pose reached until it settles.
+    for (let step = 1; step < SKIN_STEPS && ik.status === "ok"; step++) {
+      keyTarget(ev, pose, k, _skin);
+      if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
+      copy3(ik.target, _skin);
+      solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+    }
+  }
   ev.status[side] = ik.status;
 }
+
+/** At most this many solves onto a contact's skin target at a frame, and when it has settled (m). */
+const SKIN_STEPS = 6;
+const SKIN_TOLERANCE = 1e-10;
+const _skin = vec3();
 
 /** Key `k` alone: its angles, re-solved onto its contact (through the current torso) if it has one. */
 function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key): void {

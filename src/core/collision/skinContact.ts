@@ -186,7 +186,10 @@ export function skinContactTarget(
   _normal[2] = nz;
   updateJointPath(model, pose, data, collision.arms[side].joints);
   const skin = articulatorSkinOffset(data, collision, side, articulator, _normal);
-  const surface = bestSigned < 0 ? collision.capsules[best].radius : d; // pushed out to the surface if inside
+  // A body point inside the model is pushed out to the capsule's surface; a point of the other hand
+  // is the skin itself (the palm capsule is round in section, up to 2 cm off a flat palm): only its
+  // normal comes from the capsule.
+  const surface = on === "body" && bestSigned < 0 ? collision.capsules[best].radius : d;
   out[0] = cx + nx * (surface + skin);
   out[1] = cy + ny * (surface + skin);
   out[2] = cz + nz * (surface + skin);
