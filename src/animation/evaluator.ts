@@ -185,9 +185,11 @@ const _choice = new Float64Array(2);
 
 /**
  * Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in
- * `ev.ik[side]`); `onContact`: the target is a contact (the articulator's capsule rests on the body).
+ * `ev.ik[side]`); `on`: the key whose contact the target is (the articulator's capsule rests on
+ * the body), or null.
  */
-function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, onContact: boolean): void {
+function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, on: Key | null): void {
+  const onContact = on !== null;
   const ik = ev.ik[side];
   const arm = k.arm!;
   ik.articulator = arm.articulator;
@@ -196,26 +198,29 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   // Reported with or without avoidance, so a penetration report of this frame can leave it out.
   const excused = onContact ? articulatorCapsule(collisionModelOf(ev.model), side, arm.articulator) : -1;
   ev.avoidance.excused[side] = excused;
-  if (ev.options.collisions === "avoid") {
-    const a = ev.avoidance;
-    const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
-    const collision = collisionModelOf(ev.model);
-    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
-    ik.elevation = _choice[0];
-    a.elevation[side] = _choice[0];
-    a.time[side] = ev.time;
-    a.depth[side] = _choice[1];
-  }
-  solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
-  if (onContact && ev.options.skinContacts !== false) {
-    // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
-    // radius), and the solve turns the hand: solved again from the pose reached until it settles.
-    for (let step = 1; step < SKIN_STEPS && ik.status === "ok"; step++) {
-      keyTarget(ev, pose, k, _skin);
-      if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
-      copy3(ik.target, _skin);
-      solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+  const keyed = ik.elevation;
+  const skin = onContact && ev.options.skinContacts !== false;
+  // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
+  // radius), and the solve turns the hand: on a contact it is solved again (avoidance included)
+  // from the pose reached until the target settles.
+  for (let step = 0; ; step++) {
+    if (ev.options.collisions === "avoid") {
+      const a = ev.avoidance;
+      const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
+      if (step === 0) _previous[0] = previous;
+      const collision = collisionModelOf(ev.model);
+      ik.elevation = keyed;
+      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
+      ik.elevation = _choice[0];
+      a.elevation[side] = _choice[0];
+      a.time[side] = ev.time;
+      a.depth[side] = _choice[1];
     }
+    solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+    if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;
+    keyTarget(ev, pose, on, _skin);
+    if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
+    copy3(ik.target, _skin);
   }
   ev.status[side] = ik.status;
 }
@@ -224,6 +229,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
 const SKIN_STEPS = 6;
 const SKIN_TOLERANCE = 1e-10;
 const _skin = vec3();
+/** The previous frame's elevation as the first pass saw it (the later passes of a frame use the same). */
+const _previous = new Float64Array(1);
 
 /** Key `k` alone: its angles, re-solved onto its contact (through the current torso) if it has one. */
 function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key): void {
@@ -233,7 +240,7 @@ function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   // With avoidance a key on its own is placed by its IK parameters too, so a path ends where it arrived.
   ev.ik[side].wrist.set(arm.wrist);
   ev.ik[side].elevation = arm.elevation;
-  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null);
+  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null ? k : null);
 }
 
 function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
@@ -270,7 +277,9 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
     ev.ik[side].elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
-    solveWith(ev, side, pose, a, target, pinned);
+    // On a contact: the whole of a pinned segment, or a path's end at its contact key.
+    const on = pinned ? a : s === 0 && armA.contact ? a : s === 1 && armB.contact ? b : null;
+    solveWith(ev, side, pose, a, target, on);
     return;
   }
   if (!armA.contact && !armB.contact) return;
@@ -293,7 +302,7 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   if (arm.contact) {
     ev.ik[side].wrist.set(arm.wrist);
     ev.ik[side].elevation = arm.elevation;
-    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), true);
+    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), k);
   }
   for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];
 }
