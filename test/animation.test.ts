@@ -37,6 +37,7 @@ import {
 } from "../src/animation/index.ts";
 import { anglesArb } from "./support/arbitraries.ts";
 import { articulatorWorld, createRig } from "./support/rig.ts";
+import { skinGoalOn } from "./support/skinGoal.ts";
 
 const rig = createRig();
 const { model } = rig;
@@ -274,7 +275,8 @@ describe("contacts", () => {
       evaluate(animation, t, out, ev);
       expect(ev.status.right).toBe("ok"); // every frame is solved onto the contact
       const at = articulatorWorld(rig, out, articulator);
-      expect(distance3(at, rig.data.landmarkPosition[model.landmarkIndex.get("mouth")!])).toBeLessThan(1e-9);
+      // On the skin: the fingertip's skin on the lips (contactTarget at the played pose).
+      expect(distance3(at, skinGoalOn(model, out, "mouth", articulator))).toBeLessThan(1e-9);
     }
   }
 
@@ -315,7 +317,7 @@ describe("contacts", () => {
     const out = createPose(model);
     const ev = createEvaluator(model);
     evaluate(animation, 1, out, ev);
-    expect(distance3(articulatorWorld(rig, out, rightIndexTip), rig.data.landmarkPosition[model.landmarkIndex.get("mouth")!])).toBeLessThan(1e-9);
+    expect(distance3(articulatorWorld(rig, out, rightIndexTip), skinGoalOn(model, out, "mouth", rightIndexTip))).toBeLessThan(1e-9);
     evaluate(animation, 1.5, out, ev);
     expect(distance3(articulatorWorld(rig, out, rightIndexTip), rig.data.landmarkPosition[model.landmarkIndex.get("mouth")!])).toBeGreaterThan(0.01);
   });

@@ -1,6 +1,6 @@
 // The app's timeline edits, run headless through the app's document store (no DOM needed).
 import { describe, expect, it } from "vitest";
-import { createBodyModel, distance3, forwardKinematics } from "../src/core/index.ts";
+import { createArticulator, createBodyModel, distance3, forwardKinematics } from "../src/core/index.ts";
 import { createEvaluator, evaluate } from "../src/animation/index.ts";
 import { projectFromJson } from "../src/formats/projectDocument.ts";
 import { createAppDocument } from "../src/app/state/appDocument.ts";
@@ -8,6 +8,7 @@ import { DocumentStore } from "../src/app/state/documentStore.ts";
 import { bindTarget } from "../src/app/state/ikEdits.ts";
 import { setJointAngles } from "../src/app/state/poseEdits.ts";
 import { Rig } from "../src/app/state/rig.ts";
+import { skinGoalOn } from "./support/skinGoal.ts";
 import { addKeyEdit, deleteKeysEdit, moveKeysEdit, pasteKeysEdit, setFpsEdit, setInterpolationEdit } from "../src/app/timeline/timelineEdits.ts";
 
 function newStore(): DocumentStore {
@@ -63,10 +64,13 @@ describe("timeline edits in the app's store", () => {
     const pose = store.doc.pose;
     const fk = store.rig.fk;
     const tip = model.landmarkIndex.get("rightIndexTip")!, chin = model.landmarkIndex.get("chin")!;
+    const articulator = createArticulator(model, "right", "rightIndexTip");
     for (const t of [0, 0.3, 0.7, 1]) {
       evaluate(animation, t, pose, ev);
       forwardKinematics(model, pose, fk);
-      expect(distance3(fk.landmarkPosition[tip], fk.landmarkPosition[chin])).toBeLessThan(1e-9);
+      // The index tip's skin on the chin (contactTarget at the played pose), not its point on the landmark.
+      expect(distance3(fk.landmarkPosition[tip], skinGoalOn(model, pose, "chin", articulator))).toBeLessThan(1e-9);
+      expect(distance3(fk.landmarkPosition[tip], fk.landmarkPosition[chin])).toBeGreaterThan(0.0023); // the chin lies 2.31 mm inside the head capsule
     }
   });
 });

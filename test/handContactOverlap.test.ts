@@ -3,6 +3,7 @@ import { describe, expect, it } from "vitest";
 import { createArmChain, createArmIk, createArticulator, createFkData, createPose, distance3, forwardKinematics, maxAngleDifference, setAngle, solveArm } from "../src/core/index.ts";
 import { createContact, createEvaluator, evaluate, handContactIntervals, handContactOverlaps, keyPose } from "../src/animation/index.ts";
 import { type Project, createProject, parseProject, serializeProject } from "../src/formats/projectDocument.ts";
+import { skinGoal } from "./support/skinGoal.ts";
 
 const deg = Math.PI / 180;
 
@@ -58,7 +59,7 @@ describe("both hands pinned to each other over overlapping segments", () => {
     const { model, animation } = project;
     const ev = createEvaluator(model);
     const fk = createFkData(model);
-    const tip = model.landmarkIndex.get("rightIndexTip")!, palm = model.landmarkIndex.get("leftPalm")!;
+    const tip = model.landmarkIndex.get("rightIndexTip")!;
     let worstDifference = 0;
     for (const t of [0.5, 0.6, 0.75, 0.9]) {
       const fresh = evaluate(animation, t, createPose(model), ev);
@@ -72,8 +73,10 @@ describe("both hands pinned to each other over overlapping segments", () => {
       worstDifference = Math.max(worstDifference, maxAngleDifference(fresh, played), maxAngleDifference(fresh, scrambled));
     }
     // At 0.5 s (a key of the right arm on the left palm, inside the overlap) the contact holds.
-    forwardKinematics(model, evaluate(animation, 0.5, createPose(model), ev), fk);
-    const worstContact = distance3(fk.landmarkPosition[tip], fk.landmarkPosition[palm]);
+    const atKey = evaluate(animation, 0.5, createPose(model), ev);
+    forwardKinematics(model, atKey, fk);
+    // On the skin: the tip on its skin target on the palm (contactTarget at the played pose).
+    const worstContact = distance3(fk.landmarkPosition[tip], skinGoal(model, atKey, createContact(model, { landmark: "leftPalm" }, "contact", "right"), createArticulator(model, "right", "rightIndexTip")));
     // Not bit-exact since the solver reuses FK's cached elbow and wrist sines and cosines (issue 17):
     // a cache hit can differ from a fresh computation in the last bit (measured 2.2e-16 rad).
     // Without the cycle-breaking the frames differed by up to 4.75 rad.

@@ -1,9 +1,10 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { type BodyModel, type FkData, createBodyModel, createFkData, createPose, distance3, forwardKinematics, rotateVec3 } from "../src/core/index.ts";
-import { type Key, activeContactKey, animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
+import { type BodyModel, type FkData, createBodyModel, createArticulator, createFkData, createPose, distance3, forwardKinematics, rotateVec3 } from "../src/core/index.ts";
+import { type Key, activeContactKey, animationDuration, createContact, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { type Project, parseProject, serializeProject } from "../src/formats/projectDocument.ts";
 import { retargetProject } from "../src/formats/retargetProject.ts";
+import { skinGoal, skinGoalOn } from "./support/skinGoal.ts";
 import { retargetTargets } from "./support/retargetTargets.ts";
 
 const SIGNS = ["food", "idea", "clothes", "mother", "father", "thank-you"];
@@ -43,10 +44,11 @@ function contactError(project: Project): { worst: number; frames: number } {
       const c = key.arm!.contact!;
       // A landmark contact is measured against the model's own landmark, independently of the contact's copy of it.
       const li = c.landmark === undefined ? undefined : model.landmarkIndex.get(c.landmark);
-      const goal = li === undefined ? pointAt(fk, c.joint, c.offset) : fk.landmarkPosition[li];
       const a = key.arm!.articulator;
       const art = a.landmark === undefined ? pointAt(fk, a.joint, a.offset) : fk.landmarkPosition[model.landmarkIndex.get(a.landmark)!];
-      worst = Math.max(worst, distance3(art, goal));
+      // On the skin (the evaluator's default): the contact as that landmark of this model, through contactTarget.
+      const own = c.landmark === undefined ? c : createContact(model, { landmark: c.landmark }, "contact", track === "leftArm" ? "left" : "right");
+      worst = Math.max(worst, distance3(art, li === undefined ? skinGoal(model, pose, c, a) : skinGoal(model, pose, own, a)));
       frames++;
     }
   }
@@ -86,7 +88,6 @@ describe("retarget by contacts: the six signs on other proportions", () => {
       const { project } = retargetProject(sign("food"), target.model);
       const { model, animation } = project;
       const ev = createEvaluator(model), pose = createPose(model), fk = createFkData(model);
-      const mouth = model.landmarkIndex.get("mouth")!;
       const tips = ["rightIndexTip", "rightMiddleTip"].map((n) => model.landmarkIndex.get(n)!);
       const end = animationDuration(animation);
       const touching: boolean[] = [];
@@ -95,7 +96,7 @@ describe("retarget by contacts: the six signs on other proportions", () => {
         const t = Math.min(end, i / FPS);
         evaluate(animation, t, pose, ev);
         forwardKinematics(model, pose, fk);
-        touching.push(Math.min(...tips.map((l) => distance3(fk.landmarkPosition[l], fk.landmarkPosition[mouth]))) < 0.01);
+        touching.push(Math.min(...tips.map((l) => distance3(fk.landmarkPosition[l], skinGoalOn(model, pose, "mouth", createArticulator(model, "right", model.landmarks[l].name))))) < 0.01);
         ts.push(t);
       }
       const touches: [number, number][] = [];

@@ -1,11 +1,12 @@
 // The six signs retargeted onto the avatar issue's test avatars (made by code, read by readAvatar).
 import { readFileSync } from "node:fs";
 import { beforeAll, describe, expect, it } from "vitest";
-import { type BodyModel, type FkData, createFkData, createPose, distance3, forwardKinematics, rotateVec3 } from "../src/core/index.ts";
-import { type Key, activeContactKey, animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
+import { type BodyModel, type FkData, createArticulator, createFkData, createPose, distance3, forwardKinematics, rotateVec3 } from "../src/core/index.ts";
+import { type Key, activeContactKey, animationDuration, createContact, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { readAvatar } from "../src/formats/avatar/avatarFile.ts";
 import { type Project, parseProject } from "../src/formats/projectDocument.ts";
 import { retargetProject } from "../src/formats/retargetProject.ts";
+import { skinGoal, skinGoalOn } from "./support/skinGoal.ts";
 import { AVATAR_FIXTURES, type AvatarFixtureKey, writeAvatarFile } from "./fixtures/avatars.ts";
 
 const SIGNS = ["food", "idea", "clothes", "mother", "father", "thank-you"];
@@ -47,10 +48,11 @@ function contactError(project: Project): { worst: number; frames: number } {
       if (!key) continue;
       const c = key.arm!.contact!, a = key.arm!.articulator;
       const li = c.landmark === undefined ? undefined : model.landmarkIndex.get(c.landmark);
-      const goal = li === undefined ? pointAt(fk, c.joint, c.offset) : fk.landmarkPosition[li];
       const ai = a.landmark === undefined ? undefined : model.landmarkIndex.get(a.landmark);
       const art = ai === undefined ? pointAt(fk, a.joint, a.offset) : fk.landmarkPosition[ai];
-      worst = Math.max(worst, distance3(art, goal));
+      // On the skin (the evaluator's default): the contact as that landmark of this model, through contactTarget.
+      const own = c.landmark === undefined ? c : createContact(model, { landmark: c.landmark }, "contact", track === "leftArm" ? "left" : "right");
+      worst = Math.max(worst, distance3(art, li === undefined ? skinGoal(model, pose, c, a) : skinGoal(model, pose, own, a)));
       frames++;
     }
   }
@@ -76,14 +78,13 @@ describe("retarget onto the test avatars", () => {
       const { project } = retargetProject(sign("food"), models.get(key)!);
       const { model, animation } = project;
       const ev = createEvaluator(model), pose = createPose(model), fk = createFkData(model);
-      const mouth = model.landmarkIndex.get("mouth")!;
       const tips = ["rightIndexTip", "rightMiddleTip"].map((n) => model.landmarkIndex.get(n)!);
       const end = animationDuration(animation);
       const on: number[] = [];
       for (let i = 0; i <= Math.round(end * FPS); i++) {
         evaluate(animation, i / FPS, pose, ev);
         forwardKinematics(model, pose, fk);
-        if (Math.min(...tips.map((l) => distance3(fk.landmarkPosition[l], fk.landmarkPosition[mouth]))) < 0.01) on.push(i);
+        if (Math.min(...tips.map((l) => distance3(fk.landmarkPosition[l], skinGoalOn(model, pose, "mouth", createArticulator(model, "right", model.landmarks[l].name))))) < 0.01) on.push(i);
       }
       const touches: number[][] = [];
       for (const f of on) {

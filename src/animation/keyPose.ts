@@ -48,7 +48,7 @@ export interface KeyPoseOptions {
 /** At most this many solves onto a contact's skin target while it moves with the hand's orientation. */
 const SKIN_STEPS = 8;
 /** The skin target has settled when a solve moves it by no more than this (m). */
-const SKIN_TOLERANCE = 1e-10;
+const SKIN_TOLERANCE = 1e-13;
 const _next = vec3();
 
 /** Adds keys of `options.part` made from `options.pose` (the pose is not changed); returns them. */

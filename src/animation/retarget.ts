@@ -501,6 +501,16 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
     ik.elevation = arm.elevation;
     ik.wrist.set(arm.wrist);
     solveArm(target, chain, pose, outS.fk, ik);
+    if (arm.contact) {
+      // The skin target turns with the hand: solved again from the pose reached until it settles (as keying does).
+      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
+        contactTarget(target, pose, outS.fk, arm.contact, arm.articulator, art);
+        if (distance3(art, ik.target) <= 1e-13) break;
+        ik.target.set(art);
+        solveArm(target, chain, pose, outS.fk, ik);
+      }
+      goal.set(ik.target);
+    }
     if (ik.status === "unreachable") {
       // Too close or too far for this wrist on the new arm: the nearest wrist that reaches.
       const wristChange = reachWithWrist(target, chain, pose, seed, outS.fk, ik, arm.wrist);

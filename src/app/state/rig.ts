@@ -173,7 +173,7 @@ export class Rig {
       this.solve(doc, side);
       for (let step = 1; step < 8 && ik.status === "ok"; step++) {
         skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, this.skin, on);
-        if (distance3(this.skin, ik.target) <= 1e-10) break;
+        if (distance3(this.skin, ik.target) <= 1e-13) break;
         ik.target.set(this.skin);
         this.solve(doc, side);
       }
