@@ -170,7 +170,7 @@ describe("skinContactTarget on the default figure", () => {
 });
 
 describe("contacts on the other hand and the app's snapping (the two bugs of the first skin contacts)", () => {
-  it("a fingertip on the other palm is moved off that hand's capsules, not off the torso's: the target is the offset from the palm capsule's skin (1e-12 m)", () => {
+  it("a fingertip on the other palm is moved off that hand's capsules, not off the torso's: the target is the palm landmark moved along the palm capsule's normal by the tip's offset (1e-12 m)", () => {
     const fk = createFkData(model);
     const pose = createPose(model);
     pose.angles[dofIndex(model, "leftLowerArm", "flexion")] = 80 * deg;
@@ -188,13 +188,12 @@ describe("contacts on the other hand and the app's snapping (the two bugs of the
     segmentDistanceSquared(e, 6 * palm, Float64Array.of(...point, ...point), 0);
     const t = segmentResult[1];
     const centre = [0, 1, 2].map((k) => e[6 * palm + k] + t * (e[6 * palm + 3 + k] - e[6 * palm + k]));
-    const toTarget = Math.hypot(...[0, 1, 2].map((k) => target[k] - centre[k]));
     const normal = unit(...([0, 1, 2].map((k) => point[k] - centre[k]) as [number, number, number]));
-    const depthIn = collision.capsules[palm].radius - Math.hypot(...[0, 1, 2].map((k) => point[k] - centre[k]));
     const offset = articulatorSkinOffset(fk, collision, "right", art, normal);
-    expect(offset).toBeGreaterThan(0);
-    expect(Math.abs(toTarget - (collision.capsules[palm].radius + offset))).toBeLessThan(1e-12);
-    expect(depthIn).toBeGreaterThanOrEqual(-1e-12);
+    expect(offset).toBeGreaterThan(0.001);
+    // The landmark is the other hand's skin (it is not pushed out to the round palm capsule): the
+    // target is it moved along the palm capsule's normal by the tip's offset.
+    for (let k = 0; k < 3; k++) expect(Math.abs(target[k] - (point[k] + offset * normal[k]))).toBeLessThan(1e-12);
   });
 
   it("a target snapped to the chin puts the articulator's skin on it: on its skin target at the pose it reached (1e-9 m), not the bare landmark", () => {
