@@ -4,6 +4,24 @@ import type { Page } from "playwright-core";
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
+import { createArticulator, createBodyModel, createFkData, createPose } from "../src/core/index.ts";
+import { collisionModelOf, skinContactTarget } from "../src/core/collision/index.ts";
+
+const figure = createBodyModel();
+
+/**
+ * Where the app's pose puts the right index tip's skin on the body point `point` (the core's
+ * `skinContactTarget`, computed in Node from the page's pose): snapping lands the skin, not the tip's apex.
+ */
+async function indexSkinTarget(point: V3): Promise<V3> {
+  const at = await page.evaluate(() => ({ angles: window.__elbowroom!.angles(), pose: window.__elbowroom!.pose() }));
+  const pose = createPose(figure);
+  pose.angles.set(at.angles);
+  pose.rootPosition.set(at.pose.rootPosition);
+  pose.rootRotation.set(at.pose.rootRotation);
+  const out = skinContactTarget(figure, pose, createFkData(figure), collisionModelOf(figure), Float64Array.from(point), "right", createArticulator(figure, "right", "rightIndexTip"), new Float64Array(3));
+  return [out[0], out[1], out[2]];
+}
 
 let app: OpenApp;
 let page: Page;
@@ -161,7 +179,7 @@ describe("posing app: IK", () => {
     expect(after.elev).toBeGreaterThan(before.elev);
   });
 
-  it("a target snapped to a clicked body point follows that body part", async () => {
+  it("a target snapped to a clicked body point puts the fingertip's skin on it and follows that body part", async () => {
     await page.getByRole("button", { name: "right snap target to clicked point", exact: true }).click();
     const px = await page.evaluate(() => {
       const h = window.__elbowroom!;
@@ -176,7 +194,10 @@ describe("posing app: IK", () => {
     expect(settings.binding.kind).toBe("bodyPoint");
     const a0 = await hook((h) => ({ a: h.articulators().right, s: h.landmarks().sternum, status: h.ik().right.status }));
     expect(a0.status).toBe("ok");
-    expect(dist(a0.a, hit.point!)).toBeLessThan(1e-6);
+    // The index tip's skin on the clicked point (its side on the chest: 8.57 mm, the finger's radius, off it).
+    expect(dist(a0.a, await indexSkinTarget(hit.point!))).toBeLessThan(1e-6);
+    expect(dist(a0.a, hit.point!)).toBeGreaterThan(0.0085);
+    expect(dist(a0.a, hit.point!)).toBeLessThan(0.0086);
     await setSlider("chest twist", 12);
     await setSlider("spine flexion", 10);
     const a1 = await hook((h) => ({ a: h.articulators().right, s: h.landmarks().sternum }));
@@ -185,16 +206,19 @@ describe("posing app: IK", () => {
     expect(Math.abs(dist(a1.a, a1.s) - dist(a0.a, a0.s))).toBeLessThan(1e-6);
   });
 
-  it("a target snapped to the chin follows it when the spine bends: the fingertip stays on the chin", async () => {
+  it("a target snapped to the chin follows it when the spine bends: the fingertip's skin stays on the chin", async () => {
     await page.getByRole("combobox", { name: "right snap target" }).selectOption("chin");
     await settled(page);
     const at = await hook((h) => ({ a: h.articulators().right, chin: h.landmarks().chin, ik: h.ik().right, ref: h.articulatorRefs().right }));
     expect(at.ref.landmark).toBe("rightIndexTip");
-    expect(dist(at.a, at.chin)).toBeLessThan(1e-6);
+    // The index tip's skin on the chin (the chin lies 2.31 mm inside the head capsule; the tip meets it obliquely): 5.11 mm off the landmark.
+    expect(dist(at.a, await indexSkinTarget(at.chin))).toBeLessThan(1e-6);
+    expect(dist(at.a, at.chin)).toBeGreaterThan(0.0051);
+    expect(dist(at.a, at.chin)).toBeLessThan(0.0052);
     await setSlider("spine flexion", 15);
     await setSlider("neck lateralBend", -10);
     const bent = await hook((h) => ({ a: h.articulators().right, chin: h.landmarks().chin }));
     expect(dist(bent.chin, at.chin)).toBeGreaterThan(0.03);
-    expect(dist(bent.a, bent.chin)).toBeLessThan(1e-6);
+    expect(dist(bent.a, await indexSkinTarget(bent.chin))).toBeLessThan(1e-6);
   });
 });

@@ -11,7 +11,7 @@
  * 2. **Solve again.** Every arm key is solved on the new model (`solveArm`, with the key's own
  *    elevation and wrist) onto its goal:
  *    - a contact key: the contact on the new body (the new chin, the new palm) as the evaluator
- *      plays it (`contactTarget`: on the torso, neck or head the articulator's skin on the body's);
+ *      plays it (`contactTarget`: the articulator's skin on the body's or the other hand's, solved to its fixed point);
  *    - any other key: its target carried relative to the body — as an offset from an anchor
  *      landmark of the torso or head, in that landmark's joint frame, scaled by the ratio of the
  *      arms' reach. All keys of a run joined by `path` segments share one anchor, so a path (a
