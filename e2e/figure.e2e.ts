@@ -3,6 +3,16 @@
 // side, and the landmarks on the drawn surface. Screenshots in test-results/screenshots/figure-*.
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { createBodyModel } from "../src/core/index.ts";
+import { collisionModelOf } from "../src/core/collision/index.ts";
+
+/**
+ * The middle fingertip's offset at FOOD's taps on the default figure (m): its distal phalanx lies
+ * across the lips (its axis 8° from the face's plane, the tip pointing a little away from it), so
+ * its side touches and the offset is the finger capsule's full radius (8.566 mm) — contacts land on
+ * the skin; on the bare landmark the finger was half sunk into the face.
+ */
+const MIDDLE_RADIUS = collisionModelOf(createBodyModel()).capsules.find((c) => c.name === "rightMiddleDistal")!.radius;
 
 let app: OpenApp;
 const page = () => app.page;
@@ -153,7 +163,7 @@ describe("the default figure: face", () => {
 });
 
 describe("the default figure: FOOD and the hands", () => {
-  it("FOOD: at the contact the middle fingertip is on the lips (both on the drawn surface), shown front and side", async () => {
+  it("FOOD: at the contact the middle finger's side is on the lips (its tip a finger radius off the mouth landmark, both on the drawn surface), shown front and side", async () => {
     await reloadApp(page());
     await page().locator("summary", { hasText: "Examples" }).click();
     await page().getByRole("menuitem", { name: "FOOD", exact: true }).click();
@@ -169,7 +179,8 @@ describe("the default figure: FOOD and the hands", () => {
       const d = h.figure.landmarkSurfaceDistances();
       return { gap: Math.hypot(a[0] - m[0], a[1] - m[1], a[2] - m[2]), mouth: d.mouth, tip: d.rightMiddleTip };
     });
-    expect(r.gap).toBeLessThan(1e-6);
+    // The finger's side on the lips: its apex a finger radius off the mouth landmark (1e-6 m), both on the drawn surface.
+    expect(Math.abs(r.gap - MIDDLE_RADIUS)).toBeLessThan(1e-6);
     expect(r.mouth).toBeLessThan(0.0005);
     expect(r.tip).toBeLessThan(0.0005);
     await view("Face");

@@ -7,6 +7,16 @@
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
+import { createBodyModel } from "../src/core/index.ts";
+import { collisionModelOf } from "../src/core/collision/index.ts";
+
+/**
+ * The middle fingertip's offset at FOOD's taps on the default figure (m): its distal phalanx lies
+ * across the lips (its axis 8° from the face's plane, the tip pointing a little away from it), so
+ * its side touches and the offset is the finger capsule's full radius (8.566 mm) — contacts land on
+ * the skin; on the bare landmark the finger was half sunk into the face.
+ */
+const MIDDLE_RADIUS = collisionModelOf(createBodyModel()).capsules.find((c) => c.name === "rightMiddleDistal")!.radius;
 
 let app: OpenApp;
 let page: Page;
@@ -104,10 +114,12 @@ describe("authoring FOOD", () => {
     expect(keys.map((t) => Math.round(t * 30))).toEqual([0, 6, 12, 18, 24]);
     expect(await page.$$eval('.key-marker[data-track="rightHand"]', (els) => els.length)).toBe(5);
 
-    // The taps: the middle fingertip on the mouth landmark (tolerance 1e-9 m); between them, off it.
+    // The taps: the middle fingertip's skin on the mouth, its apex MIDDLE_RADIUS (8.566 mm) off the
+    // landmark, which lies on the head capsule (tolerance 1e-9 m); between them, off it.
+    expect(MIDDLE_RADIUS).toBeGreaterThan(0.0085);
     for (const frame of [6, 18]) {
       const at = await atFrame(frame);
-      expect(at.distance).toBeLessThanOrEqual(1e-9);
+      expect(Math.abs(at.distance - MIDDLE_RADIUS)).toBeLessThanOrEqual(1e-9);
     }
     for (const frame of [0, 12, 24]) expect((await atFrame(frame)).distance).toBeGreaterThan(0.02);
     // The hand is the flat O all along (the fingers' MCP flexion of the preset, 86° for the index).

@@ -6,6 +6,16 @@ import type { Page } from "playwright-core";
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import { type OpenApp, openApp, reloadApp, settled } from "./support/app.ts";
 import { type Disc, canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
+import { createBodyModel } from "../src/core/index.ts";
+import { collisionModelOf } from "../src/core/collision/index.ts";
+
+/**
+ * The middle fingertip's offset at FOOD's taps on the default figure (m): its distal phalanx lies
+ * across the lips (its axis 8° from the face's plane, the tip pointing a little away from it), so
+ * its side touches and the offset is the finger capsule's full radius (8.566 mm) — contacts land on
+ * the skin; on the bare landmark the finger was half sunk into the face.
+ */
+const MIDDLE_RADIUS = collisionModelOf(createBodyModel()).capsules.find((c) => c.name === "rightMiddleDistal")!.radius;
 
 type V3 = [number, number, number];
 let app: OpenApp;
@@ -169,7 +179,7 @@ describe("motion trails", () => {
     expect(app.errors).toEqual([]);
   });
 
-  it("in FOOD, the trail follows the contact point its keys use (the middle fingertip) and is on the mouth at both taps", async () => {
+  it("in FOOD, the trail follows the contact point its keys use (the middle fingertip) and its skin is on the mouth at both taps", async () => {
     await page.locator("summary", { hasText: "Examples" }).click();
     await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
     await settled(page);
@@ -183,8 +193,8 @@ describe("motion trails", () => {
       const k = v.right.keyPoints[i], tip = lm.rightMiddleTip, mouth = lm.mouth;
       expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
       const onMouth = Math.hypot(k[0] - mouth[0], k[1] - mouth[1], k[2] - mouth[2]);
-      // The taps (0.2 s, 0.6 s) on the mouth; the rests 7 cm off it.
-      if (frame === 6 || frame === 18) expect(onMouth).toBeLessThanOrEqual(1e-9);
+      // The taps (0.2 s, 0.6 s): the fingertip's skin on the mouth, its apex MIDDLE_RADIUS off it; the rests 7 cm off it.
+      if (frame === 6 || frame === 18) expect(Math.abs(onMouth - MIDDLE_RADIUS)).toBeLessThanOrEqual(1e-9);
       else expect(onMouth).toBeGreaterThan(0.05);
     }
   });
