@@ -120,7 +120,7 @@ describe("opening an avatar", () => {
     expect((await hook((h) => h.avatar.shown()))?.name).toBe("vrm1-tpose.vrm");
   });
 
-  it("VRM 0.x (facing −Z in its file) dropped on the page: shown facing +Z, bones on FK, the articulator picked on its hand's skinned mesh, the target snapped to its chin and following it", async () => {
+  it("VRM 0.x (facing −Z in its file) dropped on the page: shown facing +Z, bones on FK, the articulator picked on its hand's skinned mesh, the target snapped onto its chin's skin and following it", async () => {
     await drop(fileName("vrm0"), await avatarBytes("vrm0"));
     await page.locator(".avatar-status").waitFor({ state: "visible" });
     await settled(page);
@@ -151,12 +151,21 @@ describe("opening an avatar", () => {
     await page.getByRole("combobox", { name: "right snap target" }).selectOption("chin");
     await settled(page);
     expect((await hook((h) => h.ik())).right.status).toBe("ok");
-    expect(dist(await hook((h) => h.articulators().right), (await hook((h) => h.landmarks())).chin)).toBeLessThan(1e-3);
+    // On the skin: the picked point goes onto its skin target on the chin (the IK target, 1e-6 m) —
+    // the chin moved out along the head capsule's normal by the point's offset in the hand capsule
+    // that carries it (here the round palm capsule, measured 27.7 mm; the chin landmark itself may
+    // lie inside the fitted head capsule) — and keeps the same place relative to the chin as the neck bends.
+    const snapped = await hook((h) => ({ a: h.articulators().right, t: h.ik().right.target, chin: h.landmarks().chin }));
+    expect(dist(snapped.a, snapped.t)).toBeLessThan(1e-6);
+    expect(dist(snapped.a, snapped.chin)).toBeGreaterThan(0.001);
+    expect(dist(snapped.a, snapped.chin)).toBeLessThan(0.03);
     await page.getByRole("slider", { name: "neck flexion", exact: true }).fill("15");
     await settled(page);
     const after = await hook((h) => h.landmarks());
     expect(dist(after.chin, lm.chin)).toBeGreaterThan(0.005);
-    expect(dist(await hook((h) => h.articulators().right), after.chin)).toBeLessThan(1e-3);
+    const bent = await hook((h) => ({ a: h.articulators().right, t: h.ik().right.target }));
+    expect(dist(bent.a, bent.t)).toBeLessThan(1e-6);
+    expect(Math.abs(dist(bent.a, after.chin) - dist(snapped.a, snapped.chin))).toBeLessThan(1e-3);
     expect(await bonesOffFk()).toBeLessThan(1e-5);
   });
 
@@ -188,7 +197,7 @@ describe("opening an avatar", () => {
 });
 
 describe("projects and the avatar", () => {
-  it("FOOD opened on the tall glb avatar is retargeted: the report panel lists its keys and contacts before/after (mm), and at the tap the fingertip is on this avatar's mouth (1 mm)", async () => {
+  it("FOOD opened on the tall glb avatar is retargeted: the report panel lists its keys and contacts before/after (mm), and at the tap the fingertip's skin is on this avatar's mouth", async () => {
     await openAvatar("tall");
     await page.getByText("Examples", { exact: true }).click();
     await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
@@ -214,7 +223,9 @@ describe("projects and the avatar", () => {
     await page.mouse.click(box.x + (box.width * 0.2) / 2, box.y + box.height / 2);
     await settled(page);
     const lm = await hook((h) => h.landmarks());
-    expect(dist(lm.rightMiddleTip, lm.mouth)).toBeLessThan(1e-3);
+    // The fingertip's skin on this avatar's mouth: its apex its finger's radius off it at most (measured 9.5 mm: the finger's side on the lips, as on the default figure).
+    expect(dist(lm.rightMiddleTip, lm.mouth)).toBeLessThan(0.011);
+    expect(dist(lm.rightMiddleTip, lm.mouth)).toBeGreaterThan(0.008);
     expect(await bonesOffFk()).toBeLessThan(1e-5);
   });
 
