@@ -17,7 +17,7 @@ import type { BodyModel } from "../core/bodyModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { type FkData, createFkData } from "../core/forwardKinematics.ts";
 import { slerpQuat } from "../core/math/quat.ts";
-import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, copy3, distance3, vec3 } from "../core/math/vec3.ts";
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
@@ -64,7 +64,11 @@ export interface AnimationEvaluator {
 }
 
 export interface EvaluatorOptions {
-  /** Contacts put the articulator's skin on the body's skin (`contactTarget`), not its point on the landmark. Default false. */
+  /**
+   * Contacts put the articulator's skin on the skin of the body (torso, neck, head) or of the other
+   * hand (`contactTarget`: a fingertip end-on touches with its tip, across with its pad), not its
+   * point (a fingertip's bone end) on the landmark. Default true; `false` for the bare landmark point.
+   */
   readonly skinContacts?: boolean;
   /**
    * `"avoid"`: path and contact segments solve at the keyed elevation if it keeps the upper arm and
@@ -173,7 +177,7 @@ function sameArticulator(a: Articulator, b: Articulator): boolean {
 function keyTarget(ev: AnimationEvaluator, pose: Pose, k: Key, out: Vec3): Vec3 {
   const arm = k.arm!;
   if (!arm.contact) return copy3(out, arm.target);
-  if (ev.options.skinContacts) return contactTarget(ev.model, pose, ev.fk, arm.contact, arm.articulator, out);
+  if (ev.options.skinContacts !== false) return contactTarget(ev.model, pose, ev.fk, arm.contact, arm.articulator, out);
   return contactPoint(ev.model, pose, ev.fk, arm.contact, out);
 }
 
@@ -181,9 +185,11 @@ const _choice = new Float64Array(2);
 
 /**
  * Solves the arm with key `k`'s articulator and mode at `target` (elevation and wrist already in
- * `ev.ik[side]`); `onContact`: the target is a contact (the articulator's capsule rests on the body).
+ * `ev.ik[side]`); `on`: the key whose contact the target is (the articulator's capsule rests on
+ * the body), or null.
  */
-function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, onContact: boolean): void {
+function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, on: Key | null): void {
+  const onContact = on !== null;
   const ik = ev.ik[side];
   const arm = k.arm!;
   ik.articulator = arm.articulator;
@@ -192,19 +198,39 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   // Reported with or without avoidance, so a penetration report of this frame can leave it out.
   const excused = onContact ? articulatorCapsule(collisionModelOf(ev.model), side, arm.articulator) : -1;
   ev.avoidance.excused[side] = excused;
-  if (ev.options.collisions === "avoid") {
-    const a = ev.avoidance;
-    const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
-    const collision = collisionModelOf(ev.model);
-    avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
-    ik.elevation = _choice[0];
-    a.elevation[side] = _choice[0];
-    a.time[side] = ev.time;
-    a.depth[side] = _choice[1];
+  const keyed = ik.elevation;
+  const skin = onContact && ev.options.skinContacts !== false;
+  // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
+  // radius), and the solve turns the hand: on a contact it is solved again (avoidance included)
+  // from the pose reached until the target settles.
+  for (let step = 0; ; step++) {
+    if (ev.options.collisions === "avoid") {
+      const a = ev.avoidance;
+      const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
+      if (step === 0) _previous[0] = previous;
+      const collision = collisionModelOf(ev.model);
+      ik.elevation = keyed;
+      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
+      ik.elevation = _choice[0];
+      a.elevation[side] = _choice[0];
+      a.time[side] = ev.time;
+      a.depth[side] = _choice[1];
+    }
+    solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+    if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;
+    keyTarget(ev, pose, on, _skin);
+    if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
+    copy3(ik.target, _skin);
   }
-  solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
   ev.status[side] = ik.status;
 }
+
+/** At most this many solves onto a contact's skin target at a frame, and when it has settled (m). */
+const SKIN_STEPS = 6;
+const SKIN_TOLERANCE = 1e-13;
+const _skin = vec3();
+/** The previous frame's elevation as the first pass saw it (the later passes of a frame use the same). */
+const _previous = new Float64Array(1);
 
 /** Key `k` alone: its angles, re-solved onto its contact (through the current torso) if it has one. */
 function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key): void {
@@ -214,7 +240,7 @@ function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   // With avoidance a key on its own is placed by its IK parameters too, so a path ends where it arrived.
   ev.ik[side].wrist.set(arm.wrist);
   ev.ik[side].elevation = arm.elevation;
-  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null);
+  solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null ? k : null);
 }
 
 function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
@@ -251,7 +277,9 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
     ev.ik[side].elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
-    solveWith(ev, side, pose, a, target, pinned);
+    // On a contact: the whole of a pinned segment, or a path's end at its contact key.
+    const on = pinned ? a : s === 0 && armA.contact ? a : s === 1 && armB.contact ? b : null;
+    solveWith(ev, side, pose, a, target, on);
     return;
   }
   if (!armA.contact && !armB.contact) return;
@@ -274,7 +302,7 @@ function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   if (arm.contact) {
     ev.ik[side].wrist.set(arm.wrist);
     ev.ik[side].elevation = arm.elevation;
-    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), true);
+    solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), k);
   }
   for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];
 }

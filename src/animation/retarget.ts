@@ -10,7 +10,8 @@
  *    new model by landmark name (a point given as { joint, offset } is scaled with its segment).
  * 2. **Solve again.** Every arm key is solved on the new model (`solveArm`, with the key's own
  *    elevation and wrist) onto its goal:
- *    - a contact key: the contact point on the new body (the new chin, the new palm);
+ *    - a contact key: the contact on the new body (the new chin, the new palm) as the evaluator
+ *      plays it (`contactTarget`: the articulator's skin on the body's or the other hand's, solved to its fixed point);
  *    - any other key: its target carried relative to the body — as an offset from an anchor
  *      landmark of the torso or head, in that landmark's joint frame, scaled by the ratio of the
  *      arms' reach. All keys of a run joined by `path` segments share one anchor, so a path (a
@@ -47,6 +48,7 @@ import { type ArmKeyIk, type Key, createArmKeyIk, createKey } from "./key.ts";
 import { copyInterpolation } from "./interpolation.ts";
 import { type TrackName, sideOfTrack, trackJoints, trackNames } from "./track.ts";
 import { sameContact } from "./contact.ts";
+import { contactTarget } from "./skinContact.ts";
 import { FieldError } from "../core/fieldError.ts";
 
 /** A goal error above this needs a look, mm. */
@@ -479,7 +481,7 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
     if (arm.contact) {
       goalKind = "contact";
       anchorName = contactName(target, arm.contact);
-      pointOf(outS.fk, arm.contact.joint, arm.contact.offset, goal);
+      contactTarget(target, pose, outS.fk, arm.contact, arm.articulator, goal);
     } else if (anchor) {
       goalKind = "body";
       anchorName = anchor.name;
@@ -499,6 +501,16 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
     ik.elevation = arm.elevation;
     ik.wrist.set(arm.wrist);
     solveArm(target, chain, pose, outS.fk, ik);
+    if (arm.contact) {
+      // The skin target turns with the hand: solved again from the pose reached until it settles (as keying does).
+      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
+        contactTarget(target, pose, outS.fk, arm.contact, arm.articulator, art);
+        if (distance3(art, ik.target) <= 1e-13) break;
+        ik.target.set(art);
+        solveArm(target, chain, pose, outS.fk, ik);
+      }
+      goal.set(ik.target);
+    }
     if (ik.status === "unreachable") {
       // Too close or too far for this wrist on the new arm: the nearest wrist that reaches.
       const wristChange = reachWithWrist(target, chain, pose, seed, outS.fk, ik, arm.wrist);
@@ -569,7 +581,7 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
       const active = activeContactKey(keys, time);
       if (active) {
         const c = active.arm!.contact!;
-        pointOf(outS.fk, c.joint, c.offset, p);
+        contactTarget(target, outS.pose, outS.fk, c, active.arm!.articulator, p);
         pointOf(outS.fk, active.arm!.articulator.joint, active.arm!.articulator.offset, q);
         const e = worstActive.get(active) ?? { worst: 0, frames: 0 };
         e.worst = Math.max(e.worst, mm(distance3(p, q)));

@@ -14,9 +14,11 @@ import { type BodyModel, isInHand } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
 import { type FkData, createFkData, forwardKinematics } from "../../core/forwardKinematics.ts";
 import { rotateVec3 } from "../../core/math/quat.ts";
-import { type Vec3, add3, vec3 } from "../../core/math/vec3.ts";
+import { type Vec3, add3, distance3, vec3 } from "../../core/math/vec3.ts";
 import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.ts";
 import { FieldError } from "../../core/fieldError.ts";
+import { collisionModelOf } from "../../core/collision/bodyCollisionModel.ts";
+import { skinContactTarget } from "../../core/collision/skinContact.ts";
 
 export class Rig {
   /** The FK data, arm chains and IK state of `model`: replaced together when the model is (`useModel`). */
@@ -41,6 +43,7 @@ export class Rig {
   private readonly scratch = vec3();
   /** The solve's options, refreshed per solve: a literal there was an object per pointer move of a drag. */
   private readonly solveOptions: { limits: LimitMode; collisions: CollisionMode } = { limits: "off", collisions: "ignore" };
+  private readonly skin = vec3();
   /**
    * Where the body model comes from (the avatar session: the document's project decides which
    * body is shown). Asked at every evaluate; must return the same object while nothing changed.
@@ -160,8 +163,26 @@ export class Rig {
   private followBinding(doc: AppDocument, side: Side): void {
     if (!this.bindingPoint(doc.arms[side].binding, this.scratch)) return;
     const ik = this.ik[side];
-    ik.target.set(this.scratch);
-    this.solve(doc, side);
+    // The articulator's skin on the point (the body's or the other hand's), as keying and playback put it.
+    const joint = this.bindingJoint(doc.arms[side].binding);
+    const other: Side = side === "left" ? "right" : "left";
+    const on = this.model.joints[joint].side === "center" ? "body" : isInHand(this.model, other, joint) ? other : null;
+    if (!on) {
+      ik.target.set(this.scratch);
+      this.solve(doc, side);
+    } else {
+      // The skin target turns with the hand (a fingertip end-on needs no stand-off): solved again
+      // from the pose reached until it settles, as keying does.
+      const collision = collisionModelOf(this.model);
+      skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, ik.target, on);
+      this.solve(doc, side);
+      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
+        skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, this.skin, on);
+        if (distance3(this.skin, ik.target) <= 1e-13) break;
+        ik.target.set(this.skin);
+        this.solve(doc, side);
+      }
+    }
     this.evaluate(doc);
   }
 
