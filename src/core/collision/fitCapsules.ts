@@ -46,7 +46,7 @@
  * the thinner one. A part whose counted vertices are too few (under 8) is left as it is.
  */
 import { FieldError } from "../fieldError.ts";
-import type { CollisionModel, CollisionOverrides, CollisionPart, CapsuleOverride } from "./bodyCollisionModel.ts";
+import type { CollisionCapsule, CollisionModel, CollisionOverrides, CollisionPart, CapsuleOverride } from "./bodyCollisionModel.ts";
 import { type CapsuleMeasure, type CapsuleShape, type RestFrames, axisDistance, measureCapsuleFit, toLocal, unionCoverage, worldEnds } from "./capsuleFitMeasure.ts";
 
 export interface FitCapsulesOptions {
@@ -152,10 +152,13 @@ export function fitCapsules(collision: CollisionModel, frames: RestFrames, verti
     if (!fitted(c.part) || shaped(c.part)) continue;
     const pts = counted.get(c.name);
     if (!pts || pts.length < 3 * MIN_VERTICES) continue;
+    if (c.part === "finger" && c.name.endsWith("Distal")) {
+      overrides[c.name] = fitFingertip(c, frames, pts, percentile);
+      continue;
+    }
     const d: number[] = [];
     for (let i = 0; i + 2 < pts.length; i += 3) d.push(axisDistance(ends, 6 * c.index, pts[i], pts[i + 1], pts[i + 2]));
-    d.sort((x, y) => x - y);
-    overrides[c.name] = { radius: Math.max(MIN_RADIUS, d[Math.min(d.length - 1, Math.ceil(percentile * d.length) - 1)]) };
+    overrides[c.name] = { radius: shareOf(d, percentile) };
   }
   if (shapes && fitted("torso")) Object.assign(overrides, fitTorso(collision, frames, counted, skin, percentile));
   if (shapes && fitted("head")) Object.assign(overrides, fitHead(collision, frames, counted, percentile));
@@ -206,6 +209,37 @@ function central(values: number[], share: number): [number, number] {
   values.sort((x, y) => x - y);
   const q = (f: number) => values[Math.min(values.length - 1, Math.max(0, Math.round(f * (values.length - 1))))];
   return [q((1 - share) / 2), q((1 + share) / 2)];
+}
+
+/** The least radius (at least MIN_RADIUS) covering `share` of the distances `d` (sorted in place). */
+function shareOf(d: number[], share: number): number {
+  d.sort((x, y) => x - y);
+  return Math.max(MIN_RADIUS, d[Math.min(d.length - 1, Math.ceil(share * d.length) - 1)]);
+}
+
+/**
+ * A finger's last bone: its cap ends on the fingertip landmark (the segment stops a radius short
+ * of it, as `createCollisionModel` draws it in), so that a fingertip meeting the body end-on has
+ * its skin on the landmark (the skin contacts' offset is then 0). The radius is the share of the
+ * vertices' distances from the whole bone, base to landmark (the finger's section), and the end is
+ * written into the override so the model uses this segment as it stands. A round cap ending on the
+ * landmark cannot cover a flat end face's corners (the test avatars' box fingers): those vertices
+ * are left out, and the fit table states the distal capsules' share.
+ */
+function fitFingertip(c: CollisionCapsule, frames: RestFrames, pts: ArrayLike<number>, share: number): CapsuleOverride {
+  const local = localPoints(frames, c.joint, pts);
+  const ux = c.b[0] - c.a[0], uy = c.b[1] - c.a[1], uz = c.b[2] - c.a[2];
+  const drawn = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  const d0 = drawn > 0 ? 1 / drawn : 0;
+  const dx = ux * d0, dy = uy * d0, dz = uz * d0;
+  // The built capsule is drawn in by its own radius: the landmark is that far on.
+  const tip = [c.b[0] + c.radius * dx, c.b[1] + c.radius * dy, c.b[2] + c.radius * dz];
+  const ends = new Float64Array([c.a[0], c.a[1], c.a[2], tip[0], tip[1], tip[2]]);
+  const d: number[] = [];
+  for (let i = 0; i + 2 < local.length; i += 3) d.push(axisDistance(ends, 0, local[i], local[i + 1], local[i + 2]));
+  const r = shareOf(d, share);
+  const back = Math.min(r, drawn + c.radius);
+  return { radius: r, b: [tip[0] - back * dx, tip[1] - back * dy, tip[2] - back * dz] };
 }
 
 /** Joint-frame coordinates of world points. */
