@@ -9,7 +9,19 @@ import { createPose } from "../src/core/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
 import { type PenetrationMark, PenetrationMarksJob, PenetrationMarksPass, penetrationMarks } from "../src/app/timeline/penetrationMarksJob.ts";
 
-const food = () => parseProject(readFileSync(new URL("../examples/signs/food.json", import.meta.url), "utf8"));
+/**
+ * FOOD with its left hand sent into the chest at 0.4 s (path keys, the target 2 cm in front of the
+ * spine): the default playback avoids the body and rests on the skin, so the example itself has no
+ * marks; this one enters the body at frames 10–14 whatever the elevation.
+ */
+const food = () => {
+  const doc = JSON.parse(readFileSync(new URL("../examples/signs/food.json", import.meta.url), "utf8"));
+  for (const k of doc.keys) {
+    if (k.id === "k12") k.ik.target = [0, 1.25, 0.02];
+    if (["k7", "k12", "k17"].includes(k.id)) k.interpolation.mode = "path";
+  }
+  return parseProject(JSON.stringify(doc));
+};
 
 /** A scheduler run by hand: each slice may sample `perSlice` frames. */
 function manualIdle(perSlice: number) {
