@@ -1,7 +1,9 @@
 /**
- * The deepest penetration of each example sign, played at 120 fps with skin contacts and
- * collision avoidance, the capsules resting on a contact left out against the body: `npx tsx scripts/sign-penetrations.ts [sign…]`. Prints, per sign, the
- * deepest pair (capsule names, depth in mm, time) and the worst pairs by name.
+ * The deepest penetration of each example sign, played at 120 fps by the default evaluator
+ * (collision avoidance with the hands on), the capsules resting on a contact left out against the
+ * body: `npx tsx scripts/sign-penetrations.ts [--skin on|off] [--collisions avoid|ignore] [sign…]`
+ * (`--skin`: skin contacts; default: the evaluator's). Prints, per sign, the deepest pair
+ * (capsule names, depth in mm, time) and the worst pairs by name.
  */
 import { readFileSync } from "node:fs";
 import { createFkData, createPose } from "../src/core/index.ts";
@@ -10,10 +12,18 @@ import { animationDuration, createEvaluator, evaluate } from "../src/animation/i
 import { parseProject } from "../src/formats/projectDocument.ts";
 
 const FPS = 120;
-const names = process.argv.length > 2 ? process.argv.slice(2) : ["food", "idea", "clothes", "mother", "father", "thank-you"];
+const args = process.argv.slice(2);
+const option = (name: string): string | undefined => {
+  const i = args.indexOf(name);
+  return i < 0 ? undefined : args.splice(i, 2)[1];
+};
+const skin = option("--skin");
+const collisions = option("--collisions") as "avoid" | "ignore" | undefined;
+const options = { ...(skin === undefined ? {} : { skinContacts: skin === "on" }), ...(collisions === undefined ? {} : { collisions }) };
+const names = args.length > 0 ? args : ["food", "idea", "clothes", "mother", "father", "thank-you"];
 for (const name of names) {
   const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
-  const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid", avoidHands: true });
+  const ev = createEvaluator(p.model, options);
   const pose = createPose(p.model);
   const data = createFkData(p.model);
   const end = animationDuration(p.animation);

@@ -68,13 +68,14 @@ export interface EvaluatorOptions {
   readonly skinContacts?: boolean;
   /**
    * `"avoid"`: path and contact segments solve at the keyed elevation if it keeps the upper arm and
-   * forearm outside the body, else at the nearer end of the blocked stretch — continuous from frame
-   * to frame (`avoidingElevation`). Default `"ignore"`.
+   * forearm (and, with `avoidHands`, the hand) outside the body, else at an end of the blocked
+   * stretch — continuous from frame to frame (`avoidingElevation`). `"ignore"`: at the keyed
+   * elevation, into the body or not. Default `"avoid"`.
    */
   readonly collisions?: "ignore" | "avoid";
   /**
    * With `collisions: "avoid"`: keep the hand's capsules (palm, finger bones) outside the body too,
-   * all but the one resting on a contact. Default false (upper arm and forearm only).
+   * all but the one resting on a contact. Default true; false: upper arm and forearm only.
    */
   readonly avoidHands?: boolean;
 }
@@ -105,7 +106,7 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     target: vec3(),
     before: vec3(),
     after: vec3(),
-    options: { ...options },
+    options: { ...options, collisions: options.collisions ?? "avoid", avoidHands: options.avoidHands ?? true },
     avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 }, excused: { left: -1, right: -1 } },
     time: 0,
   };
@@ -189,13 +190,14 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   ik.articulator = arm.articulator;
   ik.mode = arm.mode;
   copy3(ik.target, target);
+  const avoid = ev.options.collisions === "avoid";
+  const collision = collisionModelOf(ev.model);
   // Reported with or without avoidance, so a penetration report of this frame can leave it out.
-  const excused = onContact ? articulatorCapsule(collisionModelOf(ev.model), side, arm.articulator) : -1;
+  const excused = onContact ? articulatorCapsule(collision, side, arm.articulator) : -1;
   ev.avoidance.excused[side] = excused;
-  if (ev.options.collisions === "avoid") {
+  if (avoid) {
     const a = ev.avoidance;
     const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE ? a.elevation[side] : Number.NaN;
-    const collision = collisionModelOf(ev.model);
     avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
     ik.elevation = _choice[0];
     a.elevation[side] = _choice[0];
