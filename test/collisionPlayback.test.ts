@@ -5,6 +5,7 @@ import { add3, createArmChain, createArmIk, createArticulator, createFkData, cre
 import { capsuleDepth, collisionModelOf, createCapsulePlacement, penetrations, placeCapsules } from "../src/core/collision/index.ts";
 import { animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
 import { contactTarget } from "../src/animation/skinContact.ts";
+import { contactPoint } from "../src/animation/contact.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
 
 const project = parseProject('{ "version": 1 }');
@@ -35,9 +36,15 @@ const coord = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: t
 const targetArb = fc.tuple(coord(-0.45, 0.15), coord(0.85, 1.6), coord(-0.3, 0.4));
 const keyArb = fc.record({ target: targetArb, elevation: coord(-Math.PI, Math.PI) });
 
-describe("playback with collision avoidance", () => {
-  it("keeps the arm outside the body, and moves its elevation continuously — no flips across a blocked stretch; steps only where the side it was on closes or the stretch itself does (seed 167)", () => {
-    let blockedFrames = 0, forcedJumps = 0, returns = 0, follows = 0;
+describe("playback with collision avoidance (the default evaluator: hands included)", () => {
+  // The continuity rule (avoidingElevation): while the previous frame's elevation is still free,
+  // the choice stays in its free arc — the side of the body the arm is on — so between two frames
+  // the arm never goes across the body. Every step is therefore one of: a move within free
+  // elevations (a slide), or a step forced because the previous elevation is in the body now.
+  // Before the rule, a request coming free on the far side of the body was taken at once: the arm
+  // passed through the body between two frames.
+  it("moves its elevation without crossing the body while the side it is on stays free — no flips; keeps the arm and hand outside (seed 167)", () => {
+    let blockedFrames = 0, slides = 0, forced = 0, slideMax = 0;
     fc.assert(
       fc.property(fc.array(keyArb, { minLength: 2, maxLength: 3 }), (keys) => {
         const animation = createAnimation(model);
@@ -50,89 +57,99 @@ describe("playback with collision avoidance", () => {
           solveArm(model, chain, pose, fk, ik);
           keyPose(animation, { part: "rightArm", time: i * 0.5, pose, arms: { right: { articulator: art } }, interpolation: { rightArm: { mode: "path", curve: "line", ease: "linear" } } });
         });
-        const plain = createEvaluator(model);
-        const avoid = createEvaluator(model, { collisions: "avoid" });
-        const framePose = createPose(model), plainPose = createPose(model);
-        let previous = Number.NaN, previousKeyed = Number.NaN;
+        const avoiding = createEvaluator(model);
+        const ignoring = createEvaluator(model, { collisions: "ignore" });
+        const framePose = createPose(model), plainPose = createPose(model), probe = createPose(model);
+        const again = createArmIk("right", art);
+        /** Depth (m) of the arm and hand at elevation x of this frame's solve. */
+        const depthAt = (x: number) => {
+          probe.angles.set(framePose.angles);
+          again.target.set(avoiding.ik.right.target);
+          again.wrist.set(avoiding.ik.right.wrist);
+          again.elevation = x;
+          solveArm(model, chain, probe, fk, again);
+          return armDepth(probe, "right");
+        };
+        let previous = Number.NaN;
         const end = animationDuration(animation);
         for (let f = 0; f <= end * 1000; f++) {
           const t = f / 1000;
-          evaluate(animation, t, framePose, avoid);
-          evaluate(animation, t, plainPose, plain);
-          const e = avoid.ik.right.elevation;
+          evaluate(animation, t, framePose, avoiding);
+          evaluate(animation, t, plainPose, ignoring);
+          const e = avoiding.ik.right.elevation;
           for (const v of framePose.angles) expect(Number.isFinite(v)).toBe(true);
-          if (avoid.status.right !== "fk" && avoid.avoidance.depth.right === 0) expect(armDepth(framePose, "right", -1, false)).toBeLessThanOrEqual(1e-9);
-          if (armDepth(plainPose, "right", -1, false) > 1e-9) blockedFrames++;
+          if (avoiding.status.right !== "fk" && avoiding.avoidance.depth.right === 0) expect(armDepth(framePose, "right")).toBeLessThanOrEqual(1e-9);
+          if (armDepth(plainPose, "right") > 1e-9) blockedFrames++;
           if (!Number.isNaN(previous)) {
-            const step = Math.abs(Math.atan2(Math.sin(e - previous), Math.cos(e - previous)));
-            const keyed = plain.ik.right.elevation;
-            const side = Math.sign(signed(e - keyed)), previousSide = Math.sign(signed(previous - previousKeyed));
-            if (step > 0.05 && side === 0) {
-              returns++; // the blocked stretch closed: back on the keyed elevation
-            } else if (step > 0.05 && side === previousSide) {
-              follows++; // the end of the stretch it rests on moved fast (near a grazing contact), same side
-            } else if (step > 0.05) {
-              // A change of side (or a step off the keyed elevation) only when the elevation it left is no longer outside the body.
-              const probe = createPose(model);
-              probe.angles.set(framePose.angles);
-              const again = createArmIk("right", art);
-              again.target.set(avoid.ik.right.target);
-              again.wrist.set(avoid.ik.right.wrist);
-              again.elevation = previous;
-              solveArm(model, chain, probe, fk, again);
-              expect(armDepth(probe, "right", -1, false), `jump of ${(step / deg).toFixed(1)}° at t = ${t}`).toBeGreaterThan(0);
-              forcedJumps++;
+            const d = signed(e - previous), step = Math.abs(d);
+            if (step > 0.05) {
+              if (depthAt(previous) > 1e-9) {
+                forced++; // the side it was on closed (or moved past it): the step is forced
+              } else {
+                // Still free: every elevation on the way (0.25° apart) is outside the body.
+                const n = Math.ceil(step / (0.25 * deg));
+                for (let k = 1; k < n; k++) expect(depthAt(previous + (d * k) / n), `a flip of ${(step / deg).toFixed(1)}° across the body at t = ${t}`).toBeLessThanOrEqual(1e-6);
+                slides++;
+                slideMax = Math.max(slideMax, step);
+              }
             }
           }
-          previousKeyed = plain.ik.right.elevation;
           previous = e;
         }
       }),
       { seed: 167, numRuns: 30 },
     );
     expect(blockedFrames).toBeGreaterThan(1000); // the keyed paths do go through the body
-    console.log(`playback: ${blockedFrames} frames where the keyed elevation enters the body, ${forcedJumps} forced jumps, ${returns} returns to the keyed elevation, ${follows} fast steps along a moving end`);
+    expect(slides).toBeGreaterThan(0);
+    console.log(`playback: ${blockedFrames} frames where the keyed elevation enters the body; steps over 2.9° per ms: ${slides} within free elevations (largest ${(slideMax / deg).toFixed(1)}°), ${forced} forced`);
   });
 });
 
-describe("the six example signs with skin contacts and avoidance", () => {
+describe("the six example signs, played by the default evaluator (avoidance with the hands on)", () => {
   const FPS = 120;
-  for (const name of ["food", "idea", "clothes", "mother", "father", "thank-you"]) {
-    it(`${name}: no penetration at any frame — arms, hands (the capsule resting on a contact excepted) and the two hands against each other: measured ≤ 0.12 mm (FOOD, a joint-mode frame just off the lips), asserted ≤ 0.15 mm (aim ≤ 2 mm) — and the contacts hold on the skin (≤ 1 mm)`, () => {
-      const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
-      const ev = createEvaluator(p.model, { skinContacts: true, collisions: "avoid", avoidHands: true });
-      const pose = createPose(p.model);
-      const data = createFkData(p.model);
-      const end = animationDuration(p.animation);
-      let armWorst = 0, handWorst = 0, contactWorst = 0, contactFrames = 0;
-      const target = new Float64Array(3);
-      for (let f = 0; f <= Math.round(end * FPS); f++) {
-        const t = Math.min(end, f / FPS);
-        evaluate(p.animation, t, pose, ev);
-        for (const side of ["left", "right"] as const) armWorst = Math.max(armWorst, armDepth(pose, side, ev.avoidance.excused[side]));
-        const resting = [ev.avoidance.excused.left, ev.avoidance.excused.right].filter((i) => i >= 0);
-        for (const q of penetrations(p.model, pose, data, undefined, resting)) handWorst = Math.max(handWorst, q.depth);
-      }
-      // At every contact key the articulator is on its skin target (and so its skin on the body's).
-      for (const side of ["left", "right"] as const) {
-        for (const k of p.animation.tracks[side === "left" ? "leftArm" : "rightArm"].keys) {
-          if (!k.arm?.contact) continue;
-          evaluate(p.animation, k.time, pose, ev);
-          contactTarget(p.model, pose, data, k.arm.contact, k.arm.articulator, target);
-          forwardKinematics(p.model, pose, data);
-          const art = k.arm.articulator;
-          const world = new Float64Array(3);
-          rotateVec3(world, data.worldRotation[art.joint], art.offset);
-          add3(world, world, data.worldPosition[art.joint]);
-          contactWorst = Math.max(contactWorst, distance3(world, target));
-          contactFrames++;
+  // Deepest penetration measured at 120 fps (mm), all pairs, the capsule resting on a contact
+  // excepted. With skin contacts: FOOD 0.12 (a joint-mode frame just off the lips: joint mode is
+  // not solved, so not avoided), the other five 0. Without them the articulator's bone end sits on
+  // the landmark, a finger radius inside the skin, and the fingers beside it sink with it: up to
+  // 11.9 mm (MOTHER's thumb on the chin) — what skin contacts are for.
+  const bound = { true: 0.15, false: 12 };
+  for (const skinContacts of [true, false]) {
+    for (const name of ["food", "idea", "clothes", "mother", "father", "thank-you"]) {
+      it(`${name}, skin contacts ${skinContacts ? "on" : "off"}: no penetration at any frame deeper than ${bound[`${skinContacts}`]} mm — arms, hands and the two hands against each other — and the contacts hold (≤ 1 mm)`, () => {
+        const p = parseProject(readFileSync(new URL(`../examples/signs/${name}.json`, import.meta.url), "utf8"));
+        const ev = createEvaluator(p.model, { skinContacts });
+        const pose = createPose(p.model);
+        const data = createFkData(p.model);
+        const end = animationDuration(p.animation);
+        let worst = 0, contactWorst = 0, contactFrames = 0;
+        const target = new Float64Array(3);
+        for (let f = 0; f <= Math.round(end * FPS); f++) {
+          const t = Math.min(end, f / FPS);
+          evaluate(p.animation, t, pose, ev);
+          const resting = [ev.avoidance.excused.left, ev.avoidance.excused.right].filter((i) => i >= 0);
+          for (const q of penetrations(p.model, pose, data, undefined, resting)) worst = Math.max(worst, q.depth);
         }
-      }
-      console.log(`${name}: arm and hand ${(armWorst * 1000).toFixed(2)} mm, deepest of all pairs (hands against each other too) ${handWorst.toFixed(2)} mm, contact ${(contactWorst * 1000).toFixed(4)} mm over ${contactFrames} contact keys`);
-      expect(armWorst).toBeLessThanOrEqual(0.00015);
-      expect(handWorst).toBeLessThanOrEqual(0.15);
-      expect(contactWorst).toBeLessThanOrEqual(0.001);
-      expect(contactFrames).toBeGreaterThan(0);
-    });
+        // At every contact key the articulator is on its target (the skin target with skin contacts).
+        for (const side of ["left", "right"] as const) {
+          for (const k of p.animation.tracks[side === "left" ? "leftArm" : "rightArm"].keys) {
+            if (!k.arm?.contact) continue;
+            evaluate(p.animation, k.time, pose, ev);
+            if (skinContacts) contactTarget(p.model, pose, data, k.arm.contact, k.arm.articulator, target);
+            else contactPoint(p.model, pose, data, k.arm.contact, target);
+            forwardKinematics(p.model, pose, data);
+            const art = k.arm.articulator;
+            const world = new Float64Array(3);
+            rotateVec3(world, data.worldRotation[art.joint], art.offset);
+            add3(world, world, data.worldPosition[art.joint]);
+            contactWorst = Math.max(contactWorst, distance3(world, target));
+            contactFrames++;
+          }
+        }
+        console.log(`${name} (skin contacts ${skinContacts ? "on" : "off"}): deepest ${worst.toFixed(2)} mm, contact ${(contactWorst * 1000).toFixed(4)} mm over ${contactFrames} contact keys`);
+        expect(worst).toBeLessThanOrEqual(bound[`${skinContacts}`]);
+        expect(contactWorst).toBeLessThanOrEqual(0.001);
+        expect(contactFrames).toBeGreaterThan(0);
+      });
+    }
   }
 });

@@ -1,10 +1,16 @@
 /**
- * The elevation for playback with collision avoidance: the keyed (interpolated) elevation if it
- * keeps the upper arm and forearm outside the body, else an end of the blocked stretch it lies in
- * — the end nearer the elevation chosen at the previous frame when there is one, so that the arm
- * stays on the side it was on and does not flip when the request crosses the middle of the
- * stretch; the nearer end to the request otherwise. With no free elevation at all: the one where
- * the arm goes least deep (`leastPenetratingDelta`).
+ * The elevation for playback with collision avoidance, from the free arcs of this frame (the
+ * elevations keeping the upper arm, forearm and, when asked, the hand outside the body):
+ *
+ * - With the previous frame's choice still free (it lies in one free arc: the side of the body
+ *   the arm is on), the choice stays in that arc: the request (keyed elevation) if it lies there,
+ *   else the end of that arc nearer to it. So the arm never goes across the body to another arc
+ *   between two frames, even when the request comes free on the far side (hysteresis).
+ * - Else (no previous frame, or its choice is in the body now: its side closed): the request if it
+ *   is free, else the end of the blocked stretch around it nearer to the previous choice, or with
+ *   none the end nearer to the request — which is also what evaluation out of order (scrubbing)
+ *   gives: deterministic, the nearest free elevation.
+ * - With no free elevation at all: the one where the arm goes least deep (`leastPenetratingDelta`).
  */
 import type { ArmChain } from "../armChain.ts";
 import type { ArmIk } from "../armIk.ts";
@@ -64,22 +70,48 @@ export function avoidingElevation(
     out[1] = _least[1];
     return out;
   }
-  // The blocked stretch around the request: from the nearest arc end before it to the nearest arc start after it.
-  let back = Infinity, ahead = Infinity;
-  for (let k = 0; k < _free.count; k++) {
-    const start = _free.start[k], length = _free.length[k];
-    if (wrapFrom(requested, start) <= length) {
+  const prev = Number.isFinite(previous) ? -previous : Number.NaN;
+  // The free arc holding the previous frame's choice: the side of the body the arm is on.
+  let side = -1;
+  if (!Number.isNaN(prev)) {
+    for (let k = 0; k < _free.count; k++) {
+      if (wrapFrom(prev, _free.start[k]) <= _free.length[k]) {
+        side = k;
+        break;
+      }
+    }
+  }
+  let pick: number;
+  if (side >= 0) {
+    // Stay on that side while it is free: the request if it lies in that arc, else the arc's end
+    // nearer to it — never across the body to another arc, even one holding the request.
+    const start = _free.start[side], length = _free.length[side];
+    const into = wrapFrom(requested, start);
+    if (into <= length) {
       out[0] = ik.elevation;
       out[1] = 0;
       return out;
     }
-    back = Math.min(back, wrapFrom(requested, start + length));
-    ahead = Math.min(ahead, wrapFrom(start, requested));
+    pick = into - length <= TURN - into ? requested - (into - length) : requested + (TURN - into);
+  } else {
+    // The blocked stretch around the request: from the nearest arc end before it to the nearest arc start after it.
+    let back = Infinity, ahead = Infinity;
+    for (let k = 0; k < _free.count; k++) {
+      const start = _free.start[k], length = _free.length[k];
+      if (wrapFrom(requested, start) <= length) {
+        out[0] = ik.elevation;
+        out[1] = 0;
+        return out;
+      }
+      back = Math.min(back, wrapFrom(requested, start + length));
+      ahead = Math.min(ahead, wrapFrom(start, requested));
+    }
+    const low = requested - back, high = requested + ahead;
+    // The previous choice is in the body now (its side closed) or there is none: the end nearer to
+    // it, else the end nearer to the request.
+    if (!Number.isNaN(prev)) pick = apart(low, prev) <= apart(high, prev) ? low : high;
+    else pick = back <= ahead ? low : high;
   }
-  const low = requested - back, high = requested + ahead;
-  let pick: number;
-  if (Number.isFinite(previous)) pick = apart(low, -previous) <= apart(high, -previous) ? low : high;
-  else pick = back <= ahead ? low : high;
   out[0] = -pick;
   out[1] = 0;
   return out;
