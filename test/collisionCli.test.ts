@@ -2,6 +2,7 @@ import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { commands } from "../src/cli/commands/index.ts";
 import { RequestError } from "../src/cli/requestError.ts";
+import { playbackCollisionsOption } from "../src/cli/playbackCollisions.ts";
 
 type Json = Record<string, unknown> & { [key: string]: any }; // eslint-disable-line @typescript-eslint/no-explicit-any
 const run = (name: string, request: unknown): Json => commands[name].run(JSON.parse(JSON.stringify(request))) as Json;
@@ -39,5 +40,26 @@ describe("CLI: penetrations", () => {
     const hit = res.frames.filter((f: Json) => f.penetrations.length > 0);
     expect(hit.length).toBeGreaterThan(0);
     expect(hit[0].penetrations[0].b).toBe("head");
+  });
+
+  it('sample plays with avoidance by default; "collisions": "ignore" plays the keyed elevations into the body (FATHER at 30 fps: 6 frames with a penetration, against 14)', () => {
+    const project = JSON.parse(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8"));
+    const hits = (res: Json) => res.frames.filter((f: Json) => f.penetrations.length > 0).length;
+    const avoided = run("sample", { project, fps: 30 });
+    const ignored = run("sample", { project, fps: 30, collisions: "ignore" });
+    // The 6 left are contact frames: the fingertip resting on the head (reported, not avoided).
+    expect(hits(avoided)).toBe(6);
+    expect(hits(ignored)).toBe(14);
+    expect(run("sample", { project, fps: 30, collisions: "avoid" })).toEqual(avoided);
+  });
+
+  it("sample and export reject an unknown collisions mode, and --collisions an unknown value, in one line naming the field", () => {
+    const project = JSON.parse(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8"));
+    expect(() => run("sample", { project, collisions: "dodge" })).toThrow(/^collisions: expected "avoid" or "ignore"/);
+    expect(() => run("export", { project, collisions: true })).toThrow(/^collisions: expected "avoid" or "ignore"/);
+    expect(() => playbackCollisionsOption("off")).toThrow(RequestError);
+    expect(() => playbackCollisionsOption("off")).toThrow(/^--collisions: expected avoid or ignore, got "off"$/);
+    expect(playbackCollisionsOption("ignore")).toBe("ignore");
+    expect(playbackCollisionsOption(undefined)).toBeUndefined();
   });
 });

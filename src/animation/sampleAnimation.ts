@@ -6,7 +6,7 @@
 import type { Pose } from "../core/pose.ts";
 import { createPose } from "../core/pose.ts";
 import { type Animation, animationDuration } from "./animation.ts";
-import { createEvaluator, evaluate } from "./evaluator.ts";
+import { type EvaluatorOptions, createEvaluator, evaluate } from "./evaluator.ts";
 import { FieldError } from "../core/fieldError.ts";
 
 export interface Frame {
@@ -25,9 +25,10 @@ export function frameCount(animation: Animation, fps: number, duration: number =
   return Math.ceil(duration * fps - 1e-9) + 1;
 }
 
-export function sampleAnimation(animation: Animation, fps: number, duration: number = animationDuration(animation)): Frame[] {
+/** `options`: the evaluator's (default: collision avoidance on, as in playback). */
+export function sampleAnimation(animation: Animation, fps: number, duration: number = animationDuration(animation), options: EvaluatorOptions = {}): Frame[] {
   const count = frameCount(animation, fps, duration);
-  const evaluator = createEvaluator(animation.model);
+  const evaluator = createEvaluator(animation.model, options);
   const frames: Frame[] = [];
   for (let i = 0; i < count; i++) {
     const time = i / fps;

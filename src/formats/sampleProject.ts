@@ -1,5 +1,5 @@
 /** A project's animation as frames of core poses at the project's frame rate or a given one. */
-import { type Frame, animationDuration, faceDuration, frameCount, sampleAnimation } from "../animation/index.ts";
+import { type EvaluatorOptions, type Frame, animationDuration, faceDuration, frameCount, sampleAnimation } from "../animation/index.ts";
 import type { Project } from "./projectDocument.ts";
 
 /** The time of the project's last key, body or face, seconds. */
@@ -12,6 +12,7 @@ export function projectFrameCount(project: Project, fps: number = project.fps): 
   return frameCount(project.animation, fps, projectDuration(project));
 }
 
-export function sampleProject(project: Project, fps: number = project.fps): Frame[] {
-  return sampleAnimation(project.animation, fps, projectDuration(project));
+/** `options`: the evaluator's (default: collision avoidance on, as in playback). */
+export function sampleProject(project: Project, fps: number = project.fps, options: EvaluatorOptions = {}): Frame[] {
+  return sampleAnimation(project.animation, fps, projectDuration(project), options);
 }

@@ -15,16 +15,18 @@ import { vrmaExpressionWeights } from "../../formats/vrma/vrmaExpressions.ts";
 import { singleFrameClip } from "../../formats/bvh/motionClip.ts";
 import { readPose } from "../../formats/poseDocument.ts";
 import { avatarContext } from "../avatarContext.ts";
+import type { EvaluatorOptions } from "../../animation/index.ts";
 
 /**
  * The project text `input` (or a pose document, `pose`) exported onto the avatar `main` has
- * loaded from `avatarPath`, in `format`. `readProject` reports a bad project or pose.
+ * loaded from `avatarPath`, in `format`. `readProject` reports a bad project or pose; `playback`:
+ * the evaluator's options (`--collisions`).
  */
-export async function exportOntoAvatar(format: "bvh" | "glb" | "vrma", input: string, pose: unknown, avatarPath: string, fps: number | undefined, readProject: <T>(fn: () => T) => T): Promise<string | Uint8Array> {
+export async function exportOntoAvatar(format: "bvh" | "glb" | "vrma", input: string, pose: unknown, avatarPath: string, fps: number | undefined, readProject: <T>(fn: () => T) => T, playback: EvaluatorOptions = {}): Promise<string | Uint8Array> {
   const file = avatarContext(avatarPath).file;
   const model = file.avatar.model;
   const project = pose !== null ? null : retargetProject(readProject(() => parseProject(input)), model).project;
-  const clip = project === null ? singleFrameClip(readProject(() => readPose(model, pose, "pose")), fps) : clipFromProject(project, fps);
+  const clip = project === null ? singleFrameClip(readProject(() => readPose(model, pose, "pose")), fps) : clipFromProject(project, fps, playback);
   if (format === "bvh") return exportAvatarBvh(file, clip);
   if (format === "glb") return new Uint8Array(await exportAvatarGlb(file, clip));
   // Rotations relative to the avatar's own rest: what its normalized bones start from. The face's

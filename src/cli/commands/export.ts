@@ -23,6 +23,7 @@ import { parseProject, projectFromJson } from "../../formats/projectDocument.ts"
 import { FieldError, quoteName } from "../../core/fieldError.ts";
 import { RequestError } from "../requestError.ts";
 import { modelContext } from "../modelContext.ts";
+import { playbackCollisionsField, playbackCollisionsOption, playbackOptions } from "../playbackCollisions.ts";
 import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
@@ -69,24 +70,25 @@ function fpsOption(text: string | undefined): number | undefined {
 }
 
 export const exportCommand: Command = {
-  summary: '--format bvh|glb|vrma [--fps n] [--avatar file]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
-  options: ["format", "fps", "avatar"],
+  summary: '--format bvh|glb|vrma [--fps n] [--avatar file] [--collisions avoid|ignore]: project (or pose) on stdin → BVH text / .glb / .vrma bytes on stdout ({ "project" } → { "bvh" } as JSON)',
+  options: ["format", "fps", "avatar", "collisions"],
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional(), avatar: avatarField }, 'an export request { "project", "fps"?, "avatar"? }', request);
+    const req = parseRequest({ project: z.unknown().optional(), fps: z.number().int().min(1).max(240).optional(), avatar: avatarField, collisions: playbackCollisionsField }, 'an export request { "project", "fps"?, "avatar"?, "collisions"? }', request);
     const on = req.avatar === undefined ? {} : { model: modelContext(undefined, req.avatar).model };
     const p = readProject(() => projectFromJson(requirePresent(req.project, "project", "a project document"), on), "project");
     checkedFrames(p, req.fps, INPUT_BOUNDS.wholeExportFrames, "fps");
-    return { bvh: exportBvh(p.model, clipFromProject(p, req.fps)) };
+    return { bvh: exportBvh(p.model, clipFromProject(p, req.fps, playbackOptions(req.collisions))) };
   },
   async stream(input, options) {
     const format = options.format;
     if (!FORMATS.includes(format as (typeof FORMATS)[number])) throw new RequestError("--format", `expected bvh, glb or vrma, got ${quoteName(format ?? "")}`);
     const fps = fpsOption(options.fps);
+    const playback = playbackOptions(playbackCollisionsOption(options.collisions));
     const pose = poseInput(input);
     if (options.avatar !== undefined) {
       // On an avatar's own skeleton: three.js is needed (a peer dependency), loaded only then.
       const { exportOntoAvatar } = await import("./avatarExport.ts");
-      return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""));
+      return exportOntoAvatar(format as (typeof FORMATS)[number], input, pose, options.avatar, fps, (fn) => readProject(fn, ""), playback);
     }
     let model: BodyModel, clip: MotionClip;
     const avatarModel = options.avatar === undefined ? undefined : modelContext(undefined, options.avatar).model;
@@ -102,11 +104,11 @@ export const exportCommand: Command = {
       if (format === "bvh") {
         // Streamed: one pose at a time, a chunk of text at a time, so an hour at 240 fps fits.
         checkedFrames(p, fps, INPUT_BOUNDS.bvhExportFrames, "--fps");
-        return bvhChunks(p.model, projectFrames(p, fps));
+        return bvhChunks(p.model, projectFrames(p, fps, playback));
       }
       checkedFrames(p, fps, INPUT_BOUNDS.wholeExportFrames, "--fps");
       model = p.model;
-      clip = clipFromProject(p, fps);
+      clip = clipFromProject(p, fps, playback);
       if (format === "glb" && faceKeyCount(p.face) > 0) {
         const { faceClipFromSamples } = await import("../../formats/gltf/faceMorphs.ts"); // three.js, loaded only for glb
         face = faceClipFromSamples(sampleFaceFrames(p, clip.fps), clip.fps);

@@ -14,6 +14,7 @@ import { createFaceSampler } from "../../formats/sampleFace.ts";
 import { landmarksJson, positionsJson } from "../bodyJson.ts";
 import { penetrationsJson } from "../collisionJson.ts";
 import { modelContext } from "../modelContext.ts";
+import { playbackCollisionsField, playbackOptions } from "../playbackCollisions.ts";
 import { avatarField, parseRequest, requirePresent } from "../requestFields.ts";
 import type { Command } from "./command.ts";
 
@@ -25,9 +26,9 @@ const fpsField = z
   .optional();
 
 export const sampleCommand: Command = {
-  summary: '{ "project", "fps"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations", "expressions"?, "gaze"? }] }: a project sampled frame by frame',
+  summary: '{ "project", "fps"?, "collisions"? } → { "frames": [{ "time", "positions", "landmarks", "penetrations", "expressions"?, "gaze"? }] }: a project sampled frame by frame',
   run(request) {
-    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField }, `a sample request { "project", "fps"?, "avatar"? }`, request);
+    const req = parseRequest({ project: z.unknown().optional(), fps: fpsField, avatar: avatarField, collisions: playbackCollisionsField }, `a sample request { "project", "fps"?, "avatar"?, "collisions"? }`, request);
     const json = requirePresent(req.project, "project", "a project document (as in a .elbowroom.json file)");
     let project;
     try {
@@ -41,7 +42,7 @@ export const sampleCommand: Command = {
     assertFrameCount(count, INPUT_BOUNDS.sampleFrames, req.fps === undefined ? "project" : "fps", `the sampling (${(count - 1) / rate} s at ${rate} fps)`);
     const fk = createFkData(project.model);
     const face = faceKeyCount(project.face) > 0 ? createFaceSampler(project) : null;
-    const frames = sampleProject(project, req.fps).map(({ time, pose }) => {
+    const frames = sampleProject(project, req.fps, playbackOptions(req.collisions)).map(({ time, pose }) => {
       forwardKinematics(project.model, pose, fk);
       const body = { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
       if (!face) return body;

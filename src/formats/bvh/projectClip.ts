@@ -5,7 +5,7 @@
  * their IK parameters by recovery from the frame's pose (`keyPose` runs core `recoverArm`), so an
  * animator can change an imported arm's elevation or move its hand path and the rest stays put.
  */
-import { type SimplifyResult, type SimplifyTolerance, createEvaluator, evaluate, keyPose, simplifyKeys } from "../../animation/index.ts";
+import { type EvaluatorOptions, type SimplifyResult, type SimplifyTolerance, createEvaluator, evaluate, keyPose, simplifyKeys } from "../../animation/index.ts";
 import { createBodyModel, createPose, resetPose } from "../../core/index.ts";
 import type { FrameSource } from "./bvhExport.ts";
 import { FieldError } from "../../core/fieldError.ts";
@@ -20,17 +20,17 @@ import type { MotionClip } from "./motionClip.ts";
  * The project's frames at `fps`, evaluated one at a time into one pose (for streaming export):
  * frame i is the animation at i / fps, as `sampleProject` gives it.
  */
-export function projectFrames(project: Project, fps: number = project.fps): FrameSource {
+export function projectFrames(project: Project, fps: number = project.fps, options: EvaluatorOptions = {}): FrameSource {
   const count = projectFrameCount(project, fps);
-  const evaluator = createEvaluator(project.model);
+  const evaluator = createEvaluator(project.model, options);
   const pose = createPose(project.model);
   // Each frame starts from rest, as each of sampleProject's fresh poses does (the arm solve keeps
   // the elbow root nearest the pose's own, so a reused pose could pick another root).
   return { fps, count, frame: (i) => evaluate(project.animation, i / fps, resetPose(project.model, pose), evaluator) };
 }
 
-export function clipFromProject(project: Project, fps: number = project.fps): MotionClip {
-  return { fps, frames: sampleProject(project, fps).map((f) => f.pose) };
+export function clipFromProject(project: Project, fps: number = project.fps, options: EvaluatorOptions = {}): MotionClip {
+  return { fps, frames: sampleProject(project, fps, options).map((f) => f.pose) };
 }
 
 /** A new project of a figure of `stature` with one key per track and frame of `clip`. */
