@@ -169,7 +169,7 @@ describe("interpolation modes", () => {
           const onLine = new Float64Array(3);
           for (const t of sampleTimes(1, 40)) {
             evaluate(animation, t, out, ev);
-            expect(ev.status.right).toBe(t < 1 ? "ok" : "fk"); // the last key is placed by its angles
+            expect(ev.status.right).toBe("ok"); // with avoidance (the default) the last key too is placed by its IK
             linePoint(onLine, ka.arm!.target, kb.arm!.target, ease(easing, t));
             expect(distance3(articulatorWorld(rig, out, rightIndexTip), onLine)).toBeLessThan(1e-9);
           }
@@ -223,7 +223,8 @@ describe("interpolation modes", () => {
     keyPose(animation, { part: "rightArm", time: 0, pose: a, interpolation: { rightArm: { mode: "hold" } } });
     keyPose(animation, { part: "rightArm", time: 1, pose: b });
     const out = createPose(model);
-    evaluate(animation, 0.999, out, createEvaluator(model));
+    // Without avoidance: the keyed angles exactly (with it, a held key is placed by its IK, outside the body).
+    evaluate(animation, 0.999, out, createEvaluator(model, { collisions: "ignore" }));
     for (const i of rightArm) expect(out.angles[i]).toBe(a.angles[i]);
   });
 
