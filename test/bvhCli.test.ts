@@ -24,12 +24,13 @@ async function cli(args: string[], input: string | Uint8Array) {
 
 describe("elbowroom export / import", () => {
   it("export --format bvh, then import --format bvh, gives back the project's poses", async () => {
-    const exported = await cli(["export", "--format", "bvh"], projectText);
+    // The random poses go into the body: played without avoidance both ways, so the file carries them as keyed.
+    const exported = await cli(["export", "--format", "bvh", "--collisions", "ignore"], projectText);
     expect(exported.code).toBe(0);
     expect(exported.stdout.toString("utf8")).toMatch(/^HIERARCHY\nROOT Hips/);
     const imported = await cli(["import", "--format=bvh"], exported.stdout);
     expect(imported.code).toBe(0);
-    const frames = clipFromProject(parseProject(imported.stdout.toString("utf8"))).frames;
+    const frames = clipFromProject(parseProject(imported.stdout.toString("utf8")), undefined, { collisions: "ignore" }).frames;
     expect(frames).toHaveLength(clip.frames.length);
     frames.forEach((pose, f) => expect(maxAngleDifference(pose, clip.frames[f])).toBeLessThan(1e-6));
   });
