@@ -100,7 +100,7 @@ describe("collision body view", () => {
 });
 
 describe("timeline: where the body is entered", () => {
-  it("marks the frame of a key that drives the hand into the chest (limits and avoidance off)", async () => {
+  it("marks the frames where playback (avoiding the body) still enters it: a key that drives the hand into the chest (posed with limits and avoidance off)", async () => {
     expect(await page.getByRole("button", { name: "Joint limits" }).getAttribute("aria-pressed")).toBe("false");
     expect(await page.getByRole("button", { name: "Avoid the body" }).getAttribute("aria-pressed")).toBe("false");
     await seekFrame(0);
@@ -116,9 +116,13 @@ describe("timeline: where the body is entered", () => {
     // One run of frames on the way in, ending at the key (the animation ends there); frames 10–15 when measured.
     expect(frames[0]).toBeGreaterThan(0);
     expect(frames).toEqual(Array.from({ length: 16 - frames[0] }, (_, i) => frames[0] + i));
-    // The sampled pose is the one shown at the key: the same deepest depth (91.4 mm when measured), to the 0.1 mm written.
+    // Playback avoids the body (the evaluator's default, whatever the toolbar's posing toggle): the
+    // target is in the chest, so no elevation keeps the hand out and the key plays at the least
+    // deep one — shallower than the pose shown while keying (91.4 mm), by 2.8 mm when measured.
     const depth = Number(await page.locator('.penetration-mark[data-frame="15"]').getAttribute("data-depth"));
-    expect(Math.abs(depth - shown[0].depth)).toBeLessThanOrEqual(0.05 + 1e-9);
+    expect(depth).toBeGreaterThan(2);
+    expect(shown[0].depth - depth).toBeGreaterThan(2.5);
+    expect(shown[0].depth - depth).toBeLessThan(3.1);
     const title = await page.locator('.penetration-mark[data-frame="15"]').getAttribute("title");
     expect(title).toMatch(/^frame 15 .*: right\w+ enters \w+ by \d+\.\d mm$/);
     expect(app.errors).toEqual([]);
