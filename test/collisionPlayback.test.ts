@@ -97,7 +97,7 @@ describe("playback with collision avoidance (the default evaluator: hands includ
           previous = e;
         }
       }),
-      { seed: 167, numRuns: 30 },
+      { seed: 167, numRuns: 30, endOnFailure: true }, // no shrinking: a run costs seconds
     );
     expect(blockedFrames).toBeGreaterThan(1000); // the keyed paths do go through the body
     expect(slides).toBeGreaterThan(0);
