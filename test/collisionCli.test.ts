@@ -42,13 +42,13 @@ describe("CLI: penetrations", () => {
     expect(hit[0].penetrations[0].b).toBe("head");
   });
 
-  it('sample plays with avoidance by default; "collisions": "ignore" plays the keyed elevations into the body (FATHER at 30 fps: 6 frames with a penetration, against 14)', () => {
+  it('sample plays with avoidance by default; "collisions": "ignore" plays the keyed elevations into the body (FATHER at 30 fps: 2 frames with a penetration, against 14)', () => {
     const project = JSON.parse(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8"));
     const hits = (res: Json) => res.frames.filter((f: Json) => f.penetrations.length > 0).length;
     const avoided = run("sample", { project, fps: 30 });
     const ignored = run("sample", { project, fps: 30, collisions: "ignore" });
-    // The 6 left are contact frames: the fingertip resting on the head (reported, not avoided).
-    expect(hits(avoided)).toBe(6);
+    // The 2 left are contact frames: the fingertip resting on the head, its skin offset capped where the finger points a little away (about 1 mm in; reported, not excused, by the CLI).
+    expect(hits(avoided)).toBe(2);
     expect(hits(ignored)).toBe(14);
     expect(run("sample", { project, fps: 30, collisions: "avoid" })).toEqual(avoided);
   });

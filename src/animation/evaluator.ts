@@ -228,7 +228,7 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
 }
 
 /** At most this many solves onto a contact's skin target at a frame, and when it has settled (m). */
-const SKIN_STEPS = 6;
+const SKIN_STEPS = 10;
 const SKIN_TOLERANCE = 1e-13;
 const _skin = vec3();
 /** The previous frame's elevation as the first pass saw it (the later passes of a frame use the same). */
