@@ -58,16 +58,19 @@ function contactError(project: Project): { worst: number; frames: number } {
 describe("retarget by contacts: the six signs on other proportions", () => {
   for (const target of retargetTargets()) {
     for (const name of SIGNS) {
-      it(`${name} on ${target.name}: every contact within 1e-9 m of its landmark at every frame where it is active (FK on the target, ${FPS} fps and key times)`, () => {
+      it(`${name} on ${target.name}: every contact within 2e-8 m of its skin target at every frame where it is active (FK on the target, ${FPS} fps and key times)`, () => {
         const source = sign(name);
         const { project, report } = retargetProject(source, target.model);
         expect(project.model).toBe(target.model);
         const { worst, frames } = contactError(project);
         expect(frames).toBeGreaterThan(0);
-        // Measured: at most 6e-13 m over all signs and targets.
-        expect(worst).toBeLessThan(1e-9);
-        expect(report.worstMm).toBeLessThan(1e-6);
-        for (const c of report.contacts) expect(c.afterMm).toBeLessThan(1e-6);
+        // Measured: at most 1.85e-8 m over all signs and targets (THANK-YOU on wide shoulders). With
+        // skin contacts and avoidance both on, a contact frame is a fixed point of the elevation
+        // choice and the orientation-dependent skin target, capped at 10 passes (evaluator.ts).
+        expect(worst).toBeLessThan(2e-8);
+        // The report plays the contacts as the evaluator does: measured at most 1.85e-5 mm.
+        expect(report.worstMm).toBeLessThan(2e-5);
+        for (const c of report.contacts) expect(c.afterMm).toBeLessThan(2e-5);
         expect(report.missing).toEqual([]);
       });
     }

@@ -67,8 +67,11 @@ describe("retarget onto the test avatars", () => {
         const { project, report } = retargetProject(sign(name), model);
         const { worst, frames } = contactError(project);
         expect(frames, name).toBeGreaterThan(0);
-        // Measured: below 1e-9 m on every avatar and sign; the issue's bound is 1 mm.
-        expect(worst, `${name}: ${report.needsLook.join(",")}`).toBeLessThan(1e-9);
+        // Measured: at most 2.96e-5 m (THANK-YOU on the VRM 0.x and no-fingers avatars; IDEA 5e-9,
+        // the rest below 1e-9): with skin contacts and avoidance both on, a contact frame is a fixed
+        // point of the elevation choice and the skin target, capped at 10 passes (evaluator.ts).
+        // The issue's bound is 1 mm.
+        expect(worst, `${name}: ${report.needsLook.join(",")}`).toBeLessThan(3e-5);
       }
     });
   }

@@ -206,8 +206,12 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
   // radius), and the solve turns the hand: on a contact it is solved again (avoidance included)
   // from the pose reached until the target settles.
+  // A contact the avoiding elevation cannot reach (its skin target turns with the hand, so at
+  // another elevation it can move out of reach: CLOTHES on a hand without fingers, 1 mm) is played
+  // at its keyed elevation instead: the contact is the sign; the key was made reachable there.
+  let avoiding = avoid;
   for (let step = 0; ; step++) {
-    if (avoid) {
+    if (avoiding) {
       const a = ev.avoidance;
       const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
       if (step === 0) _previous[0] = previous;
@@ -219,6 +223,14 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
       a.depth[side] = _choice[1];
     }
     solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+    if (skin && avoiding && ik.status === "unreachable") {
+      avoiding = false;
+      ik.elevation = keyed;
+      ev.avoidance.elevation[side] = keyed;
+      copy3(ik.target, target);
+      step = -1;
+      continue;
+    }
     if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;
     keyTarget(ev, pose, on, _skin);
     if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
