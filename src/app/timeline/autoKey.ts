@@ -19,6 +19,8 @@ import { keyTracksEdit } from "./selectionEdits.ts";
 import type { TimelineState, TimelineValue } from "./timelineState.ts";
 
 const ANGLE_TOLERANCE = 1e-9; // rad: the shown pose is evaluated exactly; any edit moves more
+/** The edits that key parts at the playhead (their labels). */
+const KEYING_EDITS = new Set(["Add key", "Key changed parts", "Auto-key"]);
 const TRACK_WORDS: Record<TrackName, string> = { torso: "torso + head", leftArm: "left arm", rightArm: "right arm", leftHand: "left hand", rightHand: "right hand" };
 
 /** The tracks of `tracks` on which `a` and `b` differ (the torso includes the root placement). */
@@ -58,6 +60,10 @@ export class AutoKey {
       else if (c.kind === "commit") {
         const touched = differingTracks(app, app.store.doc.pose, this.before, trackNames);
         for (const t of touched) this.edited.add(t);
+        // A part keyed at the playhead holds the user's pose in its key: what playback shows of
+        // it may still differ (the elevation avoidance picks when the keyed one is in the body),
+        // which is not an unkeyed change.
+        if (KEYING_EDITS.has(c.label)) for (const t of [...this.edited]) if (this.keyedAtPlayhead(t)) this.edited.delete(t);
         // After the edit's own notice has reached every listener: one undo step of its own.
         if (touched.length > 0 && state.value.autoKey) queueMicrotask(() => this.keyAt(touched, state.value.time, "auto"));
       }
@@ -73,6 +79,12 @@ export class AutoKey {
       copyPose(this.before, app.store.doc.pose);
       this.refresh();
     });
+  }
+
+  private keyedAtPlayhead(track: TrackName): boolean {
+    const { project } = playableProject(this.app.store.doc.project);
+    const half = 0.5 / project.fps, time = this.state.value.time;
+    return project.animation.tracks[track].keys.some((k) => Math.abs(k.time - time) < half);
   }
 
   /** The parts edited since the animation was shown whose pose differs from their keys at the playhead. */
