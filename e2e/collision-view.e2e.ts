@@ -105,11 +105,12 @@ describe("timeline: where the body is entered", () => {
     expect(frames).toEqual(Array.from({ length: 16 - frames[0] }, (_, i) => frames[0] + i));
     // Playback avoids the body (the evaluator's default, whatever the toolbar's posing toggle): the
     // target is in the chest, so no elevation keeps the hand out and the key plays at the least
-    // deep one — shallower than the pose shown while keying (91.4 mm), by 2.8 mm when measured.
+    // deep one — shallower than the pose shown while keying, by 7.9 mm when measured (the hand's and
+    // fingers' capsules as they are since the fingertip caps end on the tip landmarks).
     const depth = Number(await page.locator('.penetration-mark[data-frame="15"]').getAttribute("data-depth"));
     expect(depth).toBeGreaterThan(2);
-    expect(shown[0].depth - depth).toBeGreaterThan(2.5);
-    expect(shown[0].depth - depth).toBeLessThan(3.1);
+    expect(shown[0].depth - depth).toBeGreaterThan(7.6);
+    expect(shown[0].depth - depth).toBeLessThan(8.2);
     const title = await page.locator('.penetration-mark[data-frame="15"]').getAttribute("title");
     expect(title).toMatch(/^frame 15 .*: right\w+ enters \w+ by \d+\.\d mm$/);
     expect(app.errors).toEqual([]);
