@@ -17,7 +17,7 @@ import type { BodyModel } from "../core/bodyModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { type FkData, createFkData } from "../core/forwardKinematics.ts";
 import { slerpQuat } from "../core/math/quat.ts";
-import { type ReadonlyVec3, type Vec3, copy3, distance3, vec3 } from "../core/math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts";
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
@@ -212,7 +212,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
       const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
       if (step === 0) _previous[0] = previous;
       ik.elevation = keyed;
-      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
+      _choice[0] = previous;
+      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, _choice, ev.options.avoidHands ? excused : undefined);
       ik.elevation = _choice[0];
       a.elevation[side] = _choice[0];
       a.time[side] = ev.time;
@@ -221,7 +222,10 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
     if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;
     keyTarget(ev, pose, on, _skin);
-    if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
+    // distance3 written out: settled to 0 it would take Math.hypot's path, which allocates.
+    const dx = _skin[0] - ik.target[0], dy = _skin[1] - ik.target[1], dz = _skin[2] - ik.target[2];
+    const moved = dx * dx + dy * dy + dz * dz;
+    if (moved === 0 || Math.sqrt(moved) <= SKIN_TOLERANCE) break;
     copy3(ik.target, _skin);
   }
   ev.status[side] = ik.status;

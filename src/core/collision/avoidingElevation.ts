@@ -39,7 +39,9 @@ function apart(a: number, b: number): number {
 /**
  * Writes to `out` [elevation (user convention, within π of `ik.elevation`), depth (metres, 0 when
  * outside)] for the solve of `ik` (its target, articulator, wrist and requested elevation).
- * `previous`: the elevation chosen at the previous frame, NaN for none. `excused`: with a number,
+ * `out[0]` on entry: the elevation chosen at the previous frame, NaN for none (read from the array,
+ * not passed as a number: a double crossing this call, which V8 does not inline into the playback
+ * frame, would be boxed on the heap at every frame). `excused`: with a number,
  * the hand's capsules are kept outside too (placed by FK of the solve at the requested elevation),
  * all but that one (a capsule index: the one resting on a contact; −1 for none); without, only the
  * upper arm and forearm. Leaves `ik` and the pose's angles untouched. Allocation-free.
@@ -51,10 +53,10 @@ export function avoidingElevation(
   data: FkData,
   ik: ArmIk,
   collision: CollisionModel,
-  previous: number,
   out: Float64Array,
   excused?: number,
 ): Float64Array {
+  const previous = out[0];
   feasibleDeltaArcs(model, chain, pose, data, ik, limitModelOf(model), _family, _limits);
   let hand: HandCheck | null = null;
   if (excused !== undefined) {

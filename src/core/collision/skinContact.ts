@@ -96,11 +96,25 @@ export function articulatorCapsule(collision: CollisionModel, side: Side, articu
  * gives the bound, `radius`.
  */
 export function capsuleSkinOffset(a: ReadonlyVec3, b: ReadonlyVec3, radius: number, p: ReadonlyVec3, u: ReadonlyVec3): number {
+  _radius[0] = radius;
+  skinOffsetInto(a, b, p, u);
+  return _offset[0];
+}
+
+// The playback frame reaches the skin offset at every contact frame through calls V8 does not
+// inline (the callers are large), and doubles crossing such calls are boxed on the heap: the
+// radius goes in and the offset comes out through these arrays, so the frame allocates nothing.
+const _radius = new Float64Array(1);
+const _offset = new Float64Array(1);
+
+/** `capsuleSkinOffset` with the radius read from `_radius[0]`, written to `_offset[0]`. */
+function skinOffsetInto(a: ReadonlyVec3, b: ReadonlyVec3, p: ReadonlyVec3, u: ReadonlyVec3): void {
+  const radius = _radius[0];
   const ua = u[0] * (a[0] - p[0]) + u[1] * (a[1] - p[1]) + u[2] * (a[2] - p[2]);
   const ub = u[0] * (b[0] - p[0]) + u[1] * (b[1] - p[1]) + u[2] * (b[2] - p[2]);
   const s = radius + Math.max(ua, ub);
-  if (!Number.isFinite(s)) return radius > 0 && radius < Infinity ? radius : 0;
-  return s <= 0 ? 0 : s < radius ? s : radius;
+  if (!Number.isFinite(s)) _offset[0] = radius > 0 && radius < Infinity ? radius : 0;
+  else _offset[0] = s <= 0 ? 0 : s < radius ? s : radius;
 }
 
 const _u = new Float64Array(3);
@@ -112,14 +126,24 @@ const _u = new Float64Array(3);
  * 0 when its joint has no hand capsule.
  */
 export function articulatorSkinOffset(data: FkData, collision: CollisionModel, side: Side, articulator: Articulator, normal: ReadonlyVec3): number {
+  articulatorSkinOffsetInto(data, collision, side, articulator, normal);
+  return _offset[0];
+}
+
+/** `articulatorSkinOffset`, written to `_offset[0]` (see `_offset`). */
+function articulatorSkinOffsetInto(data: FkData, collision: CollisionModel, side: Side, articulator: Articulator, normal: ReadonlyVec3): void {
   const i = deepestHandCapsule(collision, side, articulator);
-  if (i < 0) return 0;
+  if (i < 0) {
+    _offset[0] = 0;
+    return;
+  }
   const c = collision.capsules[i];
   _u[0] = -normal[0];
   _u[1] = -normal[1];
   _u[2] = -normal[2];
   rotateVec3Inverse(_u, data.worldRotation[c.joint], _u);
-  return capsuleSkinOffset(c.a, c.b, c.radius, articulator.offset, _u);
+  _radius[0] = c.radius;
+  skinOffsetInto(c.a, c.b, articulator.offset, _u);
 }
 
 const placements = new WeakMap<CollisionModel, CapsulePlacement>();
@@ -185,7 +209,8 @@ export function skinContactTarget(
   _normal[1] = ny;
   _normal[2] = nz;
   updateJointPath(model, pose, data, collision.arms[side].joints);
-  const skin = articulatorSkinOffset(data, collision, side, articulator, _normal);
+  articulatorSkinOffsetInto(data, collision, side, articulator, _normal);
+  const skin = _offset[0];
   // A body point inside the model is pushed out to the capsule's surface; a point of the other hand
   // is the skin itself (the palm capsule is round in section, up to 2 cm off a flat palm): only its
   // normal comes from the capsule.
