@@ -3,6 +3,10 @@ import { describe, expect, it } from "vitest";
 import { commands } from "../src/cli/commands/index.ts";
 import { RequestError } from "../src/cli/requestError.ts";
 import { playbackCollisionsOption } from "../src/cli/playbackCollisions.ts";
+import { createFkData, forwardKinematics } from "../src/core/index.ts";
+import { collisionModelOf, penetrations } from "../src/core/collision/index.ts";
+import { parseProject } from "../src/formats/projectDocument.ts";
+import { sampleProject } from "../src/formats/sampleProject.ts";
 
 type Json = Record<string, unknown> & { [key: string]: any }; // eslint-disable-line @typescript-eslint/no-explicit-any
 const run = (name: string, request: unknown): Json => commands[name].run(JSON.parse(JSON.stringify(request))) as Json;
@@ -34,23 +38,48 @@ describe("CLI: penetrations", () => {
     expect(() => run("solve", { arm: "right", articulator: "rightIndexTip", target: [0, 1, 0], collisions: "dodge" })).toThrow(/^collisions: /);
   });
 
-  it("sample reports penetrations per frame (FOOD's fingertips on the lips)", () => {
+  it('sample reports penetrations per frame (FOOD with "collisions": "ignore": the middle finger 0.869 mm into the head at 2 frames; none with avoidance)', () => {
     const project = JSON.parse(readFileSync(new URL("../examples/signs/food.json", import.meta.url), "utf8"));
-    const res = run("sample", { project, fps: 30 });
-    const hit = res.frames.filter((f: Json) => f.penetrations.length > 0);
-    expect(hit.length).toBeGreaterThan(0);
-    expect(hit[0].penetrations[0].b).toBe("head");
+    const hit = run("sample", { project, fps: 30, collisions: "ignore" }).frames.filter((f: Json) => f.penetrations.length > 0);
+    expect(hit.length).toBe(2);
+    for (const f of hit) {
+      expect(f.penetrations.length).toBe(1);
+      expect(f.penetrations[0]).toMatchObject({ a: "rightMiddleIntermediate", b: "head" });
+      expect(f.penetrations[0].depth).toBeCloseTo(0.869, 3);
+    }
+    expect(run("sample", { project, fps: 30 }).frames.filter((f: Json) => f.penetrations.length > 0).length).toBe(0);
   });
 
-  it('sample plays with avoidance by default; "collisions": "ignore" plays the keyed elevations into the body (FATHER at 30 fps: 2 frames with a penetration, against 14)', () => {
+  it('sample plays with avoidance by default; "collisions": "ignore" plays the keyed elevations into the body (FATHER at 30 fps: no frame with a penetration, against 14)', () => {
     const project = JSON.parse(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8"));
     const hits = (res: Json) => res.frames.filter((f: Json) => f.penetrations.length > 0).length;
     const avoided = run("sample", { project, fps: 30 });
     const ignored = run("sample", { project, fps: 30, collisions: "ignore" });
-    // The 2 left are contact frames: the fingertip resting on the head, its skin offset capped where the finger points a little away (about 1 mm in; reported, not excused, by the CLI).
-    expect(hits(avoided)).toBe(2);
+    expect(hits(avoided)).toBe(0);
     expect(hits(ignored)).toBe(14);
     expect(run("sample", { project, fps: 30, collisions: "avoid" })).toEqual(avoided);
+  });
+
+  it("sample excuses the hand capsule resting on a contact, as the timeline marks do (FATHER at 30 fps: the thumb tip on the forehead, 0.191 mm in at 2 contact frames, is not reported)", () => {
+    const project = parseProject(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8"));
+    const fk = createFkData(project.model);
+    const frames = sampleProject(project, 30);
+    const tip = collisionModelOf(project.model).capsules.findIndex((c) => c.name === "rightThumbDistal");
+    let unexcused = 0, deepest = 0, onContact = 0;
+    for (const frame of frames) {
+      forwardKinematics(project.model, frame.pose, fk);
+      const all = penetrations(project.model, frame.pose, fk);
+      if (all.length > 0) unexcused++;
+      deepest = Math.max(deepest, all[0]?.depth ?? 0);
+      if (frame.resting.length > 0) onContact++;
+      expect(penetrations(project.model, frame.pose, fk, undefined, frame.resting)).toEqual([]);
+    }
+    expect(unexcused).toBe(2);
+    expect(deepest).toBeCloseTo(0.191, 3);
+    expect(onContact).toBe(2);
+    expect(frames.find((f) => f.resting.length > 0)!.resting).toEqual([tip]);
+    const reported = run("sample", { project: JSON.parse(readFileSync(new URL("../examples/signs/father.json", import.meta.url), "utf8")), fps: 30 });
+    expect(reported.frames.every((f: Json) => f.penetrations.length === 0)).toBe(true);
   });
 
   it("sample and export reject an unknown collisions mode, and --collisions an unknown value, in one line naming the field", () => {

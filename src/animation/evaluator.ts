@@ -215,9 +215,17 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
       _choice[0] = previous;
       avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, _choice, ev.options.avoidHands ? excused : undefined);
       ik.elevation = _choice[0];
-      a.elevation[side] = _choice[0];
-      a.time[side] = ev.time;
-      a.depth[side] = _choice[1];
+      // Named stores, not [side]: a keyed store seeing both names goes generic, and a double
+      // handed to the generic store is boxed on the heap at every frame.
+      if (side === "left") {
+        a.elevation.left = _choice[0];
+        a.time.left = ev.time;
+        a.depth.left = _choice[1];
+      } else {
+        a.elevation.right = _choice[0];
+        a.time.right = ev.time;
+        a.depth.right = _choice[1];
+      }
     }
     solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
     if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;

@@ -13,6 +13,12 @@ export interface Frame {
   /** Seconds: frame index / fps. */
   readonly time: number;
   readonly pose: Pose;
+  /**
+   * The hand capsules resting on a contact at this frame (indices into the body's collision model,
+   * `evaluator.avoidance.excused`): a penetration report of the frame leaves them out against the
+   * body, as the timeline's marks do. Empty when no hand is on a contact.
+   */
+  readonly resting: readonly number[];
 }
 
 /**
@@ -32,7 +38,9 @@ export function sampleAnimation(animation: Animation, fps: number, duration: num
   const frames: Frame[] = [];
   for (let i = 0; i < count; i++) {
     const time = i / fps;
-    frames.push({ time, pose: evaluate(animation, time, createPose(animation.model), evaluator) });
+    const pose = evaluate(animation, time, createPose(animation.model), evaluator);
+    const { left, right } = evaluator.avoidance.excused;
+    frames.push({ time, pose, resting: [left, right].filter((i) => i >= 0) });
   }
   return frames;
 }

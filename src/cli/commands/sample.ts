@@ -42,9 +42,9 @@ export const sampleCommand: Command = {
     assertFrameCount(count, INPUT_BOUNDS.sampleFrames, req.fps === undefined ? "project" : "fps", `the sampling (${(count - 1) / rate} s at ${rate} fps)`);
     const fk = createFkData(project.model);
     const face = faceKeyCount(project.face) > 0 ? createFaceSampler(project) : null;
-    const frames = sampleProject(project, req.fps, playbackOptions(req.collisions)).map(({ time, pose }) => {
+    const frames = sampleProject(project, req.fps, playbackOptions(req.collisions)).map(({ time, pose, resting }) => {
       forwardKinematics(project.model, pose, fk);
-      const body = { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk) };
+      const body = { time, positions: positionsJson(project.model, fk), landmarks: landmarksJson(project.model, fk), penetrations: penetrationsJson(project.model, pose, fk, resting) };
       if (!face) return body;
       const { expressions, gaze } = face(time);
       return { ...body, expressions, gaze };

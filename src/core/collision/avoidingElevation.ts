@@ -73,11 +73,14 @@ export function avoidingElevation(
     return out;
   }
   const prev = Number.isFinite(previous) ? -previous : Number.NaN;
+  // wrapFrom written out below: this function is too large for V8 to inline it, and each call
+  // would box its two doubles and its result on the heap (48 bytes a frame).
   // The free arc holding the previous frame's choice: the side of the body the arm is on.
   let side = -1;
   if (!Number.isNaN(prev)) {
     for (let k = 0; k < _free.count; k++) {
-      if (wrapFrom(prev, _free.start[k]) <= _free.length[k]) {
+      const r = (prev - _free.start[k]) % TURN;
+      if ((r < 0 ? r + TURN : r) <= _free.length[k]) {
         side = k;
         break;
       }
@@ -88,7 +91,8 @@ export function avoidingElevation(
     // Stay on that side while it is free: the request if it lies in that arc, else the arc's end
     // nearer to it — never across the body to another arc, even one holding the request.
     const start = _free.start[side], length = _free.length[side];
-    const into = wrapFrom(requested, start);
+    const r = (requested - start) % TURN;
+    const into = r < 0 ? r + TURN : r;
     if (into <= length) {
       out[0] = ik.elevation;
       out[1] = 0;
@@ -100,13 +104,15 @@ export function avoidingElevation(
     let back = Infinity, ahead = Infinity;
     for (let k = 0; k < _free.count; k++) {
       const start = _free.start[k], length = _free.length[k];
-      if (wrapFrom(requested, start) <= length) {
+      const r = (requested - start) % TURN;
+      if ((r < 0 ? r + TURN : r) <= length) {
         out[0] = ik.elevation;
         out[1] = 0;
         return out;
       }
-      back = Math.min(back, wrapFrom(requested, start + length));
-      ahead = Math.min(ahead, wrapFrom(start, requested));
+      const rb = (requested - (start + length)) % TURN, ra = (start - requested) % TURN;
+      back = Math.min(back, rb < 0 ? rb + TURN : rb);
+      ahead = Math.min(ahead, ra < 0 ? ra + TURN : ra);
     }
     const low = requested - back, high = requested + ahead;
     // The previous choice is in the body now (its side closed) or there is none: the end nearer to
