@@ -27,7 +27,7 @@ import { avoidingElevation } from "../core/collision/avoidingElevation.ts";
 import { articulatorCapsule } from "../core/collision/skinContact.ts";
 import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
-import { catmullRomPoint, linePoint } from "./pathCurve.ts";
+import { catmullRomPointAt, linePointAt } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
 import { FieldError } from "../core/fieldError.ts";
 import { keyIndexAt } from "./keyTimes.ts";
@@ -84,6 +84,23 @@ export interface EvaluatorOptions {
   readonly avoidHands?: boolean;
 }
 
+/**
+ * A number per arm, written at every frame. A class, not a `{ left, right }` literal: literals of
+ * that shape share V8's hidden class with `chains`, `ik` and `status`, which hold objects and
+ * strings, so the fields would be stored tagged and every double written would be boxed on the
+ * heap; the class keeps its own, with unboxed double fields.
+ */
+class SideNumbers {
+  // `declare`: no class-field initialisers, which would set the fields to undefined before the
+  // constructor's numbers and so make them tagged again.
+  declare left: number;
+  declare right: number;
+  constructor(value: number) {
+    this.left = value;
+    this.right = value;
+  }
+}
+
 /** Frames closer than this (seconds) count as consecutive for the avoidance's continuity. */
 const CONSECUTIVE = 0.1;
 
@@ -111,7 +128,7 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     before: vec3(),
     after: vec3(),
     options: { ...options, collisions: options.collisions ?? "avoid", avoidHands: options.avoidHands ?? true },
-    avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 }, excused: { left: -1, right: -1 } },
+    avoidance: { elevation: new SideNumbers(Number.NaN), time: new SideNumbers(Number.NaN), depth: new SideNumbers(0), excused: { left: -1, right: -1 } },
     time: 0,
   };
 }
@@ -284,9 +301,9 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     if (a.interpolation.curve === "spline" && !pinned) {
       const before = i > 0 ? keyTarget(ev, pose, keys[i - 1], ev.before) : null;
       const after = i + 2 < keys.length ? keyTarget(ev, pose, keys[i + 2], ev.after) : null;
-      catmullRomPoint(target, before, ev.pointA, ev.pointB, after, s);
+      catmullRomPointAt(target, before, ev.pointA, ev.pointB, after, _s);
     } else {
-      linePoint(target, ev.pointA, ev.pointB, s);
+      linePointAt(target, ev.pointA, ev.pointB, _s);
     }
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);

@@ -11,6 +11,18 @@ import { type ReadonlyVec3, type Vec3, copy3 } from "../core/math/vec3.ts";
 const COINCIDENT = 1e-12;
 
 export function linePoint(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3, s: number): Vec3 {
+  _param[0] = s;
+  return linePointAt(out, a, b, _param);
+}
+
+// The playback frame calls these every frame from functions too large for V8 to inline them
+// into, and a double passed to such a call is boxed on the heap: the evaluator hands the segment
+// parameter over in a Float64Array (`parameter[0]`) instead.
+const _param = new Float64Array(1);
+
+/** `linePoint` with s = `parameter[0]`. */
+export function linePointAt(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3, parameter: Float64Array): Vec3 {
+  const s = parameter[0];
   if (s <= 0) return copy3(out, a);
   if (s >= 1) return copy3(out, b);
   out[0] = a[0] + (b[0] - a[0]) * s;
@@ -41,6 +53,13 @@ function reflect(out: Vec3, a: ReadonlyVec3, b: ReadonlyVec3): Vec3 {
  * at an end of the path: the reflection of the other end is used).
  */
 export function catmullRomPoint(out: Vec3, p0: ReadonlyVec3 | null, p1: ReadonlyVec3, p2: ReadonlyVec3, p3: ReadonlyVec3 | null, s: number): Vec3 {
+  _param[0] = s;
+  return catmullRomPointAt(out, p0, p1, p2, p3, _param);
+}
+
+/** `catmullRomPoint` with s = `parameter[0]` (see `linePointAt`). */
+export function catmullRomPointAt(out: Vec3, p0: ReadonlyVec3 | null, p1: ReadonlyVec3, p2: ReadonlyVec3, p3: ReadonlyVec3 | null, parameter: Float64Array): Vec3 {
+  const s = parameter[0];
   if (s <= 0) return copy3(out, p1);
   if (s >= 1) return copy3(out, p2);
   const d12 = distance(p1, p2);

@@ -180,7 +180,7 @@ export function alignRotation(a0: ReadonlyVec3, ik: ArmIk, out: Quat): Quat {
 export function alignRotationScaled(a0: Float64Array, ik: ArmIk, out: Quat): Quat {
   const ax = a0[0], ay = a0[1], az = a0[2], len = a0[3];
   const hh = ay * ay + az * az;
-  const h = hh > 1e-280 && hh < 1e280 ? Math.sqrt(hh) : Math.hypot(ay, az); // hypot2, written out
+  const h = hh > 1e-280 && hh < 1e280 ? Math.sqrt(hh) : ay === 0 && az === 0 ? 0 : Math.hypot(ay, az); // hypot2, written out
   let xs: number, xw: number;
   if (h > TINY) {
     ik.phiS = Math.atan2(-az, ay);
@@ -235,7 +235,7 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     // (cos θa/2 ≥ 0 as rotationZQuat gives it for θa ∈ (−π, π]; the second form has no
     // cancellation near θa = ±π). At the pole (ρ ≤ TINY·d) θa keeps its previous value.
     const rr = tx * tx + ty * ty;
-    const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(tx, ty); // hypot2, written out
+    const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : tx === 0 && ty === 0 ? 0 : Math.hypot(tx, ty); // hypot2, written out
     ik.phiA = Math.atan2(tz, rho);
     let zs: number, zw: number;
     if (rho > TINY * d) {
@@ -256,7 +256,7 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     // multiplyQuat(R_z, R_x) of (0, 0, zs, zw) and (xs, 0, 0, xw)
     const qx = zw * xs, qy = zs * xs, qz = zs * xw, qw = zw * xw;
     const nn = qx * qx + qy * qy + qz * qz + qw * qw;
-    const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : Math.hypot(qx, qy, qz, qw);
+    const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : qx === 0 && qy === 0 && qz === 0 && qw === 0 ? 0 : Math.hypot(qx, qy, qz, qw);
     out[0] = qx / n;
     out[1] = qy / n;
     out[2] = qz / n;
@@ -283,11 +283,11 @@ export function aimRotationScaled(t: Float64Array, ik: ArmIk, out: Quat): Quat {
     w = s2;
   }
   const rr = tx * tx + ty * ty;
-  const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(tx, ty); // hypot2, written out
+  const rho = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : tx === 0 && ty === 0 ? 0 : Math.hypot(tx, ty); // hypot2, written out
   ik.phiA = Math.atan2(tz, rho);
   if (rho > TINY * d) ik.thetaA = Math.atan2(-tx, ty);
   const nn = x * x + z * z + w * w;
-  const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : Math.hypot(x, z, w); // hypot3, written out
+  const n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : x === 0 && z === 0 && w === 0 ? 0 : Math.hypot(x, z, w); // hypot3, written out
   out[0] = x / n;
   out[1] = 0;
   out[2] = z / n;

@@ -138,7 +138,7 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
   // when V8 does not inline it, boxes the double on the heap — the solve allocates nothing.)
   const t0 = _t[0], t1 = _t[1], t2 = _t[2];
   const dd = t0 * t0 + t1 * t1 + t2 * t2;
-  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(t0, t1, t2);
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : t0 === 0 && t1 === 0 && t2 === 0 ? 0 : Math.hypot(t0, t1, t2);
   _t[3] = d;
 
   forearmVectorPosed(model, chain, pose, data, ik, _b);

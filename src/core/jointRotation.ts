@@ -40,7 +40,8 @@ export function jointRotation(out: Quat, joint: JointDef, angles: ArrayLike<numb
     const vx = s0 * a0[0] + s1 * a1[0], vy = s0 * a0[1] + s1 * a1[1], vz = s0 * a0[2] + s1 * a1[2];
     // fromRotationVector: sin(h)/angle, written so that it stays exact as angle → 0.
     const ss = vx * vx + vy * vy + vz * vz;
-    const angle = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : Math.hypot(vx, vy, vz);
+    // (All zero — a joint at rest: +0, as Math.hypot gives, without that allocating call.)
+    const angle = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : vx === 0 && vy === 0 && vz === 0 ? 0 : Math.hypot(vx, vy, vz);
     const h = 0.5 * angle;
     const k = angle > 1e-8 ? Math.sin(h) / angle : 0.5 - (angle * angle) / 48;
     ox = vx * k;
@@ -103,7 +104,7 @@ export function swingTwistAngles(out: Float64Array | number[], joint: JointDef, 
   const sy = w * vy - pw * ty - p * cy;
   const sz = w * vz - pw * tz - p * cz;
   const ss = sx * sx + sy * sy + sz * sz;
-  const sn = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : Math.hypot(sx, sy, sz); // hypot3, written out
+  const sn = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : sx === 0 && sy === 0 && sz === 0 ? 0 : Math.hypot(sx, sy, sz); // hypot3, written out
   const k = sn > 0 ? (2 * Math.atan2(sn, m2)) / sn : 0;
   out[outOffset] = k * (sx * a0[0] + sy * a0[1] + sz * a0[2]);
   out[outOffset + 1] = k * (sx * a1[0] + sy * a1[1] + sz * a1[2]);

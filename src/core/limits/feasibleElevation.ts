@@ -142,7 +142,7 @@ export function feasibleDeltaArcs(
   // double passed to or returned from a call V8 does not inline is boxed on the heap.)
   const t0 = _t[0], t1 = _t[1], t2 = _t[2];
   const dd = t0 * t0 + t1 * t1 + t2 * t2;
-  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(t0, t1, t2);
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : t0 === 0 && t1 === 0 && t2 === 0 ? 0 : Math.hypot(t0, t1, t2);
   // The forearm vector reads the wrist from the pose: put the requested wrist there for the
   // call, as the solve does, and give the pose back its own.
   const own0 = pose.angles[wristOffset], own1 = pose.angles[wristOffset + 1], own2 = pose.angles[wristOffset + 2];
