@@ -67,7 +67,7 @@ export function recoverArm(model: BodyModel, chain: ArmChain, pose: Pose, data: 
   _a0[2] = a0z;
   // |t| = |M·A0| = |A0|: one square root for both.
   const dd = bx * bx + a0y * a0y + a0z * a0z;
-  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : bx === 0 && a0y === 0 && a0z === 0 ? 0 : Math.hypot(bx, a0y, a0z); // hypot3, written out: no boxed doubles
+  const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : Math.hypot(bx, a0y, a0z); // hypot3, written out: no boxed doubles
   _a0[3] = d;
   alignRotationScaled(_a0, ik, _rs);
 

@@ -97,7 +97,7 @@ const _cosArc = new Float64Array(2);
 export function intersectCosineConditionIn(set: ArcSet, abc: Float64Array): ArcSet {
   const A = abc[0], B = abc[1], C = abc[2];
   const rr = A * A + B * B;
-  const R = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : A === 0 && B === 0 ? 0 : Math.hypot(A, B); // hypot2, written out
+  const R = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : Math.hypot(A, B); // hypot2, written out
   if (C <= -R) return set; // holds everywhere (also A = B = 0 with C ≤ 0)
   if (C > R) {
     set.count = 0;
