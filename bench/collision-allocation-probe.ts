@@ -59,10 +59,16 @@ const evaluator = createEvaluator(clothes.model, { collisions: "avoid", skinCont
 const pose = createPose(clothes.model);
 const end = animationDuration(clothes);
 const times = Float64Array.from({ length: 1024 }, (_, i) => (end * i) / 1023);
+// The same times as numbers already on the heap (a tagged array: the {} keeps its elements
+// tagged), as the app's clock hands them over: read from the Float64Array above, each time is
+// boxed by this loop itself (16 bytes) to cross the call into `evaluate`, before the frame begins.
+const heapTimes: number[] = Array.from(times);
+(heapTimes as unknown[]).push({});
 
 const rows: [string, number][] = [
   ["feasibleElevationOutside (near the body, limits)", bytesPerCall(intervals(plain))],
   ["feasibleElevationOutside (… with hands)", bytesPerCall(intervals(withHands))],
   ["evaluate, avoidance on, both arms path, hands on (CLOTHES)", bytesPerCall((i) => evaluate(clothes, times[i & 1023], pose, evaluator))],
+  ["… the time already a heap number (the frame's own bytes)", bytesPerCall((i) => evaluate(clothes, heapTimes[i & 1023], pose, evaluator))],
 ];
 for (const [name, bytes] of rows) console.log(`${name.padEnd(60)} ${bytes.toFixed(1)} bytes/call`);
