@@ -17,7 +17,7 @@ import type { BodyModel } from "../core/bodyModel.ts";
 import type { Side } from "../core/boneNames.ts";
 import { type FkData, createFkData } from "../core/forwardKinematics.ts";
 import { slerpQuat } from "../core/math/quat.ts";
-import { type ReadonlyVec3, type Vec3, copy3, distance3, vec3 } from "../core/math/vec3.ts";
+import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts";
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
@@ -27,7 +27,7 @@ import { avoidingElevation } from "../core/collision/avoidingElevation.ts";
 import { articulatorCapsule } from "../core/collision/skinContact.ts";
 import { easeInPlace } from "./interpolation.ts";
 import type { Key } from "./key.ts";
-import { catmullRomPoint, linePoint } from "./pathCurve.ts";
+import { catmullRomPointAt, linePointAt } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
 import { FieldError } from "../core/fieldError.ts";
 import { keyIndexAt } from "./keyTimes.ts";
@@ -84,6 +84,23 @@ export interface EvaluatorOptions {
   readonly avoidHands?: boolean;
 }
 
+/**
+ * A number per arm, written at every frame. A class, not a `{ left, right }` literal: literals of
+ * that shape share V8's hidden class with `chains`, `ik` and `status`, which hold objects and
+ * strings, so the fields would be stored tagged and every double written would be boxed on the
+ * heap; the class keeps its own, with unboxed double fields.
+ */
+class SideNumbers {
+  // `declare`: no class-field initialisers, which would set the fields to undefined before the
+  // constructor's numbers and so make them tagged again.
+  declare left: number;
+  declare right: number;
+  constructor(value: number) {
+    this.left = value;
+    this.right = value;
+  }
+}
+
 /** Frames closer than this (seconds) count as consecutive for the avoidance's continuity. */
 const CONSECUTIVE = 0.1;
 
@@ -111,7 +128,7 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     before: vec3(),
     after: vec3(),
     options: { ...options, collisions: options.collisions ?? "avoid", avoidHands: options.avoidHands ?? true },
-    avoidance: { elevation: { left: Number.NaN, right: Number.NaN }, time: { left: Number.NaN, right: Number.NaN }, depth: { left: 0, right: 0 }, excused: { left: -1, right: -1 } },
+    avoidance: { elevation: new SideNumbers(Number.NaN), time: new SideNumbers(Number.NaN), depth: new SideNumbers(0), excused: { left: -1, right: -1 } },
     time: 0,
   };
 }
@@ -216,11 +233,20 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
       const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
       if (step === 0) _previous[0] = previous;
       ik.elevation = keyed;
-      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, previous, _choice, ev.options.avoidHands ? excused : undefined);
+      _choice[0] = previous;
+      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, _choice, ev.options.avoidHands ? excused : undefined);
       ik.elevation = _choice[0];
-      a.elevation[side] = _choice[0];
-      a.time[side] = ev.time;
-      a.depth[side] = _choice[1];
+      // Named stores, not [side]: a keyed store seeing both names goes generic, and a double
+      // handed to the generic store is boxed on the heap at every frame.
+      if (side === "left") {
+        a.elevation.left = _choice[0];
+        a.time.left = ev.time;
+        a.depth.left = _choice[1];
+      } else {
+        a.elevation.right = _choice[0];
+        a.time.right = ev.time;
+        a.depth.right = _choice[1];
+      }
     }
     solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
     if (skin && avoiding && ik.status === "unreachable") {
@@ -233,7 +259,10 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     }
     if (!skin || ik.status !== "ok" || step + 1 >= SKIN_STEPS) break;
     keyTarget(ev, pose, on, _skin);
-    if (distance3(_skin, ik.target) <= SKIN_TOLERANCE) break;
+    // distance3 written out: settled to 0 it would take Math.hypot's path, which allocates.
+    const dx = _skin[0] - ik.target[0], dy = _skin[1] - ik.target[1], dz = _skin[2] - ik.target[2];
+    const moved = dx * dx + dy * dy + dz * dz;
+    if (moved === 0 || Math.sqrt(moved) <= SKIN_TOLERANCE) break;
     copy3(ik.target, _skin);
   }
   ev.status[side] = ik.status;
@@ -284,9 +313,9 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     if (a.interpolation.curve === "spline" && !pinned) {
       const before = i > 0 ? keyTarget(ev, pose, keys[i - 1], ev.before) : null;
       const after = i + 2 < keys.length ? keyTarget(ev, pose, keys[i + 2], ev.after) : null;
-      catmullRomPoint(target, before, ev.pointA, ev.pointB, after, s);
+      catmullRomPointAt(target, before, ev.pointA, ev.pointB, after, _s);
     } else {
-      linePoint(target, ev.pointA, ev.pointB, s);
+      linePointAt(target, ev.pointA, ev.pointB, _s);
     }
     const wrist = ev.ik[side].wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
