@@ -21,7 +21,7 @@ import { type ReadonlyVec3, type Vec3, copy3, vec3 } from "../core/math/vec3.ts"
 import type { Pose } from "../core/pose.ts";
 import type { Animation, Track } from "./animation.ts";
 import { contactPoint, sameContact } from "./contact.ts";
-import { contactTarget } from "./skinContact.ts";
+import { SKIN_TOLERANCE, contactTarget } from "./skinContact.ts";
 import { collisionModelOf } from "../core/collision/bodyCollisionModel.ts";
 import { avoidingElevation } from "../core/collision/avoidingElevation.ts";
 import { articulatorCapsule } from "../core/collision/skinContact.ts";
@@ -252,7 +252,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     if (skin && avoiding && ik.status === "unreachable") {
       avoiding = false;
       ik.elevation = keyed;
-      ev.avoidance.elevation[side] = keyed;
+      if (side === "left") ev.avoidance.elevation.left = keyed;
+      else ev.avoidance.elevation.right = keyed;
       copy3(ik.target, target);
       step = -1;
       continue;
@@ -268,9 +269,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   ev.status[side] = ik.status;
 }
 
-/** At most this many solves onto a contact's skin target at a frame, and when it has settled (m). */
+/** At most this many solves onto a contact's skin target at a frame (settled: SKIN_TOLERANCE, skinContact.ts). */
 const SKIN_STEPS = 10;
-const SKIN_TOLERANCE = 1e-13;
 const _skin = vec3();
 /** The previous frame's elevation as the first pass saw it (the later passes of a frame use the same). */
 const _previous = new Float64Array(1);

@@ -17,9 +17,8 @@ import type { Side } from "../core/boneNames.ts";
 import { createFkData } from "../core/forwardKinematics.ts";
 import { type Pose, clonePose } from "../core/pose.ts";
 import { type Animation, insertKey, newKeyId } from "./animation.ts";
-import { contactTarget } from "./skinContact.ts";
+import { contactTarget, settleOnSkin } from "./skinContact.ts";
 import { type Contact, contactPoint } from "./contact.ts";
-import { distance3, vec3 } from "../core/math/vec3.ts";
 import { type Key, createArmKeyIk, createKey } from "./key.ts";
 import { type Interpolation, copyInterpolation } from "./interpolation.ts";
 import { type BodyPart, type TrackName, isArmTrack, sideOfTrack, tracksOfPart } from "./track.ts";
@@ -45,11 +44,6 @@ export interface KeyPoseOptions {
   readonly interpolation?: Partial<Record<TrackName, Partial<Interpolation>>>;
 }
 
-/** At most this many solves onto a contact's skin target while it moves with the hand's orientation. */
-const SKIN_STEPS = 8;
-/** The skin target has settled when a solve moves it by no more than this (m). */
-const SKIN_TOLERANCE = 1e-13;
-const _next = vec3();
 
 /** Adds keys of `options.part` made from `options.pose` (the pose is not changed); returns them. */
 export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
@@ -74,12 +68,12 @@ export function keyPose(animation: Animation, options: KeyPoseOptions): Key[] {
         } else {
           contactTarget(model, pose, fk, settings.contact, articulator, ik.target);
           solveArm(model, chain, pose, fk, ik);
-          for (let step = 1; step < SKIN_STEPS && ik.status === "ok"; step++) {
-            contactTarget(model, pose, fk, settings.contact, articulator, _next);
-            if (distance3(_next, ik.target) <= SKIN_TOLERANCE) break;
-            ik.target.set(_next);
-            solveArm(model, chain, pose, fk, ik);
-          }
+          const contact = settings.contact;
+          settleOnSkin(
+            ik,
+            (out) => contactTarget(model, pose, fk, contact, articulator, out),
+            () => solveArm(model, chain, pose, fk, ik),
+          );
         }
         if (ik.status !== "ok") {
           throw new FieldError(`arms.${side}.contact`, `the ${side} arm cannot reach the contact point (${ik.distance.toFixed(3)} m short)`);

@@ -48,7 +48,7 @@ import { type ArmKeyIk, type Key, createArmKeyIk, createKey } from "./key.ts";
 import { copyInterpolation } from "./interpolation.ts";
 import { type TrackName, sideOfTrack, trackJoints, trackNames } from "./track.ts";
 import { sameContact } from "./contact.ts";
-import { contactTarget } from "./skinContact.ts";
+import { contactTarget, settleOnSkin } from "./skinContact.ts";
 import { FieldError } from "../core/fieldError.ts";
 
 /** A goal error above this needs a look, mm. */
@@ -503,12 +503,12 @@ export function retargetAnimation(source: Animation, target: BodyModel, options:
     solveArm(target, chain, pose, outS.fk, ik);
     if (arm.contact) {
       // The skin target turns with the hand: solved again from the pose reached until it settles (as keying does).
-      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
-        contactTarget(target, pose, outS.fk, arm.contact, arm.articulator, art);
-        if (distance3(art, ik.target) <= 1e-13) break;
-        ik.target.set(art);
-        solveArm(target, chain, pose, outS.fk, ik);
-      }
+      const contact = arm.contact;
+      settleOnSkin(
+        ik,
+        (out) => contactTarget(target, pose, outS.fk, contact, arm.articulator, out),
+        () => solveArm(target, chain, pose, outS.fk, ik),
+      );
       goal.set(ik.target);
     }
     if (ik.status === "unreachable") {

@@ -14,11 +14,12 @@ import { type BodyModel, isInHand } from "../../core/bodyModel.ts";
 import type { Side } from "../../core/boneNames.ts";
 import { type FkData, createFkData, forwardKinematics } from "../../core/forwardKinematics.ts";
 import { rotateVec3 } from "../../core/math/quat.ts";
-import { type Vec3, add3, distance3, vec3 } from "../../core/math/vec3.ts";
+import { type Vec3, add3, vec3 } from "../../core/math/vec3.ts";
 import type { AppDocument, ArticulatorRef, TargetBinding } from "./appDocument.ts";
 import { FieldError } from "../../core/fieldError.ts";
 import { collisionModelOf } from "../../core/collision/bodyCollisionModel.ts";
 import { skinContactTarget } from "../../core/collision/skinContact.ts";
+import { settleOnSkin } from "../../animation/skinContact.ts";
 
 export class Rig {
   /** The FK data, arm chains and IK state of `model`: replaced together when the model is (`useModel`). */
@@ -43,7 +44,6 @@ export class Rig {
   private readonly scratch = vec3();
   /** The solve's options, refreshed per solve: a literal there was an object per pointer move of a drag. */
   private readonly solveOptions: { limits: LimitMode; collisions: CollisionMode } = { limits: "off", collisions: "ignore" };
-  private readonly skin = vec3();
   /**
    * Where the body model comes from (the avatar session: the document's project decides which
    * body is shown). Asked at every evaluate; must return the same object while nothing changed.
@@ -176,12 +176,11 @@ export class Rig {
       const collision = collisionModelOf(this.model);
       skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, ik.target, on);
       this.solve(doc, side);
-      for (let step = 1; step < 8 && ik.status === "ok"; step++) {
-        skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, this.skin, on);
-        if (distance3(this.skin, ik.target) <= 1e-13) break;
-        ik.target.set(this.skin);
-        this.solve(doc, side);
-      }
+      settleOnSkin(
+        ik,
+        (out) => skinContactTarget(this.model, doc.pose, this.fk, collision, this.scratch, side, ik.articulator, out, on),
+        () => this.solve(doc, side),
+      );
     }
     this.evaluate(doc);
   }
