@@ -46,6 +46,11 @@ export const VIEW_KEYS: readonly (readonly [string, string, CameraPreset, string
   ["6", "", "rightHand", "Right hand close-up"],
   ["7", "", "leftHand", "Left hand close-up"],
 ];
+/** How the keys of view `preset` are written ("1", "2 or S"): in the help and the toolbar's tooltips. */
+export function viewKeysText(preset: CameraPreset): string {
+  const [digit, letter] = VIEW_KEYS.find((k) => k[2] === preset)!;
+  return letter ? `${digit} or ${letter.toUpperCase()}` : digit;
+}
 const plain = (e: KeyboardEvent, key: string) => !ctrl(e) && !e.altKey && e.key.toLowerCase() === key;
 
 export function createShortcuts(a: ShortcutActions): Shortcut[] {
@@ -54,7 +59,7 @@ export function createShortcuts(a: ShortcutActions): Shortcut[] {
     { keys: "Ctrl+Shift+Z / Ctrl+Y", description: "Redo", match: (e) => ctrl(e) && ((e.shiftKey && e.key.toLowerCase() === "z") || e.key.toLowerCase() === "y"), run: a.redo },
     { keys: "Esc", description: "Cancel the drag (restores the pose), leave pick mode, close help", match: (e) => e.key === "Escape", run: a.escape },
     ...VIEW_KEYS.map(([digit, letter, preset, label]) => ({
-      keys: letter ? `${digit} or ${letter.toUpperCase()}` : digit,
+      keys: viewKeysText(preset),
       description: `${label} view`,
       match: (e: KeyboardEvent) => plain(e, digit) || (letter !== "" && plain(e, letter)),
       run: () => a.preset(preset),

@@ -8,17 +8,18 @@ import type { DocumentStore } from "../state/documentStore.ts";
 import { copyArm, mirrorPose, resetDocument } from "../state/poseEdits.ts";
 import type { CameraPreset, UiState } from "../state/uiState.ts";
 import { button, el, setAttr } from "./dom.ts";
+import { viewKeysText } from "./shortcuts.ts";
 import { guarded } from "./statusBar.ts";
 
-/** Preset, accessible name, shown label, key. */
-const VIEWS: [CameraPreset, string, string, string][] = [
-  ["front", "Front", "Front", "1"],
-  ["side", "Side", "Side", "2 or S"],
-  ["top", "Top", "Top", "3 or T"],
-  ["perspective", "Perspective", "Persp.", "4 or P"],
-  ["face", "Face", "Face", "5"],
-  ["rightHand", "Right hand", "R hand", "6"],
-  ["leftHand", "Left hand", "L hand", "7"],
+/** Preset, accessible name, shown label (the keys are the shortcuts', `VIEW_KEYS`). */
+const VIEWS: [CameraPreset, string, string][] = [
+  ["front", "Front", "Front"],
+  ["side", "Side", "Side"],
+  ["top", "Top", "Top"],
+  ["perspective", "Perspective", "Persp."],
+  ["face", "Face", "Face"],
+  ["rightHand", "Right hand", "R hand"],
+  ["leftHand", "Left hand", "L hand"],
 ];
 
 /** A button showing `short` whose accessible name is `name`. */
@@ -42,8 +43,8 @@ export class Toolbar {
     actions: { undo(): void; redo(): void; help(): void; preset?(camera: CameraPreset): void },
   ) {
     const views = el("div", { class: "group", role: "group", "aria-label": "Views" });
-    for (const [preset, label, short, key] of VIEWS) {
-      const b = compact(short, label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false", title: `${label} view (${key}); F frames the selection` });
+    for (const [preset, label, short] of VIEWS) {
+      const b = compact(short, label, () => (actions.preset ? actions.preset(preset) : ui.update({ camera: preset, layout: "single" })), { "aria-pressed": "false", title: `${label} view (${viewKeysText(preset)}); F frames the selection` });
       this.viewButtons.set(preset, b);
       views.append(b);
     }
