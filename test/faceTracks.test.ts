@@ -13,6 +13,7 @@ import {
 import {
   type Easing,
   type FaceInterpolationMode,
+  createAnimation,
   createFaceAnimation,
   createFaceEvaluator,
   createFaceFrame,
@@ -25,8 +26,9 @@ import {
   missingExpressions,
   missingExpressionsNotice,
   removeFaceKey,
-  retimeFaceKeys,
+  retimeKeys,
 } from "../src/animation/index.ts";
+import * as animationApi from "../src/animation/index.ts";
 
 const model = createBodyModel();
 const DEG = Math.PI / 180;
@@ -124,17 +126,24 @@ describe("expression tracks", () => {
     expect(frame.weights).toEqual({ cheekPuff: 1, "My Custom Smirk": 0.5, happy: 1 });
   });
 
-  it("retimes keys: passing each other keeps both, landing on a key replaces it, gaze keys too", () => {
+  it("face keys retime through retimeKeys, the one rule: passing each other keeps both, landing on a key is refused naming the track and frame", () => {
+    // The face-only retimeFaceKeys (which let a key landing on another replace it) is gone from
+    // the API: retimeKeys is the one retime, for body and face keys alike.
+    expect(Object.keys(animationApi)).not.toContain("retimeFaceKeys");
     const face = createFaceAnimation();
+    const body = createAnimation(model);
     const a = keyExpression(face, { expression: "aa", time: 0.2, weight: 0.1 }).key;
     const b = keyExpression(face, { expression: "aa", time: 0.4, weight: 0.9 }).key;
     const g = keyGaze(face, { time: 0, target: createGazeTarget(model, { kind: "viewer" }) }).key;
-    retimeFaceKeys(face, [a.id, g.id], 0.3);
+    const g2 = keyGaze(face, { time: 1, target: createGazeTarget(model, { kind: "ahead" }) }).key;
+    expect(retimeKeys(body, face, [a.id, g.id], (t) => t + 0.3)).toBe(2);
     expect(findExpressionTrack(face, "aa")!.keys.map((k) => [k.id, k.time])).toEqual([[b.id, 0.4], [a.id, 0.5]]);
-    expect(face.gaze.map((k) => k.time)).toEqual([0.3]);
-    retimeFaceKeys(face, [a.id], -0.1);
-    expect(findExpressionTrack(face, "aa")!.keys.map((k) => [k.id, k.weight])).toEqual([[a.id, 0.1]]);
-    expect(() => retimeFaceKeys(face, [a.id], Number.NaN)).toThrow("delta: expected seconds");
+    expect(face.gaze.map((k) => [k.id, k.time])).toEqual([[g.id, 0.3], [g2.id, 1]]);
+    const before = structuredClone(face);
+    expect(() => retimeKeys(body, face, [a.id], (t) => t - 0.1, (t) => Math.round(t * 30) / 30, 30)).toThrow(/^keys: two face aa keys would land at 0\.400 s \(frame 12\); nothing moved$/);
+    expect(() => retimeKeys(body, face, [g.id], (t) => t + 0.7, (t) => t, 30)).toThrow(/^keys: two gaze keys would land at 1\.000 s \(frame 30\); nothing moved$/);
+    expect(face).toEqual(before);
+    expect(() => retimeKeys(body, face, [a.id], () => Number.NaN)).toThrow(/^keys: a face aa key would move to NaN s/);
   });
 
   it("keying the same moment replaces; removing the last key removes the track", () => {

@@ -230,33 +230,6 @@ export function removeFaceKey(face: FaceAnimation, id: string): ExpressionKey | 
   return g >= 0 ? face.gaze.splice(g, 1)[0] : undefined;
 }
 
-/**
- * Moves face keys by `delta` seconds (all out first, then all in, so keys passing each other on a
- * track do not replace each other; one landing on another key's time replaces it). Times clip at 0.
- */
-export function retimeFaceKeys(face: FaceAnimation, ids: readonly string[], delta: number, snap: (time: number) => number = (t) => t): void {
-  if (!Number.isFinite(delta)) throw new FieldError(`delta`, `expected seconds, got ${String(delta)}`);
-  const moved: { key: ExpressionKey | GazeKey; track: string | null }[] = [];
-  for (const id of ids) {
-    const track = face.expressions.find((t) => t.keys.some((k) => k.id === id));
-    const key = removeFaceKey(face, id);
-    if (key) moved.push({ key, track: track?.name ?? null });
-  }
-  for (const { key, track } of moved) {
-    const time = snap(Math.max(0, key.time + delta));
-    checkTime(time, "time");
-    if (track === null) insertByTime(face.gaze, { ...(key as GazeKey), time });
-    else {
-      let t = findExpressionTrack(face, track);
-      if (!t) {
-        t = { name: track, keys: [] };
-        face.expressions.push(t);
-      }
-      insertByTime(t.keys, { ...(key as ExpressionKey), time });
-    }
-  }
-}
-
 /** The time of the last face key (0 when there is none). */
 export function faceDuration(face: FaceAnimation): number {
   let end = 0;
