@@ -30,7 +30,7 @@ describe("posing app: load and views", () => {
     });
   }
 
-  it("fits the toolbar on one row at a 1440 × 900 window, every button named in full", async () => {
+  it("fits the header on one row at a 1440 × 900 window, every button named in full", async () => {
     expect(app.page.viewportSize()).toEqual({ width: 1440, height: 900 });
     const buttons = await app.page.getByRole("toolbar", { name: "Tools" }).getByRole("button").evaluateAll((bs) =>
       bs.map((b) => ({ name: b.getAttribute("aria-label") ?? b.textContent ?? "", top: Math.round(b.getBoundingClientRect().top), right: b.getBoundingClientRect().right })),
@@ -42,9 +42,21 @@ describe("posing app: load and views", () => {
       "Undo", "Redo", "Reset", "Mirror L↔R", "Copy L→R", "Copy R→L",
       "Joint limits", "Avoid the body", "Move gizmo", "Rotate gizmo", "Help", "Collision body",
     ]);
-    // The header keeps the brand, the menus and the toolbar on its first row.
-    const top = async (sel: string) => Math.round((await app.page.locator(sel).boundingBox())!.y);
-    expect(Math.abs((await top(".menu-bar")) - (await top(".toolbar")))).toBeLessThanOrEqual(2);
+    // The whole header is one row: the brand, the menus, the toolbar and the animator views
+    // side by side (each child's top within 2 px of the menus'), the last ending inside the
+    // window, and the header no taller than its tallest child plus its 4 px padding and border.
+    const header = await app.page.locator("header.app-header").evaluate((h) => ({
+      height: h.getBoundingClientRect().height,
+      kids: [...h.children].map((c) => ({ cls: c.className, top: c.getBoundingClientRect().top, right: c.getBoundingClientRect().right, height: c.getBoundingClientRect().height })),
+    }));
+    expect(header.kids.map((k) => k.cls)).toEqual(["brand", "menu-bar", "toolbar", "animator-views"]);
+    const menuTop = header.kids[1].top;
+    for (const k of header.kids) expect(Math.abs(k.top + k.height / 2 - (menuTop + header.kids[1].height / 2)), k.cls).toBeLessThanOrEqual(2);
+    expect(Math.max(...header.kids.map((k) => k.right))).toBeLessThanOrEqual(1440 - 10);
+    expect(header.height).toBeLessThanOrEqual(Math.max(...header.kids.map((k) => k.height)) + 9);
+    // The animator views' short labels keep their full accessible names.
+    const views = await app.page.getByRole("group", { name: "Animator views" }).getByRole("button").evaluateAll((bs) => bs.map((b) => b.getAttribute("aria-label") ?? b.textContent ?? ""));
+    expect(views).toEqual(["Onion skins", "Onion skin offsets", "Motion trails"]);
   });
 
   it("draws the figure in both halves of the split Front + Side view", async () => {

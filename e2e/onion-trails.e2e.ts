@@ -43,6 +43,14 @@ async function elbowAnimation(): Promise<void> {
   await settled(page);
 }
 
+/** The onion skin offsets field, in the popover its ▾ button opens (the header keeps one row). */
+async function offsetsField() {
+  await page.getByRole("button", { name: "Onion skin offsets" }).click();
+  const field = page.getByRole("textbox", { name: "onion skin offsets (frames)" });
+  await expect.poll(() => field.isVisible()).toBe(true);
+  return field;
+}
+
 /** Discs of radius r along the segment a→b (page pixels), a disc every r/2. */
 async function along(a: V3, b: V3, r: number): Promise<Disc[]> {
   const pa = await project(a), pb = await project(b);
@@ -61,9 +69,12 @@ describe("onion skins", () => {
     const tip15 = await rightTip();
     expect(Math.hypot(tip15[0] - tip0[0], tip15[1] - tip0[1], tip15[2] - tip0[2])).toBeGreaterThan(0.2);
 
-    const offsets = page.getByRole("textbox", { name: "onion skin offsets (frames)" });
+    const offsets = await offsetsField();
     await offsets.fill("-15");
     await offsets.press("Enter");
+    // Applied: the popover closes and its button's tooltip says the offsets.
+    expect(await offsets.isVisible()).toBe(false);
+    expect(await page.getByRole("button", { name: "Onion skin offsets" }).getAttribute("title")).toBe("Onion skin offsets: -15 frames");
     await grabCanvas(page, "off");
     await page.getByRole("button", { name: "Onion skins" }).click();
     await settled(page);
@@ -113,12 +124,20 @@ describe("onion skins", () => {
   });
 
   it("refuses bad offsets with a message naming the field, keeping the ones it had", async () => {
-    const offsets = page.getByRole("textbox", { name: "onion skin offsets (frames)" });
+    const offsets = await offsetsField();
     await offsets.fill("-1 zero 2");
     await offsets.press("Enter");
     await expect.poll(() => page.locator(".status-bar").textContent()).toContain("onion skin offsets");
     expect(await offsets.inputValue()).toBe("-2 -1 1 2");
     expect((await hook()).onion.offsets).toEqual([-2, -1, 1, 2]);
+    // Refused: the popover stays open on the field; Escape closes it, dropping what was typed.
+    expect(await offsets.isVisible()).toBe(true);
+    await offsets.fill("-3 3");
+    await offsets.press("Escape");
+    expect(await offsets.isVisible()).toBe(false);
+    expect(await page.evaluate(() => document.activeElement?.getAttribute("aria-label"))).toBe("Onion skin offsets");
+    expect((await hook()).onion.offsets).toEqual([-2, -1, 1, 2]);
+    expect(await page.locator(".onion-offsets").inputValue()).toBe("-2 -1 1 2"); // hidden: not in the accessibility tree
   });
 });
 

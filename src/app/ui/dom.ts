@@ -20,6 +20,15 @@ export function button(label: string, onClick: () => void, attrs: Record<string,
   return b;
 }
 
+/**
+ * A button showing a short label (`short`) whose accessible name is the full one (`name`), so the
+ * header fits one row at a 1440 px window while screen readers and tests see "Perspective",
+ * "Onion skins"; give it a `title` that says what it does.
+ */
+export function compactButton(short: string, name: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
+  return button(short, onClick, { "aria-label": name, ...attrs });
+}
+
 /** Formats a number for a field without churning the DOM on rounding noise. */
 export function fixed(value: number, digits: number): string {
   const s = value.toFixed(digits);

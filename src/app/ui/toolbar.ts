@@ -7,7 +7,7 @@
 import type { DocumentStore } from "../state/documentStore.ts";
 import { copyArm, mirrorPose, resetDocument } from "../state/poseEdits.ts";
 import type { CameraPreset, UiState } from "../state/uiState.ts";
-import { button, el, setAttr } from "./dom.ts";
+import { button, compactButton as compact, el, setAttr } from "./dom.ts";
 import { viewKeysText } from "./shortcuts.ts";
 import { guarded } from "./statusBar.ts";
 
@@ -21,11 +21,6 @@ const VIEWS: [CameraPreset, string, string][] = [
   ["rightHand", "Right hand", "R hand"],
   ["leftHand", "Left hand", "L hand"],
 ];
-
-/** A button showing `short` whose accessible name is `name`. */
-function compact(short: string, name: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
-  return button(short, onClick, { "aria-label": name, ...attrs });
-}
 
 export class Toolbar {
   readonly element: HTMLElement;
