@@ -3,6 +3,7 @@
 // side, and the landmarks on the drawn surface. Screenshots in test-results/screenshots/figure-*.
 import { describe, expect, it } from "vitest";
 import { reloadApp, settled, useApp } from "./support/app.ts";
+import { type PageBox, canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
 import { createBodyModel } from "../src/core/index.ts";
 import { collisionModelOf } from "../src/core/collision/index.ts";
 
@@ -39,44 +40,18 @@ async function lookAt(landmark: string, offset: V3): Promise<void> {
   await settled(page());
 }
 
-/** Pixels that differ (any channel by more than 24) between two renders around a change, in the given page box. */
-async function changedPixels(change: string, box: { x0: number; y0: number; x1: number; y1: number }): Promise<{ changed: number; total: number }> {
-  return page().evaluate(
-    async ([change, box]) => {
-      const h = window.__elbowroom!;
-      const canvas = document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement;
-      const rect = canvas.getBoundingClientRect();
-      const scale = canvas.width / rect.width;
-      const grab = async () => {
-        h.timeRender();
-        const img = new Image();
-        img.src = canvas.toDataURL("image/png");
-        await img.decode();
-        const c2 = document.createElement("canvas");
-        c2.width = canvas.width;
-        c2.height = canvas.height;
-        const ctx = c2.getContext("2d")!;
-        ctx.drawImage(img, 0, 0);
-        const x0 = Math.floor((box.x0 - rect.left) * scale), y0 = Math.floor((box.y0 - rect.top) * scale);
-        const w = Math.ceil((box.x1 - box.x0) * scale), hgt = Math.ceil((box.y1 - box.y0) * scale);
-        return ctx.getImageData(x0, y0, w, hgt).data;
-      };
-      const before = await grab();
-      const [name, weight] = (change as string).split("=");
-      h.figure.setMorph(name, Number(weight));
-      const after = await grab();
-      let changed = 0;
-      for (let i = 0; i < before.length; i += 4) {
-        if (Math.abs(before[i] - after[i]) > 24 || Math.abs(before[i + 1] - after[i + 1]) > 24 || Math.abs(before[i + 2] - after[i + 2]) > 24) changed++;
-      }
-      return { changed, total: before.length / 4 };
-    },
-    [change, box] as const,
-  );
+/** Pixels that differ (any channel by more than 24) between two renders around a morph change, in the given page box. */
+async function changedPixels(change: string, box: PageBox): Promise<{ changed: number; total: number }> {
+  await grabCanvas(page(), "morph-before");
+  const [name, weight] = change.split("=");
+  await page().evaluate(([n, w]) => window.__elbowroom!.figure.setMorph(n, Number(w)), [name, weight] as const);
+  await grabCanvas(page(), "morph-after");
+  const c = await canvasChanges(page(), "morph-before", "morph-after", box);
+  return { changed: c.inside, total: c.insideArea };
 }
 
 /** The page box around the face: eyes, brows, mouth and chin projected, with a margin. */
-async function faceBox(): Promise<{ x0: number; y0: number; x1: number; y1: number }> {
+async function faceBox(): Promise<PageBox> {
   return page().evaluate(() => {
     const h = window.__elbowroom!;
     const l = h.landmarks();

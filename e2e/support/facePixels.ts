@@ -1,8 +1,10 @@
 /**
  * Reads the pixels of the figure's face in a view: the box around the projected head landmarks
- * (top of head, chin, temples, nose), padded, from one freshly rendered frame.
+ * (top of head, chin, temples, nose), padded, from one freshly rendered frame (canvasDiff's
+ * grabCanvas reads it back).
  */
 import type { Page } from "playwright-core";
+import { canvasRegion, grabCanvas } from "./canvasDiff.ts";
 
 export interface RegionPixels {
   width: number;
@@ -13,8 +15,9 @@ export interface RegionPixels {
 
 /** Region "face": around the head landmarks; "hips": a box of the same size around the hips (a control). */
 export async function regionPixels(page: Page, view: number, region: "face" | "hips"): Promise<RegionPixels> {
-  return page.evaluate(
-    async ({ view, region }) => {
+  await grabCanvas(page, "face-region");
+  const box = await page.evaluate(
+    ({ view, region }) => {
       const hook = window.__elbowroom!;
       const canvas = document.querySelector("canvas.viewport-canvas") as HTMLCanvasElement;
       const rect = canvas.getBoundingClientRect();
@@ -31,20 +34,11 @@ export async function regionPixels(page: Page, view: number, region: "face" | "h
       const xs = pts.map((p) => (p.x - rect.left) * scale), ys = pts.map((p) => (p.y - rect.top) * scale);
       const x0 = Math.max(0, Math.floor(Math.min(...xs)) - pad), x1 = Math.min(canvas.width, Math.ceil(Math.max(...xs)) + pad);
       const y0 = Math.max(0, Math.floor(Math.min(...ys)) - pad), y1 = Math.min(canvas.height, Math.ceil(Math.max(...ys)) + pad);
-      hook.timeRender();
-      const img = new Image();
-      img.src = canvas.toDataURL("image/png");
-      await img.decode();
-      const c2 = document.createElement("canvas");
-      c2.width = canvas.width;
-      c2.height = canvas.height;
-      const ctx = c2.getContext("2d")!;
-      ctx.drawImage(img, 0, 0);
-      const width = Math.max(1, x1 - x0), height = Math.max(1, y1 - y0);
-      return { width, height, data: Array.from(ctx.getImageData(x0, y0, width, height).data) };
+      return { x: x0, y: y0, width: Math.max(1, x1 - x0), height: Math.max(1, y1 - y0) };
     },
     { view, region },
   );
+  return canvasRegion(page, "face-region", box);
 }
 
 /** Pixels whose colour differs by more than `threshold` in some channel (same-size regions). */
