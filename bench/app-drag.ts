@@ -23,7 +23,7 @@
 //   gives the style and layout time over the same stretch, per frame drawn. (Input sent through
 //   CDP was held for seconds at a time under load on this machine, so the moves are made in the page.)
 import { openApp } from "../e2e/support/app.ts";
-import { installPointerDrag } from "./pointerDrag.ts";
+import { collectGarbage, jsHeapUsed, startTargetDrag } from "./pointerDrag.ts";
 
 const argMoves = process.argv.indexOf("--moves");
 const MOVES = argMoves > 0 ? Number(process.argv[argMoves + 1]) : 3000;
@@ -35,11 +35,7 @@ const app = await openApp({ isolated: true, chromiumArgs: ["--enable-precise-mem
 try {
   const { page } = app;
   await page.getByRole("button", { name: "Front", exact: true }).click();
-  const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  await installPointerDrag(page);
-  await page.evaluate(({ x, y, moves, warmup }) => window.__pointerDrag!.prepare(x, y, moves, warmup, "articulator"), { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP });
+  const p = await startTargetDrag(page, MOVES, WARMUP, "articulator");
   // Paced moves, frames by the browser: one move every ≈8 ms (a 125 Hz mouse) from a timer task.
   const cdp = await page.context().newCDPSession(page);
   await cdp.send("Performance.enable");
@@ -90,8 +86,8 @@ try {
     { count: REAL, x: p.x, y: p.y },
   );
   const m1 = await metric();
-  const heap = () => page.evaluate(() => (performance as unknown as { memory: { usedJSHeapSize: number } }).memory.usedJSHeapSize);
-  await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
+  const heap = () => jsHeapUsed(page);
+  await collectGarbage(page);
   const heap0 = await heap();
   await page.evaluate((warmup) => {
     performance.mark("drag-start");
@@ -100,7 +96,7 @@ try {
   }, WARMUP);
   const heap1 = await heap();
   // The same measurement around an empty task: what reading the heap itself costs.
-  await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
+  await collectGarbage(page);
   const idle0 = await heap();
   await page.evaluate(() => undefined);
   const idle1 = await heap();
@@ -120,7 +116,7 @@ try {
   // after the warm-up still runs the figure's per-joint update in lower tiers (on-stack-replaced
   // code that deoptimises at each loop exit until TurboFan has compiled the whole function), where
   // every double read is boxed: kilobytes per move, once (bench/drag-heap-profile.ts shows where).
-  await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
+  await collectGarbage(page);
   const again0 = await heap();
   await page.evaluate((warmup) => window.__pointerDrag!.time(warmup), WARMUP);
   const again1 = await heap();

@@ -11,7 +11,7 @@
 // calls, no GPU wait; the GPU skinning runs in SwiftShader) is timed apart.
 import { AVATAR_FIXTURES, type AvatarFixtureKey, writeAvatarFile } from "../test/fixtures/avatars.ts";
 import { openApp } from "../e2e/support/app.ts";
-import { installPointerDrag } from "./pointerDrag.ts";
+import { startTargetDrag } from "./pointerDrag.ts";
 
 const arg = (name: string, fallback: string) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -36,11 +36,7 @@ try {
   const openMs = Date.now() - opened;
   const shown = await page.evaluate(() => window.__elbowroom!.avatar.shown());
   if (!shown) throw new Error(`bench: ${fileName} did not open: ${await page.locator(".avatar-message").textContent()}`);
-  const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  await installPointerDrag(page);
-  await page.evaluate(({ x, y, moves, warmup }) => window.__pointerDrag!.prepare(x, y, moves, warmup, "avatarHand"), { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP });
+  await startTargetDrag(page, MOVES, WARMUP, "avatarHand");
   const result = await page.evaluate((warmup) => {
     const drag = window.__pointerDrag!;
     drag.time(warmup);

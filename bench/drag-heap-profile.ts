@@ -5,13 +5,10 @@
 //
 //   npx tsx bench/drag-heap-profile.ts [--moves 2000] [--top 25] [--unminified] [--profile-first]
 //
-// `--unminified` builds the app without minifying (its own folder under the temp dir), so the
-// profile names the app's and three.js's functions.
-import { execFileSync } from "node:child_process";
-import os from "node:os";
-import path from "node:path";
-import { type OpenApp, ROOT, launchBrowser, openApp, serve } from "../e2e/support/app.ts";
-import { installPointerDrag } from "./pointerDrag.ts";
+// `--unminified` builds the app without minifying (openApp's `minify: false`, a build of its own
+// under the temp dir), so the profile names the app's and three.js's functions.
+import { openApp } from "../e2e/support/app.ts";
+import { collectGarbage, jsHeapUsed, startTargetDrag } from "./pointerDrag.ts";
 
 const arg = (name: string, fallback: number) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -29,35 +26,14 @@ interface ProfileNode {
 
 const FLAGS = ["--enable-precise-memory-info", process.env.TRACE_OPT ? "--js-flags=--expose-gc --trace-opt --trace-deopt" : "--js-flags=--expose-gc"];
 
-async function openUnminified(): Promise<OpenApp> {
-  const dir = path.join(os.tmpdir(), "elbowroom-heap-profile-unminified");
-  execFileSync("npx", ["vite", "build", "--mode", "test", "--minify", "false", "--outDir", dir, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
-  const { url, server } = await serve(dir, true);
-  const browser = await launchBrowser(FLAGS);
-  const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
-  const errors: string[] = [];
-  page.on("pageerror", (e) => errors.push(String(e)));
-  await page.goto(url);
-  await page.waitForFunction(() => window.__elbowroom !== undefined && window.__elbowroom.frames() > 0);
-  const close = async () => {
-    await browser.close();
-    await new Promise<void>((resolve) => server.close(() => resolve()));
-  };
-  return { browser, page, url, errors, failedRequests: [], screenshot: (name) => page.screenshot({ path: `${name}.png` }), close };
-}
-
 const profiles: { head: ProfileNode }[] = [];
-const app = process.argv.includes("--unminified") ? await openUnminified() : await openApp({ isolated: true, chromiumArgs: FLAGS });
+const app = await openApp({ isolated: true, chromiumArgs: FLAGS, minify: !process.argv.includes("--unminified") });
 try {
   const { page } = app;
   await page.getByRole("button", { name: "Front", exact: true }).click();
-  const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  await installPointerDrag(page);
-  await page.evaluate(({ x, y, moves, warmup }) => window.__pointerDrag!.prepare(x, y, moves, warmup, "articulator"), { x: p.x, y: p.y, moves: MOVES, warmup: WARMUP });
-  const gc = () => page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
-  const heap = () => page.evaluate(() => (performance as unknown as { memory: { usedJSHeapSize: number } }).memory.usedJSHeapSize);
+  await startTargetDrag(page, MOVES, WARMUP, "articulator");
+  const gc = () => collectGarbage(page);
+  const heap = () => jsHeapUsed(page);
   // Heap growth per move, after a forced GC (separate tasks: Chromium updates performance.memory between them).
   // `--profile-first`: the sampling profile over the first pass instead (after the warm-up only).
   const cdp = await page.context().newCDPSession(page);

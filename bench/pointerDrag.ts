@@ -1,6 +1,7 @@
 /**
  * The synthetic pointer drag shared by the in-browser drag benchmarks (app-drag.ts,
- * avatar-drag.ts): pointermove events on the viewport canvas along one curve around the pressed
+ * avatar-drag.ts, drag-heap-profile.ts), with the press that starts it (`startTargetDrag`) and
+ * the page's GC and heap reading they use: pointermove events on the viewport canvas along one curve around the pressed
  * point (a circle of 25 ± 15 px, 120 moves a turn), a check that the moves really drive the pose,
  * warm-up, and moves dispatched synchronously and timed with performance.now().
  *
@@ -78,4 +79,31 @@ export async function installPointerDrag(page: Page): Promise<void> {
   // tsx names a function's inner closures with its `__name` helper, which the page lacks.
   await page.evaluate("globalThis.__name = (f) => f");
   await page.evaluate(pointerDragInPage);
+}
+
+/**
+ * Presses the mouse on the right arm's IK target where the view shows it, installs the drag and
+ * prepares `moves` moves around that point after `warmup` (checked to move `probe`; the warm-up
+ * dispatched). Returns the pressed point (page pixels); release with `page.mouse.up()`.
+ */
+export async function startTargetDrag(page: Page, moves: number, warmup: number, probe: DragProbe): Promise<{ x: number; y: number }> {
+  const p = await page.evaluate(() => window.__elbowroom!.project(window.__elbowroom!.ik().right.shownTarget));
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await installPointerDrag(page);
+  await page.evaluate(({ x, y, moves, warmup, probe }) => window.__pointerDrag!.prepare(x, y, moves, warmup, probe), { x: p.x, y: p.y, moves, warmup, probe });
+  return p;
+}
+
+/** A full GC in the page (Chromium started with `--js-flags=--expose-gc`). */
+export async function collectGarbage(page: Page): Promise<void> {
+  await page.evaluate(() => (globalThis as unknown as { gc: () => void }).gc());
+}
+
+/**
+ * The page's used JS heap, bytes (`--enable-precise-memory-info`; Chromium updates it between
+ * tasks, so read it in a task of its own).
+ */
+export function jsHeapUsed(page: Page): Promise<number> {
+  return page.evaluate(() => (performance as unknown as { memory: { usedJSHeapSize: number } }).memory.usedJSHeapSize);
 }

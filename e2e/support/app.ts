@@ -50,13 +50,13 @@ function sourceKey(): string {
  * Builds go to a private folder renamed into place, so test runs started side by side never see
  * a half-written build; builds more than an hour old are removed.
  */
-export function buildApp(): string {
-  const name = `elbowroom-e2e-${sourceKey()}`;
+export function buildApp(minify = true): string {
+  const name = `elbowroom-e2e-${sourceKey()}${minify ? "" : "-unminified"}`;
   const dir = path.join(os.tmpdir(), name);
   if (existsSync(path.join(dir, ".built"))) return dir;
   const tmp = `${dir}.${process.pid}.tmp`;
   rmSync(tmp, { recursive: true, force: true });
-  execFileSync("npx", ["vite", "build", "--mode", "test", "--outDir", tmp, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
+  execFileSync("npx", ["vite", "build", "--mode", "test", ...(minify ? [] : ["--minify", "false"]), "--outDir", tmp, "--emptyOutDir", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
   writeFileSync(path.join(tmp, ".built"), new Date().toISOString());
   try {
     renameSync(tmp, dir);
@@ -150,11 +150,13 @@ export interface OpenOptions {
   readonly chromiumArgs?: readonly string[];
   /** Serve with cross-origin isolation (fine-grained timers). */
   readonly isolated?: boolean;
+  /** false: an unminified build, so profiles name the app's and three.js's functions. Default true. */
+  readonly minify?: boolean;
 }
 
 /** Builds if needed, serves, opens the page and waits for the dev hook. */
 export async function openApp(options: OpenOptions = {}): Promise<OpenApp> {
-  const dir = buildApp();
+  const dir = buildApp(options.minify ?? true);
   const { url, server } = await serve(dir, options.isolated);
   const browser = await launchBrowser(options.chromiumArgs);
   const page = await browser.newPage({ viewport: { width: options.width ?? 1440, height: options.height ?? 900 } });
