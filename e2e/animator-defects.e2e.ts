@@ -7,6 +7,7 @@ import { readFileSync } from "node:fs";
 import path from "node:path";
 import { describe, expect, it } from "vitest";
 import { ROOT, settled, useApp } from "./support/app.ts";
+import { scrubTo } from "./support/timeline.ts";
 
 const FOOD = readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8");
 const DEG = Math.PI / 180;
@@ -28,12 +29,6 @@ async function rightElbow(): Promise<number> {
 }
 
 /** Clicks the ruler at `time` seconds (the lanes span 2 s for short animations). */
-async function scrubTo(time: number): Promise<void> {
-  const box = (await page.locator(".timeline-ruler").boundingBox())!;
-  await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
-  await settled(page);
-}
-
 async function openFood(): Promise<void> {
   await page.setInputFiles('input[aria-label="open project file"]', { name: "food.json", mimeType: "application/json", buffer: Buffer.from(FOOD) });
   await page.locator(".open-notice").waitFor({ state: "visible" });
@@ -100,7 +95,7 @@ describe("issue 13 defects", () => {
   });
 
   it('the clock never reads "frame 6 / 0": with no keys it says so', async () => {
-    await scrubTo(0.2);
+    await scrubTo(page, 0.2);
     const text = await clock();
     expect(text).toMatch(/^0\.20 s · frame 6/);
     expect(text).not.toMatch(/\/ 0$/);
@@ -169,29 +164,29 @@ describe("issue 13 defects", () => {
   it("pasting a key shows its pose; Key after it keeps the pasted pose", async () => {
     await page.getByRole("button", { name: "Key", exact: true }).click();
     const rest = await rightElbow();
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await slider("rightLowerArm flexion", 120);
     await page.getByRole("button", { name: "Key", exact: true }).click();
     await page.getByRole("button", { name: "Right arm key at 0.00 s" }).click();
     await page.getByRole("button", { name: "Copy", exact: true }).click();
-    await scrubTo(1);
+    await scrubTo(page, 1);
     expect(await rightElbow()).toBeCloseTo(120 * DEG, 9); // held after the last key
     await page.getByRole("button", { name: "Paste", exact: true }).click();
     await settled(page);
     expect(await rightElbow()).toBe(rest);
     await page.getByRole("button", { name: "Key", exact: true }).click();
-    await scrubTo(0.5);
-    await scrubTo(1);
+    await scrubTo(page, 0.5);
+    await scrubTo(page, 1);
     expect(await rightElbow()).toBe(rest);
   });
 
   it("undo after scrubbing goes back to the frame of the step: the pose shown belongs to the playhead", async () => {
     await page.getByRole("button", { name: "Key", exact: true }).click();
-    await scrubTo(1);
+    await scrubTo(page, 1);
     await slider("rightLowerArm flexion", 90);
     await page.getByRole("button", { name: "Key", exact: true }).click();
     await settled(page);
-    await scrubTo(0);
+    await scrubTo(page, 0);
     await blur();
     await page.keyboard.press("Control+z"); // the key at 1 s
     await settled(page);

@@ -12,6 +12,7 @@ import { createPose } from "../src/core/pose.ts";
 import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
 import { settled, useApp } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
+import { scrubTo } from "./support/timeline.ts";
 
 const files = new Map<AvatarFixtureKey, Buffer>();
 
@@ -258,23 +259,18 @@ describe("face keys on a VRM avatar (three-vrm expressions and look-at)", () => 
     await page.getByRole("button", { name: "Key expression" }).click();
     await settled(page);
   }
-  async function scrubTo(time: number): Promise<void> {
-    const box = (await page.locator(".timeline-ruler").boundingBox())!;
-    await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
-    await settled(page);
-  }
 
   it("expression keys set three-vrm's expression weights as the timeline evaluates them; a gaze key sets its look-at (yaw, pitch negated) and its lookLeft/Right weights; an expression it lacks is named", async () => {
     await page.setInputFiles('input[aria-label="open avatar file"]', { name: "faces.vrm", mimeType: "application/octet-stream", buffer: withVrmFace(await avatarBytes("vrm1")) });
     await page.locator(".avatar-status").waitFor({ state: "visible" });
     await settled(page);
     expect(Object.keys((await hook((h) => h.avatar.vrmFace()))!.weights).sort()).toEqual(["aa", "happy", "lookDown", "lookLeft", "lookRight", "lookUp"]);
-    await scrubTo(0);
+    await scrubTo(page, 0);
     await keyExpression("happy", 0);
     await keyExpression("aa", 1);
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await keyExpression("happy", 1);
-    await scrubTo(0.25);
+    await scrubTo(page, 0.25);
     const { weights } = await faceData();
     expect(weights.happy).toBeGreaterThan(0.05);
     expect(weights.happy).toBeLessThan(0.95);

@@ -5,6 +5,7 @@
 import { describe, expect, it } from "vitest";
 import { settled, useApp } from "./support/app.ts";
 import { canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
+import { seekFrame } from "./support/timeline.ts";
 
 type V3 = [number, number, number];
 
@@ -16,13 +17,6 @@ const joint = async (name: string): Promise<V3> => (await page.evaluate(() => wi
 const view = () => page.evaluate(() => window.__elbowroom!.collisionView());
 const toggle = () => page.getByRole("button", { name: "Collision body", exact: true });
 const marks = () => page.locator(".penetration-mark");
-
-async function seekFrame(frames: number): Promise<void> {
-  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  await page.keyboard.press("Home");
-  for (let i = 0; i < frames; i++) await page.keyboard.press("ArrowRight");
-  await settled(page);
-}
 
 /** Keys the pose, and waits for the marks: they are sampled in idle slices after the edit. */
 async function key(): Promise<void> {
@@ -90,10 +84,10 @@ describe("timeline: where the body is entered", () => {
   it("marks the frames where playback (avoiding the body) still enters it: a key that drives the hand into the chest (posed with limits and avoidance off)", async () => {
     expect(await page.getByRole("button", { name: "Joint limits" }).getAttribute("aria-pressed")).toBe("false");
     expect(await page.getByRole("button", { name: "Avoid the body" }).getAttribute("aria-pressed")).toBe("false");
-    await seekFrame(0);
+    await seekFrame(page, 0);
     await key();
     expect(await marks().count()).toBe(0);
-    await seekFrame(15);
+    await seekFrame(page, 15);
     const sternum = await landmark("sternum");
     await setTarget([sternum[0] - 0.02, sternum[1], sternum[2] - 0.08]);
     const shown = await page.evaluate(() => window.__elbowroom!.penetrations());
@@ -117,9 +111,9 @@ describe("timeline: where the body is entered", () => {
   });
 
   it("shows no mark for a clean animation", async () => {
-    await seekFrame(0);
+    await seekFrame(page, 0);
     await key();
-    await seekFrame(15);
+    await seekFrame(page, 15);
     await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("30");
     await settled(page);
     expect(await page.evaluate(() => window.__elbowroom!.penetrations())).toEqual([]);

@@ -3,6 +3,7 @@
 // shows the stretch where the arm would enter the body.
 import { describe, expect, it } from "vitest";
 import { settled, useApp } from "./support/app.ts";
+import { inIntervals, rightElevation } from "./support/elevations.ts";
 
 const { page } = useApp();
 
@@ -19,8 +20,6 @@ type Penetration = { a: string; b: string; depth: number };
 const report = async (): Promise<Penetration[]> => (await page.evaluate(() => (window.__elbowroom as unknown as { penetrations: () => Penetration[] }).penetrations())) as Penetration[];
 const outside = async (): Promise<[number, number][]> =>
   JSON.parse((await page.getByRole("img", { name: "right elevations outside the body" }).getAttribute("data-intervals")) ?? "null");
-const elevation = async (): Promise<number> => (((await page.evaluate(() => window.__elbowroom!.ik().right.elevation)) as number) * 180) / Math.PI;
-const inside = (set: [number, number][], e: number) => set.some(([a, b]) => e >= a - 1e-6 && e <= b + 1e-6);
 
 describe("posing app: avoiding the body", () => {
   it("keeps the forearm out of the torso for a target behind the back, and the slider shows the excluded stretch", async () => {
@@ -33,18 +32,18 @@ describe("posing app: avoiding the body", () => {
     expect(plain.some((p) => p.a === "rightForearm")).toBe(true);
     const set = await outside();
     expect(set.length).toBeGreaterThan(0);
-    expect(inside(set, -40)).toBe(false); // the excluded stretch covers the requested elevation
+    expect(inIntervals(set, -40)).toBe(false); // the excluded stretch covers the requested elevation
 
     await page.getByRole("button", { name: "Avoid the body" }).click();
     expect(await page.getByRole("button", { name: "Avoid the body" }).getAttribute("aria-pressed")).toBe("true");
     await page.getByRole("slider", { name: "right elbow elevation", exact: true }).fill("-40");
     await settled(page);
     expect(await report()).toEqual([]);
-    const e = await elevation();
-    expect(inside(set, e)).toBe(true);
+    const e = await rightElevation(page);
+    expect(inIntervals(set, e)).toBe(true);
     // Moved to the nearest elevation both outside the body and within the limits: an end of one of the two bars' intervals.
     const limited: [number, number][] = JSON.parse((await page.getByRole("img", { name: "right feasible elevations" }).getAttribute("data-intervals")) ?? "null");
-    expect(inside(limited, e)).toBe(true);
+    expect(inIntervals(limited, e)).toBe(true);
     expect(Math.min(...[...set.flat(), ...limited.flat()].map((end) => Math.abs(end - e)))).toBeLessThan(0.1);
   });
 });

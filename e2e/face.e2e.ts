@@ -5,14 +5,9 @@ import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { reloadApp, settled, useApp } from "./support/app.ts";
 import { changedPixels, regionPixels } from "./support/facePixels.ts";
+import { scrubTo } from "./support/timeline.ts";
 
 const { app, page } = useApp({ reload: "never" });
-
-async function scrubTo(time: number): Promise<void> {
-  const box = (await page.locator(".timeline-ruler").boundingBox())!;
-  await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
-  await settled(page);
-}
 
 async function keyExpression(name: string, weight: number): Promise<void> {
   await page.getByRole("combobox", { name: "expression", exact: true }).fill(name);
@@ -33,10 +28,10 @@ describe("face tracks in the app", () => {
     await reloadApp(page);
     await page.getByRole("button", { name: "Front + Side", exact: true }).click();
     await settled(page);
-    await scrubTo(0);
+    await scrubTo(page, 0);
     await keyExpression("browRaise", 0);
     await keyExpression("mouthRound", 0);
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await keyExpression("browRaise", 1);
     await keyExpression("mouthRound", 1);
     expect(await faceKeys()).toBe(4);
@@ -44,7 +39,7 @@ describe("face tracks in the app", () => {
     expect(await page.locator('.face-key-marker[data-track="face:mouthRound"]').count()).toBe(2);
     expect(await page.locator(".face-notice").textContent()).toBe("");
 
-    await scrubTo(0);
+    await scrubTo(page, 0);
     expect(await weights()).toEqual({ browRaise: 0, mouthRound: 0 });
     const before = await faceViews();
     await app.screenshot("face-neutral");
@@ -60,7 +55,7 @@ describe("face tracks in the app", () => {
     await page.getByRole("button", { name: "play" }).click();
     expect(seen.size).toBeGreaterThanOrEqual(3);
 
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     expect(await weights()).toEqual({ browRaise: 1, mouthRound: 1 });
     const after = await faceViews();
     await app.screenshot("face-brows-oo");
@@ -84,13 +79,13 @@ describe("face tracks in the app", () => {
 
   it("applies a yes/no-question marker from the menu: brows raised over the span, the head forward", async () => {
     await reloadApp(page);
-    await scrubTo(0.3);
+    await scrubTo(page, 0.3);
     await page.getByRole("combobox", { name: "marker", exact: true }).selectOption("yesNoQuestion");
     await page.getByRole("spinbutton", { name: "marker length" }).fill("1");
     await page.getByRole("button", { name: "Apply marker" }).click();
     await settled(page);
     expect(await page.locator('.face-key-marker[data-track="face:browRaise"]').count()).toBe(4);
-    await scrubTo(0.8);
+    await scrubTo(page, 0.8);
     expect((await weights()).browRaise).toBe(1);
     const neck = await page.evaluate(() => {
       const hook = window.__elbowroom!;
@@ -104,7 +99,7 @@ describe("face tracks in the app", () => {
 
   it("retimes a face key by dragging its marker, undoably", async () => {
     await reloadApp(page);
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await keyExpression("mouthOpen", 1);
     const marker = page.locator('.face-key-marker[data-track="face:mouthOpen"]');
     expect(await marker.getAttribute("data-time")).toBe("0.5");

@@ -2,6 +2,7 @@
 // elevation clamped to the nearest feasible value), FK shoulder sliders that stop at the cone.
 import { describe, expect, it } from "vitest";
 import { settled, useApp } from "./support/app.ts";
+import { inIntervals, rightElevation } from "./support/elevations.ts";
 
 const { page } = useApp();
 
@@ -12,9 +13,6 @@ async function setSlider(name: string, degrees: number): Promise<void> {
 
 const intervals = async (): Promise<[number, number][]> =>
   JSON.parse((await page.getByRole("img", { name: "right feasible elevations" }).getAttribute("data-intervals")) ?? "null");
-/** The right arm's recovered elevation, degrees (the hook gives radians). */
-const elevation = async (): Promise<number> => (((await page.evaluate(() => window.__elbowroom!.ik().right.elevation)) as number) * 180) / Math.PI;
-const inside = (set: [number, number][], e: number) => set.some(([a, b]) => e >= a - 1e-6 && e <= b + 1e-6);
 
 describe("posing app: joint limits", () => {
   it("shows the feasible elevations under the slider and, with limits on, clamps the elevation to them", async () => {
@@ -22,22 +20,22 @@ describe("posing app: joint limits", () => {
     await setSlider("rightUpperArm swingUp", -60);
     const set = await intervals();
     expect(set.length).toBeGreaterThan(0);
-    expect(inside(set, await elevation())).toBe(true);
+    expect(inIntervals(set, await rightElevation(page))).toBe(true);
     // An elevation outside every interval: the middle of the largest gap.
     const ends = set.flat().sort((a, b) => a - b);
     let gap = { at: Number.NaN, width: 0 };
-    for (let i = 0; i + 1 < ends.length; i++) if (ends[i + 1] - ends[i] > gap.width && !inside(set, (ends[i] + ends[i + 1]) / 2)) gap = { at: (ends[i] + ends[i + 1]) / 2, width: ends[i + 1] - ends[i] };
+    for (let i = 0; i + 1 < ends.length; i++) if (ends[i + 1] - ends[i] > gap.width && !inIntervals(set, (ends[i] + ends[i + 1]) / 2)) gap = { at: (ends[i] + ends[i + 1]) / 2, width: ends[i + 1] - ends[i] };
     expect(gap.width).toBeGreaterThan(1);
     const request = Math.round(gap.at * 10) / 10;
 
     await setSlider("right elbow elevation", request);
-    expect(await elevation()).toBeCloseTo(request, 6); // limits off: the slider goes anywhere
+    expect(await rightElevation(page)).toBeCloseTo(request, 6); // limits off: the slider goes anywhere
 
     await page.getByRole("button", { name: "Joint limits" }).click();
     expect(await page.getByRole("button", { name: "Joint limits" }).getAttribute("aria-pressed")).toBe("true");
     await setSlider("right elbow elevation", request);
-    const clamped = await elevation();
-    expect(inside(set, clamped)).toBe(true);
+    const clamped = await rightElevation(page);
+    expect(inIntervals(set, clamped)).toBe(true);
     expect(Math.min(...ends.map((e) => Math.abs(e - clamped)))).toBeLessThan(0.1);
   });
 

@@ -5,6 +5,7 @@
 import { describe, expect, it } from "vitest";
 import { settled, useApp } from "./support/app.ts";
 import { type Disc, canvasChanges, grabCanvas } from "./support/canvasDiff.ts";
+import { seekFrame } from "./support/timeline.ts";
 import { createBodyModel } from "../src/core/index.ts";
 import { collisionModelOf } from "../src/core/collision/index.ts";
 
@@ -24,19 +25,11 @@ const hook = () => page.evaluate(() => window.__elbowroom!.animatorViews()!);
 const rightTip = () => page.evaluate(() => window.__elbowroom!.articulators().right);
 const project = (p: V3) => page.evaluate((p) => window.__elbowroom!.project(p), p);
 
-/** Home, then → `frames` times: the playhead on that exact frame. */
-async function seekFrame(frames: number): Promise<void> {
-  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  await page.keyboard.press("Home");
-  for (let i = 0; i < frames; i++) await page.keyboard.press("ArrowRight");
-  await settled(page);
-}
-
 /** Two keys through the UI: the rest pose at frame 0 and the right elbow bent 120° at frame 15 (0.5 s). */
 async function elbowAnimation(): Promise<void> {
-  await seekFrame(0);
+  await seekFrame(page, 0);
   await page.keyboard.press("k");
-  await seekFrame(15);
+  await seekFrame(page, 15);
   await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("120");
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press("k");
@@ -62,10 +55,10 @@ describe("onion skins", () => {
   it("draws a ghost at the chosen offset where the animation was, changing pixels there and hardly elsewhere", async () => {
     await elbowAnimation();
     // Where the ghost will be: the pose at frame 0 (forearm hanging).
-    await seekFrame(0);
+    await seekFrame(page, 0);
     const joints0 = await page.evaluate(() => window.__elbowroom!.joints());
     const tip0 = await rightTip();
-    await seekFrame(15);
+    await seekFrame(page, 15);
     const tip15 = await rightTip();
     expect(Math.hypot(tip15[0] - tip0[0], tip15[1] - tip0[1], tip15[2] - tip0[2])).toBeGreaterThan(0.2);
 
@@ -103,7 +96,7 @@ describe("onion skins", () => {
 
   it("re-poses the ghosts only when the playhead or the animation changes, not for a view change or a redraw", async () => {
     await elbowAnimation();
-    await seekFrame(10);
+    await seekFrame(page, 10);
     await page.getByRole("button", { name: "Onion skins" }).click();
     await settled(page);
     const r0 = (await hook()).onion.reposes;
@@ -119,7 +112,7 @@ describe("onion skins", () => {
     expect((await hook()).onion.reposes).toBe(r0 + 1);
     expect((await hook()).onion.times.map((t) => Math.round(t * 30))).toEqual([9, 10, 12, 13]);
     // Past the last key there is nothing to show: that ghost hides.
-    await seekFrame(14);
+    await seekFrame(page, 14);
     expect((await hook()).onion.times.map((t) => (Number.isNaN(t) ? null : Math.round(t * 30)))).toEqual([12, 13, 15, null]);
   });
 
@@ -151,7 +144,7 @@ describe("motion trails", () => {
     expect(v.right.keyTimes).toEqual([0, 0.5]);
     expect(v.right.points.length).toBe(16);
     for (const [i, frame] of [0, 15].entries()) {
-      await seekFrame(frame);
+      await seekFrame(page, frame);
       const tip = await rightTip();
       const k = v.right.keyPoints[i], s = v.right.points[frame];
       expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
@@ -159,7 +152,7 @@ describe("motion trails", () => {
     }
     // Between the keys too, the trail is where playback puts the contact point, frame by frame.
     for (const frame of [4, 8, 12]) {
-      await seekFrame(frame);
+      await seekFrame(page, frame);
       const tip = await rightTip(), s = v.right.points[frame];
       expect(Math.hypot(s[0] - tip[0], s[1] - tip[1], s[2] - tip[2])).toBeLessThanOrEqual(1e-9);
     }
@@ -192,7 +185,7 @@ describe("motion trails", () => {
     const v = (await hook()).trails;
     expect(v.right.keyTimes).toEqual([0, 0.2, 0.4, 0.6, 0.8]);
     for (const [i, frame] of [0, 6, 12, 18, 24].entries()) {
-      await seekFrame(frame);
+      await seekFrame(page, frame);
       const lm = await page.evaluate(() => window.__elbowroom!.landmarks());
       const k = v.right.keyPoints[i], tip = lm.rightMiddleTip, mouth = lm.mouth;
       expect(Math.hypot(k[0] - tip[0], k[1] - tip[1], k[2] - tip[2])).toBeLessThanOrEqual(1e-9);
@@ -222,7 +215,7 @@ describe("motion trails", () => {
     }
     expect(v.right.keyTimes).toEqual([0.2, 0.4, 0.6]);
     // The trail's first sample is where playback puts the fingertip at the range's start (Home goes there).
-    await seekFrame(0);
+    await seekFrame(page, 0);
     const tip = (await page.evaluate(() => window.__elbowroom!.landmarks())).rightMiddleTip;
     const s0 = v.right.points[0];
     expect(Math.hypot(s0[0] - tip[0], s0[1] - tip[1], s0[2] - tip[2])).toBeLessThanOrEqual(1e-9);

@@ -5,6 +5,7 @@
 // leaves unkeyed changes (Key / Discard / Cancel).
 import { describe, expect, it } from "vitest";
 import { settled, useApp } from "./support/app.ts";
+import { scrubTo } from "./support/timeline.ts";
 
 const DEG = Math.PI / 180;
 
@@ -29,13 +30,6 @@ async function angle(joint: string, dof: string): Promise<number> {
 }
 
 const ruler = async () => (await page.locator(".timeline-ruler").boundingBox())!;
-
-/** Clicks the ruler at `time` seconds (the lanes span 2 s for these short animations). */
-async function scrubTo(time: number): Promise<void> {
-  const box = await ruler();
-  await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
-  await settled(page);
-}
 
 async function key(): Promise<void> {
   await page.getByRole("button", { name: "Key", exact: true }).click();
@@ -84,7 +78,7 @@ async function centre(selector: string): Promise<{ x: number; y: number }> {
 describe("ruler, frame field and play range", () => {
   it("labels the ruler in seconds and frames; the frame field jumps; playback loops within the range; Home / End go to its ends", async () => {
     await key();
-    await scrubTo(1);
+    await scrubTo(page, 1);
     await slider("rightLowerArm flexion", 90);
     await key();
     await blur();
@@ -134,7 +128,7 @@ describe("ruler, frame field and play range", () => {
 describe("box select, move and scale", () => {
   it("box-selects body and face keys together, moves them, scales them, undoably; refuses keys landing on each other", async () => {
     await key();
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await slider("rightLowerArm flexion", 120);
     await key();
     await keyExpression("browRaise", 1);
@@ -185,11 +179,11 @@ describe("box select, move and scale", () => {
 describe("mirror a time range", () => {
   it("mirrors the play range's animation left ↔ right, undoably, and leaves keys outside it", async () => {
     await key();
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await slider("rightLowerArm flexion", 120);
     await slider("leftLowerArm flexion", 30);
     await key();
-    await scrubTo(1);
+    await scrubTo(page, 1);
     await slider("rightLowerArm flexion", 60);
     await key();
     await blur();
@@ -199,14 +193,14 @@ describe("mirror a time range", () => {
     await page.getByRole("spinbutton", { name: "range end" }).press("Enter");
     await page.getByRole("button", { name: "Mirror range L↔R" }).click();
     await settled(page);
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     expect(await angle("leftLowerArm", "flexion")).toBeCloseTo(120 * DEG, 9);
     expect(await angle("rightLowerArm", "flexion")).toBeCloseTo(30 * DEG, 9);
-    await scrubTo(1);
+    await scrubTo(page, 1);
     expect(await angle("rightLowerArm", "flexion")).toBeCloseTo(60 * DEG, 9); // outside the range
     await blur();
     await press("Control+z");
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     expect(await angle("rightLowerArm", "flexion")).toBeCloseTo(120 * DEG, 9);
     expect(app.errors).toEqual([]);
   });
@@ -214,11 +208,11 @@ describe("mirror a time range", () => {
 
 describe("face keys: copy and paste", () => {
   it("copies a face key (Ctrl+C on the face lanes) and pastes it at the playhead (Ctrl+V), undoably", async () => {
-    await scrubTo(0.2);
+    await scrubTo(page, 0.2);
     await keyExpression("mouthRound", 0.6);
     await page.locator('.face-key-marker[data-track="face:mouthRound"]').click();
     await press("Control+c");
-    await scrubTo(1);
+    await scrubTo(page, 1);
     await page.locator(".face-timeline").focus();
     await press("Control+v");
     const face = await markers(".face-key-marker");
@@ -239,7 +233,7 @@ describe("auto-key and unkeyed changes", () => {
   it("auto-key: an edit of a part keys that part at the playhead", async () => {
     await page.getByRole("button", { name: "Auto-key" }).click();
     expect(await page.getByRole("button", { name: "Auto-key" }).getAttribute("aria-pressed")).toBe("true");
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     await slider("rightLowerArm flexion", 90);
     await page.waitForFunction(() => document.querySelectorAll(".key-marker").length > 0);
     const keys = await markers(".key-marker");
@@ -254,9 +248,9 @@ describe("auto-key and unkeyed changes", () => {
 
   it("marks a part changed since its key and asks before the playhead leaves it: Cancel stays, Discard drops, Key keeps", async () => {
     await key();
-    await scrubTo(1);
+    await scrubTo(page, 1);
     await key();
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     const keyed = await angle("rightLowerArm", "flexion");
     const row = page.locator(".timeline-row", { has: page.locator('.track-lane[data-track="rightArm"]') });
     expect(await row.getAttribute("data-changed")).not.toBe("true");
@@ -281,7 +275,7 @@ describe("auto-key and unkeyed changes", () => {
     expect(await row.getAttribute("data-changed")).toBe("false");
 
     await slider("rightLowerArm flexion", 70);
-    await scrubTo(1.5);
+    await scrubTo(page, 1.5);
     await dialog.getByRole("button", { name: "Key, then go on" }).click();
     await settled(page);
     expect(await frame()).toBe(45);

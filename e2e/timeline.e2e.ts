@@ -5,6 +5,7 @@ import { readFileSync } from "node:fs";
 import path from "node:path";
 import { describe, expect, it } from "vitest";
 import { ROOT, reloadApp, settled, useApp } from "./support/app.ts";
+import { scrubTo } from "./support/timeline.ts";
 
 const FOOD = readFileSync(path.join(ROOT, "examples/signs/food.json"), "utf8");
 
@@ -36,12 +37,6 @@ async function distinctElbows(wanted: number): Promise<Set<number>> {
 }
 
 /** Clicks the ruler at `time` seconds (the lanes span 2 s for these short animations). */
-async function scrubTo(time: number): Promise<void> {
-  const box = (await page.locator(".timeline-ruler").boundingBox())!;
-  await page.mouse.click(box.x + (box.width * time) / 2, box.y + box.height / 2);
-  await settled(page);
-}
-
 async function key(): Promise<void> {
   await page.getByRole("button", { name: "Key", exact: true }).click();
   await settled(page);
@@ -60,10 +55,10 @@ async function blur(): Promise<void> {
 /** Keys the whole body at 0, 0.5 s (elbow 120°) and 1 s (elbow 20°) through the UI: 15 keys. */
 async function threeKeys(): Promise<void> {
   await key();
-  await scrubTo(0.5);
+  await scrubTo(page, 0.5);
   await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("120");
   await key();
-  await scrubTo(1);
+  await scrubTo(page, 1);
   await page.getByRole("slider", { name: "rightLowerArm flexion", exact: true }).fill("20");
   await key();
   await blur();
@@ -81,10 +76,10 @@ describe("timeline", () => {
     const keys = await markers();
     expect(keys.length).toBe(15);
     expect([...new Set(keys.map((k) => k.time))].sort()).toEqual([0, 0.5, 1]);
-    await scrubTo(0.5);
+    await scrubTo(page, 0.5);
     expect(await elbow()).toBeCloseTo((120 * Math.PI) / 180, 6);
 
-    await scrubTo(0);
+    await scrubTo(page, 0);
     await page.getByRole("button", { name: "play" }).click();
     const seen = await distinctElbows(4);
     await page.getByRole("button", { name: "play" }).click();
@@ -147,7 +142,7 @@ describe("timeline", () => {
     const before = await markers();
     await page.getByRole("button", { name: "Right arm key at 0.50 s" }).click();
     await page.getByRole("button", { name: "Copy", exact: true }).click();
-    await scrubTo(1.5);
+    await scrubTo(page, 1.5);
     await page.getByRole("button", { name: "Paste", exact: true }).click();
     await settled(page);
     const after = await markers();
