@@ -44,6 +44,15 @@ async function offsetsField() {
   return field;
 }
 
+/** FOOD from the Examples menu, motion trails on. */
+async function openFoodWithTrails(): Promise<void> {
+  await page.locator("summary", { hasText: "Examples" }).click();
+  await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
+  await settled(page);
+  await page.getByRole("button", { name: "Motion trails" }).click();
+  await settled(page);
+}
+
 /** Discs of radius r along the segment a→b (page pixels), a disc every r/2. */
 async function along(a: V3, b: V3, r: number): Promise<Disc[]> {
   const pa = await project(a), pb = await project(b);
@@ -177,11 +186,7 @@ describe("motion trails", () => {
   });
 
   it("in FOOD, the trail follows the contact point its keys use (the middle fingertip) and its skin is on the mouth at both taps", async () => {
-    await page.locator("summary", { hasText: "Examples" }).click();
-    await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
-    await settled(page);
-    await page.getByRole("button", { name: "Motion trails" }).click();
-    await settled(page);
+    await openFoodWithTrails();
     const v = (await hook()).trails;
     expect(v.right.keyTimes).toEqual([0, 0.2, 0.4, 0.6, 0.8]);
     for (const [i, frame] of [0, 6, 12, 18, 24].entries()) {
@@ -197,11 +202,7 @@ describe("motion trails", () => {
   });
 
   it("follows the play range: set to frames 6–18 of FOOD, the trail covers exactly those frames and the keys inside; cleared, 0 to the last key again", async () => {
-    await page.locator("summary", { hasText: "Examples" }).click();
-    await page.getByRole("menuitem", { name: "FOOD", exact: true }).click();
-    await settled(page);
-    await page.getByRole("button", { name: "Motion trails" }).click();
-    await settled(page);
+    await openFoodWithTrails();
     expect((await hook()).trails.right.times.map((t) => Math.round(t * 30))).toEqual(Array.from({ length: 25 }, (_, i) => i));
     for (const [name, value] of [["range start", "6"], ["range end", "18"]]) {
       await page.getByRole("spinbutton", { name }).fill(value);
