@@ -10,7 +10,10 @@ import {
   type BodyModel,
   type FkData,
   type Pose,
+  clonePose,
+  copyArmIk,
   copyPose,
+  createArmIk,
   createFkData,
   createPose,
   forwardKinematics,
@@ -21,7 +24,7 @@ import {
 } from "../src/core/index.ts";
 import { shoulderFrame } from "../src/core/armGeometry.ts";
 import { bench } from "./harness.ts";
-import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { armFixture, countUnreachable, heldDragElevation, heldTorsoPoses, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
 import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
 
 type ArmOp = (model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk) => ArmIk;
@@ -33,6 +36,8 @@ const VERSIONS = [
 
 const N = 1024;
 const MASK = N - 1;
+/** FkData count of the torso-held recovery (a power of two; see there). */
+const HELD_DATAS = 64;
 
 for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
   if (v.fkData && mode === "spherical") continue;
@@ -66,7 +71,7 @@ for (const v of VERSIONS) {
   const r = posedRequests(right.model, N, 21);
   const solve = v.solve;
   bench(
-    `solveArm, swing, posed${v.suffix}`,
+    `solveArm, swing, posed, new torso every call${v.suffix}`,
     (i) => {
       const k = i & MASK;
       const f = r.sides[k] === "right" ? right : left;
@@ -81,7 +86,18 @@ for (const v of VERSIONS) {
       f.ik.elevation = r.elevations[k];
       solve(f.model, f.chain, f.pose, f.data, f.ik);
     },
-    { group: "core", note: "random torso, collar, wrists, fingers, both arms (includes a pose copy)" },
+    { group: "core", note: "a new posed torso every call: random torso, collar, wrists, fingers, both arms — the call computes the torso's and collar's rotations (FK's work) — includes a pose copy" },
+  );
+  const recover = v.recover;
+  bench(
+    `recoverArm, swing, posed, new torso every call${v.suffix}`,
+    (i) => {
+      const k = i & MASK;
+      const f = r.sides[k] === "right" ? right : left;
+      copyPose(f.pose, r.poses[k]);
+      recover(f.model, f.chain, f.pose, f.data, f.ik);
+    },
+    { group: "core", note: "a new posed torso every call, as the solve row above: the recovery computes the torso's, collar's and arm's rotations (FK's work) — includes a pose copy" },
   );
 }
 
@@ -98,7 +114,7 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
       copyPose(f.pose, poses[i & MASK]);
       recover(f.model, f.chain, f.pose, data, f.ik);
     },
-    { group: "core", note: "one arm, random full-body pose (includes a pose copy)" },
+    { group: "core", note: "one arm, a new random full-body pose every call (torso posed: the call computes its rotations, FK's work; includes a pose copy)" },
   );
 }
 
@@ -209,49 +225,96 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
 }
 
 {
-  // Issue 17: an IK drag with the torso posed — the torso, collar, wrist and fingers of one random
-  // pose held, the target moving through reachable points of that pose (FK of random shoulder
-  // and elbow angles with its wrist), so the frame memo (chain.frameMemo) and FK's joint memo hit.
-  // And the solve's hot pieces on their own: the shoulder frame with the memo hitting and missing.
+  // Issue 17: the torso posed and held — the torso, collar, wrist and fingers of one random pose,
+  // the arm's shoulder and elbow from other random poses (fixtures.heldTorsoPoses): an IK drag
+  // (the target moves through reachable points of that pose, so the frame memo chain.frameMemo
+  // and FK's joint memo hit), and the recovery after an FK edit of the arm. And the solve's
+  // first step on its own: the shoulder frame with the memo hitting and missing.
   const f = armFixture("right");
-  const sample = poseSampler(f.model, 31);
-  const held = sample(createPose(f.model));
-  const wristOffset = f.model.joints[f.chain.wrist].dofOffset;
-  f.ik.wrist.set(held.angles.subarray(wristOffset, wristOffset + 3));
-  const arm = poseSampler(f.model, 32, "right");
-  const scratch = createPose(f.model);
-  const targets = new Float64Array(3 * N);
-  const fkData = createFkData(f.model);
-  for (let k = 0; k < N; k++) {
-    arm(scratch, "arm");
-    const keep = scratch.angles.slice();
-    copyPose(scratch, held);
-    for (const j of [f.chain.shoulder, f.chain.elbow]) {
-      const first = f.model.joints[j].dofOffset, end = first + f.model.joints[j].dofs.length;
-      scratch.angles.set(keep.subarray(first, end), first);
-    }
-    forwardKinematics(f.model, scratch, fkData);
-    targets.set(fkData.landmarkPosition[f.tipLandmark], 3 * k);
-  }
-  copyPose(f.pose, held);
+  const h = heldTorsoPoses(f, N);
+  f.ik.wrist.set(h.wrist);
+  copyPose(f.pose, h.held);
   let unreachable = 0;
   for (let k = 0; k < N; k++) {
-    f.ik.target.set(targets.subarray(3 * k, 3 * k + 3));
+    f.ik.target.set(h.targets.subarray(3 * k, 3 * k + 3));
+    f.ik.elevation = heldDragElevation(k, N);
     if (solveArm(f.model, f.chain, f.pose, f.data, f.ik).status !== "ok") unreachable++;
   }
   if (unreachable > 0) throw new Error(`bench: IK drag: ${unreachable} of ${N} targets unreachable`);
-  bench(
-    "solveArm, swing, posed torso held (IK drag)",
-    (i) => {
-      const k = i & MASK;
-      f.ik.target[0] = targets[3 * k];
-      f.ik.target[1] = targets[3 * k + 1];
-      f.ik.target[2] = targets[3 * k + 2];
-      f.ik.elevation = -1 + (2 * ((k * 7) & MASK)) / N;
-      solveArm(f.model, f.chain, f.pose, f.data, f.ik);
-    },
-    { group: "core", note: `random torso, collar, wrist and fingers held; the target moves (all ${N} reachable)` },
-  );
+  for (const v of VERSIONS) {
+    const solve = v.solve;
+    const data = v.fkData ? (createPreIssue17FkData(f.model) as FkData) : f.data;
+    const pose = clonePose(h.held);
+    const ik = copyArmIk(createArmIk("right", f.ik.articulator), f.ik);
+    bench(
+      `solveArm, swing, posed torso held (IK drag)${v.suffix}`,
+      (i) => {
+        const k = i & MASK;
+        ik.target[0] = h.targets[3 * k];
+        ik.target[1] = h.targets[3 * k + 1];
+        ik.target[2] = h.targets[3 * k + 2];
+        ik.elevation = heldDragElevation(k, N);
+        solve(f.model, f.chain, pose, data, ik);
+      },
+      { group: "core", note: `random torso, collar, wrist and fingers held; the target moves (all ${N} reachable)` },
+    );
+  }
+  // The recovery after an FK edit of the arm, torso held: HELD_DATAS poses that differ only in
+  // the shoulder and elbow angles, each with its own FkData that FK has already run on (its memo
+  // holds that pose's rotations, the collar placement is the same in all, so chain.frameMemo
+  // hits): only recoverArm is timed, no FK and no pose copy. Several FkData rather than one so
+  // that the arm's angles change every call without FK inside the timed call; 64 of them (about
+  // 40 KB touched) keep them in cache as the app's one FkData is.
+  for (const v of VERSIONS) {
+    const recover = v.recover, fk = v.fk;
+    const datas = h.poses.slice(0, HELD_DATAS).map((p) => {
+      const data = v.fkData ? (createPreIssue17FkData(f.model) as FkData) : createFkData(f.model);
+      fk(f.model, p, data);
+      return data;
+    });
+    const ik = createArmIk("right", f.ik.articulator);
+    bench(
+      `recoverArm, posed torso held (FK edit of the arm)${v.suffix}`,
+      (i) => {
+        const k = i & (HELD_DATAS - 1);
+        recover(f.model, f.chain, h.poses[k], datas[k], ik);
+      },
+      {
+        group: "core",
+        note: `torso, collar, wrist and fingers held, shoulder and elbow new each call; FK has run on each of the ${HELD_DATAS} poses into its own FkData, so only recoverArm is timed`,
+      },
+    );
+  }
+  // The same edit as the app runs it: FK of the edited pose, then the recovery — and FK alone
+  // on the same poses, so the difference is the recovery after FK (a cross-check of the row above).
+  {
+    const pose = clonePose(h.held);
+    const ik = createArmIk("right", f.ik.articulator);
+    const shoulder = f.model.joints[f.chain.shoulder], elbow = f.model.joints[f.chain.elbow];
+    const armDofs = [...shoulder.dofs.map((_, d) => shoulder.dofOffset + d), ...elbow.dofs.map((_, d) => elbow.dofOffset + d)];
+    const armAngles = Float64Array.from({ length: N * armDofs.length }, (_, x) => h.poses[Math.floor(x / armDofs.length)].angles[armDofs[x % armDofs.length]]);
+    const setArm = (k: number) => {
+      const o = armDofs.length * k;
+      for (let d = 0; d < armDofs.length; d++) pose.angles[armDofs[d]] = armAngles[o + d];
+    };
+    bench(
+      "forwardKinematics + recoverArm, posed torso held (FK edit of the arm)",
+      (i) => {
+        setArm(i & MASK);
+        forwardKinematics(f.model, pose, f.data);
+        recoverArm(f.model, f.chain, pose, f.data, ik);
+      },
+      { group: "core", note: "the app's FK edit of shoulder and elbow: set the arm's 4 angles, FK, recover (torso, collar, wrist and fingers held)" },
+    );
+    bench(
+      "forwardKinematics, posed torso held (FK edit of the arm)",
+      (i) => {
+        setArm(i & MASK);
+        forwardKinematics(f.model, pose, f.data);
+      },
+      { group: "core", note: "the row above without the recovery: the difference is recoverArm after FK" },
+    );
+  }
   const shoulder = new Float64Array(3);
   bench(
     "shoulderFrame, torso held (memo hit)",

@@ -16,6 +16,8 @@ import {
   createArticulator,
   createBodyModel,
   createFkData,
+  clonePose,
+  copyPose,
   createPose,
   forwardKinematics,
   solveArm,
@@ -172,4 +174,49 @@ export function posedRequests(model: BodyModel, count: number, seed: number): Po
     poses.push(pose);
   }
   return { count, sides, poses, targets, wrists, elevations };
+}
+
+/**
+ * Issue 17's "torso held" inputs for one arm: one random in-range full-body pose `held` (torso,
+ * collar, both wrists, fingers; seed `heldSeed`) and `count` poses that are `held` with the arm's
+ * shoulder and elbow angles taken from random in-range poses of that arm (seed `armSeed`) — what
+ * an IK drag or an FK edit of the arm changes while everything else stays. `targets`: where each
+ * pose puts the fixture's articulator (so each is reachable with `held`'s wrist, which `wrist`
+ * holds). FK of each pose is run here into a scratch FkData, not into `f.data`.
+ */
+export interface HeldTorso {
+  readonly held: Pose;
+  readonly poses: readonly Pose[];
+  /** x, y, z per pose (world, metres). */
+  readonly targets: Float64Array;
+  /** The held wrist's twist, flexion, deviation (radians). */
+  readonly wrist: Float64Array;
+}
+
+export function heldTorsoPoses(f: ArmFixture, count: number, heldSeed = 31, armSeed = 32): HeldTorso {
+  const held = poseSampler(f.model, heldSeed)(createPose(f.model));
+  const wristOffset = f.model.joints[f.chain.wrist].dofOffset;
+  const arm = poseSampler(f.model, armSeed, f.side);
+  const scratch = createPose(f.model);
+  const data = createFkData(f.model);
+  const targets = new Float64Array(3 * count);
+  const poses: Pose[] = [];
+  for (let k = 0; k < count; k++) {
+    arm(scratch, "arm");
+    const keep = scratch.angles.slice();
+    copyPose(scratch, held);
+    for (const j of [f.chain.shoulder, f.chain.elbow]) {
+      const first = f.model.joints[j].dofOffset, end = first + f.model.joints[j].dofs.length;
+      scratch.angles.set(keep.subarray(first, end), first);
+    }
+    forwardKinematics(f.model, scratch, data);
+    targets.set(data.landmarkPosition[f.tipLandmark], 3 * k);
+    poses.push(clonePose(scratch));
+  }
+  return { held, poses, targets, wrist: held.angles.slice(wristOffset, wristOffset + 3) };
+}
+
+/** The elevation the torso-held IK drag solves target k of `count` (a power of two) with. */
+export function heldDragElevation(k: number, count: number): number {
+  return -1 + (2 * ((k * 7) & (count - 1))) / count;
 }
