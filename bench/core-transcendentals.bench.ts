@@ -9,17 +9,30 @@
  * Each set is run once uninstrumented (so FK's memoised joint rotations are in steady state),
  * then once counted; the table gives mean calls per call of the operation and the most in one call.
  */
+import { readFileSync } from "node:fs";
 import {
+  type BodyModel,
   type ElevationMode,
   type FkData,
   type Pose,
+  clonePose,
   copyPose,
+  createArmIk,
+  createBodyModel,
+  createElevationIntervals,
+  createFkData,
+  createLimitModel,
   createPose,
+  feasibleElevation,
   forwardKinematics,
   recoverArm,
   solveArm,
+  solveArmWithLimits,
 } from "../src/core/index.ts";
-import { armFixture, countUnreachable, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { collisionModelOf, feasibleElevationOutside } from "../src/core/collision/index.ts";
+import { type Animation, type AnimationEvaluator, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { parseProject } from "../src/formats/projectDocument.ts";
+import { armFixture, countUnreachable, heldDragElevation, heldTorsoPoses, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
 import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
 import { type Cell, report } from "./harness.ts";
 import { type MathCounts, COUNTED_MATH, countMathCalls, totalCalls, zeroCounts } from "./mathCounter.ts";
@@ -28,7 +41,7 @@ interface CountedCase {
   /** "today" or "before issue 17" (bench/baselines/preIssue17.ts, the frozen pre-optimisation code). */
   readonly code?: string;
   readonly operation: string;
-  readonly set: "bench" | "posed";
+  readonly set: "bench" | "posed" | "held";
   readonly mode: ElevationMode | "—";
   readonly calls: number;
   /** One call of the operation on input k (uncounted setup such as a pose copy goes in `prepare`). */
@@ -153,6 +166,159 @@ function fkCase(n: number, impl: Impl = TODAY): CountedCase {
   };
 }
 
+/**
+ * Issue 17's torso held (fixtures.heldTorsoPoses, as core.bench's "posed torso held" rows): the
+ * torso, collar, wrist and fingers of one random pose, the shoulder and elbow new each call.
+ * `recover`: the recovery after an FK edit of the arm — FK has run on each pose into its own
+ * FkData (`datas` of them, cycled), so only recoverArm is counted. Otherwise the IK drag: the
+ * target moves through the held pose's reachable points, one FkData (its memo holds the torso).
+ */
+export function heldCase(operation: "recover" | "solve", n: number, impl: Impl = TODAY, datas = 64): CountedCase {
+  const f = armFixture("right");
+  const h = heldTorsoPoses(f, n);
+  const ik = createArmIk("right", f.ik.articulator);
+  ik.wrist.set(h.wrist);
+  if (operation === "recover") {
+    const fkDatas = h.poses.slice(0, datas).map((p) => {
+      const data = impl.data({ model: f.model, data: createFkData(f.model) });
+      impl.fk(f.model, p, data);
+      return data;
+    });
+    return {
+      operation: "recoverArm, torso held (FK edit of the arm)",
+      set: "held",
+      mode: "swing",
+      calls: n,
+      prepare: () => {},
+      run: (k) => impl.recover(f.model, f.chain, h.poses[k % datas], fkDatas[k % datas], ik),
+      code: impl.code,
+    };
+  }
+  const pose = clonePose(h.held);
+  const data = impl.data(f);
+  return {
+    operation: "solveArm, torso held (IK drag)",
+    set: "held",
+    mode: "swing",
+    calls: n,
+    prepare: (k) => {
+      ik.target.set(h.targets.subarray(3 * k, 3 * k + 3));
+      ik.elevation = heldDragElevation(k, n);
+    },
+    run: () => impl.solve(f.model, f.chain, pose, data, ik),
+    failed: () => ik.status !== "ok",
+    code: impl.code,
+  };
+}
+
+/** A counted call of one of the other hot paths on the posed requests (fixtures.posedRequests). */
+interface HotPathCase {
+  readonly operation: string;
+  /** "seen": FK has run (uncounted) on the request's pose first; "new": the pose is copied in, FK's memo holds the previous request's torso. */
+  readonly torso: "seen" | "new" | "held" | "moving" | "at rest";
+  readonly per: string;
+  /** Divides the per-call counts (calls of the operation per unit: solves per frame). */
+  readonly divide?: number;
+  readonly counted: CountedCase;
+}
+
+function posedHotPath(model: BodyModel, operation: string, n: number, seen: boolean, call: (f: ReturnType<typeof armFixture>) => unknown): HotPathCase {
+  const right = armFixture("right", "swing", model);
+  const left = armFixture("left", "swing", model);
+  const r = posedRequests(right.model, n, 21);
+  let f = right;
+  return {
+    operation,
+    torso: seen ? "seen" : "new",
+    per: "call",
+    counted: {
+      operation,
+      set: "posed",
+      mode: "swing",
+      calls: n,
+      prepare: (k) => {
+        f = r.sides[k] === "right" ? right : left;
+        copyPose(f.pose, r.poses[k]);
+        if (seen) forwardKinematics(f.model, f.pose, f.data);
+        f.ik.target.set(r.targets.subarray(3 * k, 3 * k + 3));
+        f.ik.wrist.set(r.wrists.subarray(3 * k, 3 * k + 3));
+        f.ik.elevation = r.elevations[k];
+      },
+      run: () => call(f),
+    },
+  };
+}
+
+/**
+ * Both arms in path mode through four body keys, the torso, collar, wrists and fingers posed
+ * (random in-range angles at 40 % of each range): `held` keys them the same at every key (a
+ * frame finds them memoised), `moving` gives each key its own (every frame's torso is new).
+ */
+function posedPathClip(torso: "held" | "moving"): Animation {
+  const project = parseProject('{ "version": 1 }');
+  const { model } = project;
+  const animation = createAnimation(model);
+  const sample = poseSampler(model, 51, "right", 0.4);
+  const armSample = poseSampler(model, 52, "right", 0.4);
+  const armSampleLeft = poseSampler(model, 53, "left", 0.4);
+  const base = sample(createPose(model));
+  const arms = createPose(model);
+  const path = { mode: "path", curve: "line", ease: "inOut" } as const;
+  for (let k = 0; k < 4; k++) {
+    const pose = torso === "held" ? clonePose(base) : sample(createPose(model));
+    for (const [side, s] of [["right", armSample], ["left", armSampleLeft]] as const) {
+      s(arms, "arm");
+      for (const j of [`${side}UpperArm`, `${side}LowerArm`]) {
+        const joint = model.joints[model.jointIndex[j as keyof typeof model.jointIndex]];
+        for (let d = 0; d < joint.dofs.length; d++) pose.angles[joint.dofOffset + d] = arms.angles[joint.dofOffset + d];
+      }
+    }
+    keyPose(animation, { part: "body", time: 0.4 * k, pose, interpolation: { leftArm: path, rightArm: path } });
+  }
+  return animation;
+}
+
+function playbackCase(name: string, animation: Animation, torso: HotPathCase["torso"], n: number, evaluator: AnimationEvaluator, solvesPerFrame?: number): HotPathCase[] {
+  const pose = createPose(animation.model);
+  const end = animationDuration(animation);
+  const times = Float64Array.from({ length: n }, (_, i) => (end * i) / (n - 1));
+  const counted: CountedCase = {
+    operation: name,
+    set: "posed",
+    mode: "swing",
+    calls: n,
+    prepare: () => {},
+    run: (k) => evaluate(animation, times[k], pose, evaluator),
+  };
+  const frame: HotPathCase = { operation: name, torso, per: "frame", counted };
+  return solvesPerFrame ? [frame, { operation: name, torso, per: "arm solve", divide: solvesPerFrame, counted }] : [frame];
+}
+
+function otherHotPaths(n: number): HotPathCase[] {
+  const model = createBodyModel();
+  const limitModel = createLimitModel(model);
+  const collisionModel = collisionModelOf(model);
+  const out = createElevationIntervals();
+  const clamp = { limits: "clamp", limitModel } as const;
+  const outside = { limits: true, limitModel, collisionModel };
+  const cases: HotPathCase[] = [];
+  for (const seen of [true, false]) {
+    cases.push(posedHotPath(model, "feasibleElevation", n, seen, (f) => feasibleElevation(f.model, f.chain, f.pose, f.data, f.ik, out, limitModel)));
+    cases.push(posedHotPath(model, "feasibleElevationOutside (with limits)", n, seen, (f) => feasibleElevationOutside(f.model, f.chain, f.pose, f.data, f.ik, out, outside)));
+    cases.push(posedHotPath(model, "solveArmWithLimits, clamp", n, seen, (f) => solveArmWithLimits(f.model, f.chain, f.pose, f.data, f.ik, clamp)));
+  }
+  // A path-mode playback frame, both arms: skin contacts and avoidance off, so a frame is exactly
+  // one solveArm per arm; and CLOTHES as the app plays it (avoidance and skin contacts on).
+  const plain = { collisions: "ignore", skinContacts: false } as const;
+  for (const torso of ["held", "moving"] as const) {
+    const clip = posedPathClip(torso);
+    cases.push(...playbackCase("evaluate, both arms path, torso posed", clip, torso, n, createEvaluator(clip.model, plain), 2));
+  }
+  const clothes = parseProject(readFileSync(new URL("../examples/signs/clothes.json", import.meta.url), "utf8")).animation;
+  cases.push(...playbackCase("evaluate, CLOTHES, avoidance and skin contacts on", clothes, "at rest", n, createEvaluator(clothes.model)));
+  return cases;
+}
+
 interface Impl {
   readonly code: string;
   readonly solve: typeof solveArm;
@@ -189,6 +355,8 @@ report({
       recoverCase("posed", "spherical", n),
       recoverCase("posed", "swing", n, true),
       fkCase(n),
+      heldCase("solve", n),
+      heldCase("recover", n),
       // The same on the pre-optimisation code (bench/baselines/preIssue17.ts), for comparison.
       benchSolve("swing", n, BEFORE),
       posedSolve("swing", n, false, BEFORE),
@@ -198,10 +366,24 @@ report({
       recoverCase("posed", "swing", n, false, BEFORE),
       recoverCase("posed", "swing", n, true, BEFORE),
       fkCase(n, BEFORE),
+      heldCase("solve", n, BEFORE),
+      heldCase("recover", n, BEFORE),
     ];
     const results = cases.map((c) => ({ c, ...countCase(c) }));
+    const hot = otherHotPaths(quick ? 128 : 1024);
+    // A case listed per frame and per arm solve is counted once.
+    const counts = new Map<CountedCase, ReturnType<typeof countCase>>();
+    const hotResults = hot.map((h) => {
+      let r = counts.get(h.counted);
+      if (!r) counts.set(h.counted, (r = countCase(h.counted)));
+      const div = h.divide ?? 1;
+      const mean = zeroCounts();
+      for (const name of COUNTED_MATH) mean[name] = r.mean[name] / div;
+      return { h, mean, maxTotal: r.maxTotal / div };
+    });
     // Only the functions some case calls get a column.
     const used = COUNTED_MATH.filter((name) => results.some((r) => r.mean[name] > 0));
+    const hotUsed = COUNTED_MATH.filter((name) => hotResults.some((r) => r.mean[name] > 0));
     // Two decimals, but a rare call (a fallback taken once in thousands) stays visible.
     const fmt = (x: number): number => (x > 0 && x < 0.005 ? Number(x.toPrecision(2)) : Number(x.toFixed(2)));
     const rows: Cell[][] = results.map(({ c, mean, maxTotal, failed }) => [
@@ -220,6 +402,16 @@ report({
       if (c.mode === "spherical") continue;
       headline[`${c.operation} ${c.set} calls${c.code === "before issue 17" ? " (before issue 17)" : ""}`] = fmt(totalCalls(mean));
     }
+    for (const { h, mean } of hotResults) headline[`${h.operation}, torso ${h.torso}, calls per ${h.per}`] = fmt(totalCalls(mean));
+    const hotRows: Cell[][] = hotResults.map(({ h, mean, maxTotal }) => [
+      h.operation,
+      h.torso,
+      h.per,
+      h.counted.calls,
+      ...hotUsed.map((name) => fmt(mean[name])),
+      fmt(totalCalls(mean)),
+      fmt(maxTotal),
+    ]);
     return {
       tables: [
         {
@@ -231,6 +423,17 @@ report({
             "Each set runs once uncounted first, so FK's memoised joint rotations are in steady state; pose copies are not counted.",
             "solveArm / recoverArm after FK: FK runs (uncounted) on the request's pose first, as in the app after an FK edit, so the torso, collar, arm and finger rotations are memoised and only the arm's own trigonometry is left.",
             "code: today's, or the pre-optimisation code frozen in test/oracle (bench/baselines/preIssue17.ts), counted the same way in the same run.",
+            "held: the torso, collar, wrist and fingers of one random pose held, the shoulder and elbow new each call (fixtures.heldTorsoPoses, as core.bench's \"posed torso held\" rows): the IK drag solve (one FkData), and the recovery after an FK edit of the arm, FK having run on each pose into its own FkData (64, cycled).",
+          ],
+        },
+        {
+          title: "The other hot paths: the feasible-elevation intervals, the collision-free intervals, the limited solve, a path-mode playback frame",
+          columns: ["operation", "torso", "per", "calls", ...hotUsed, "total", "max in one"],
+          rows: hotRows,
+          notes: [
+            "feasibleElevation, feasibleElevationOutside, solveArmWithLimits: the posed requests (random torso, collar, wrists and fingers, both arms), right arm; torso seen: FK has run (uncounted) on the request's pose first, as in the app after an FK edit; new: the pose is copied in and FK's memo holds the previous request's torso.",
+            "evaluate, both arms path, torso posed: four body keys with the torso, collar, wrists and fingers posed (40 % of each range), both arms in path mode, skin contacts and avoidance off, so a frame is one solveArm per arm (per arm solve = per frame ÷ 2); torso held: keyed the same at every key; moving: each key its own, so every frame's torso is new. Frames in order through the clip.",
+            "evaluate, CLOTHES: the sign as the app plays it (avoidance and skin contacts on, hands off; its torso at rest), per frame.",
           ],
         },
       ],
