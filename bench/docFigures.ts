@@ -34,6 +34,19 @@ function table(results: Results, file: string, index: number) {
   return t;
 }
 
+/** A figure that may be missing from the results (rows added since the last full run): "not measured". */
+function optionalBench(results: Results, name: string): Bench | undefined {
+  return results.benches.find((x) => x.group === "core" && x.name === name);
+}
+
+function optionalHeadline(results: Results, file: string, key: string): number | undefined {
+  const v = results.reports.find((x) => x.file === file)?.headline?.[key];
+  return typeof v === "number" ? v : undefined;
+}
+
+const nsOrMissing = (b: Bench | undefined) => (b ? `${Math.round(b.medianNs)} ns` : "not measured");
+const countOrMissing = (v: number | undefined) => (v === undefined ? "not measured" : `${Number(v.toFixed(2))}`);
+
 const us = (ns: number) => `${(ns / 1000).toFixed(ns < 10_000 ? 1 : 0)} µs`;
 const ms = (ns: number) => `${Math.round(ns / 1e6)} ms`;
 const times = (x: number) => `${x.toFixed(1)}×`;
@@ -84,6 +97,13 @@ export function docFigures(results: Results): Record<string, string> {
         `${mm(headline(results, "jump", "jump p99, printed inversion (mm)"))} mm; elbowroom ≤ ${mm(Math.max(headline(results, "jump", "jump max, elbowroom (spherical) (mm)"), headline(results, "jump", "jump max, elbowroom (swing) (mm)")))} mm. ` +
         `At the hanging arm, the paper's spherical elevation moves the elbow ${mm(headline(results, "pole", "elbow mm per hand mm, 0.1° from straight down: spherical"))} mm per mm of hand motion; ` +
         `the swing reference, ${mm(headline(results, "pole", "elbow mm per hand mm, 0.1° from straight down: swing"))} mm.`,
+      "",
+      `With the torso posed (torso, collar, wrist and fingers as FK or the previous solve left them; issue 17's aims ` +
+        `in [docs/benchmarks.md](docs/benchmarks.md)): median ${nsOrMissing(optionalBench(results, "solveArm, swing, posed torso held (IK drag)"))} ` +
+        `per solve during an IK drag and ${nsOrMissing(optionalBench(results, "recoverArm, posed torso held (FK edit of the arm)"))} per recovery ` +
+        `after an FK edit of the arm; ${countOrMissing(optionalHeadline(results, "core-transcendentals", "solveArm after FK posed calls"))} ` +
+        `transcendental calls per solve after FK (before issue 17: ` +
+        `${countOrMissing(optionalHeadline(results, "core-transcendentals", "solveArm after FK posed calls (before issue 17)"))}).`,
     ].join("\n"),
     "limits-speed": [
       `Median per call (\`npm run bench -- --filter limits\`; ${when}):`,

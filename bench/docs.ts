@@ -9,6 +9,7 @@ import { fileURLToPath } from "node:url";
 import type { Table } from "./harness.ts";
 import type { Results } from "./results.ts";
 import { writeDocFigures } from "./docFigures.ts";
+import { issue17Aims } from "./issue17Aims.ts";
 import { renderPlot } from "./svg.ts";
 import { markdownTable } from "./table.ts";
 
@@ -47,6 +48,19 @@ export function writeDocs(results: Results, docsDir: string): string[] {
     "Reproduce: `npm run bench -- --docs` (about two minutes). Raw numbers: [`bench/results.json`](../bench/results.json).",
     "",
   ];
+
+  out.push(
+    "## Issue 17 — aims",
+    "",
+    "Each aim of issue 17 with the figure of this run and, where the same case runs on the pre-optimisation code " +
+      "(`bench/baselines/preIssue17.ts`, in the same run), its figure before issue 17; met / not met is computed from the " +
+      "numbers (bench/issue17Aims.ts). Torso posed: the torso, collar, wrist and fingers of random poses that FK or a " +
+      "previous solve has already seen (the app's IK drag, and the app after an FK edit); the \"new torso every call\" rows " +
+      "include FK's work on the torso and are shown for context. Times are medians and grow with the machine's load.",
+    "",
+    markdownTable(issue17Aims(results)),
+    "",
+  );
 
   const headlines = results.reports.flatMap((r) => Object.entries(r.headline ?? {}).map(([k, v]) => [k, v] as const));
   if (headlines.length) {
