@@ -265,6 +265,7 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
   // hits): only recoverArm is timed, no FK and no pose copy. Several FkData rather than one so
   // that the arm's angles change every call without FK inside the timed call; 64 of them (about
   // 40 KB touched) keep them in cache as the app's one FkData is.
+  let heldDatas: FkData[] = [];
   for (const v of VERSIONS) {
     const recover = v.recover, fk = v.fk;
     const datas = h.poses.slice(0, HELD_DATAS).map((p) => {
@@ -272,6 +273,7 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
       fk(f.model, p, data);
       return data;
     });
+    if (!v.fkData) heldDatas = datas;
     const ik = createArmIk("right", f.ik.articulator);
     bench(
       `recoverArm, posed torso held (FK edit of the arm)${v.suffix}`,
@@ -286,8 +288,13 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
     );
   }
   // The same edit as the app runs it: FK of the edited pose, then the recovery — and FK alone
-  // on the same poses, so the difference is the recovery after FK (a cross-check of the row above).
+  // on the same poses, so the difference is the recovery's cost after FK (a cross-check of the row
+  // above). It comes out higher than the recovery alone; the third row separates why: FK into
+  // another FkData, then the held recovery above (its memos warm), so what that adds over the
+  // recovery alone is running after FK's loop (the caches and branch history FK leaves), not
+  // memo misses.
   {
+    const elsewhere = createFkData(f.model);
     const pose = clonePose(h.held);
     const ik = createArmIk("right", f.ik.articulator);
     const shoulder = f.model.joints[f.chain.shoulder], elbow = f.model.joints[f.chain.elbow];
@@ -305,6 +312,16 @@ for (const v of VERSIONS) for (const mode of ["swing", "spherical"] as const) {
         recoverArm(f.model, f.chain, pose, f.data, ik);
       },
       { group: "core", note: "the app's FK edit of shoulder and elbow: set the arm's 4 angles, FK, recover (torso, collar, wrist and fingers held)" },
+    );
+    bench(
+      "forwardKinematics (another FkData) + recoverArm, posed torso held (FK edit of the arm)",
+      (i) => {
+        setArm(i & MASK);
+        forwardKinematics(f.model, pose, elsewhere);
+        const k = i & (HELD_DATAS - 1);
+        recoverArm(f.model, f.chain, h.poses[k], heldDatas[k], ik);
+      },
+      { group: "core", note: `FK of the edited pose into a FkData the recovery does not read, then the held recovery (${HELD_DATAS} FkData, memos warm): the cost of running after FK` },
     );
     bench(
       "forwardKinematics, posed torso held (FK edit of the arm)",

@@ -138,7 +138,7 @@ export function issue17Aims(results: Results): Table {
     timeAim("solveArm, swing, posed torso held (IK drag)", drag, dragBefore),
     timeAim("recoverArm, posed torso held (FK edit of the arm)", held, heldBefore),
     timeAim(
-      "(FK + recoverArm) − FK alone, torso held: the row above cross-checked",
+      "(FK + recoverArm) − FK alone, torso held: the recovery's cost right after FK (its caches and branch history)",
       fkRecover && fkAlone ? ({ ...fkRecover, medianNs: fkRecover.medianNs - fkAlone.medianNs } as Bench) : undefined,
       undefined,
     ),
