@@ -135,6 +135,8 @@ export function issue17Aims(results: Results): Table {
     countAim("recoverArm after FK (posed requests; the solve's bound)", "recoverArm after FK posed calls"),
     countAim("recoverArm, torso held (FK edit of the arm; the solve's bound)", "recoverArm, torso held (FK edit of the arm) held calls"),
     countAim("solveArm, new posed torso every call (includes FK's work)", "solveArm posed calls", null),
+    countAim("path-mode playback, torso posed and held, per arm solve (includes the frame's other work)", "evaluate, both arms path, torso posed, torso held, calls per arm solve", null),
+    countAim("feasibleElevation, torso seen (posed requests; per call)", "feasibleElevation, torso seen, calls per call", null),
     timeAim("solveArm, swing, posed torso held (IK drag)", drag, dragBefore),
     timeAim("recoverArm, posed torso held (FK edit of the arm)", held, heldBefore),
     timeAim(
