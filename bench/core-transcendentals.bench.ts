@@ -30,9 +30,9 @@ import {
   solveArmWithLimits,
 } from "../src/core/index.ts";
 import { collisionModelOf, feasibleElevationOutside } from "../src/core/collision/index.ts";
-import { type Animation, type AnimationEvaluator, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { type Animation, type AnimationEvaluator, animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
-import { armFixture, countUnreachable, heldDragElevation, heldTorsoPoses, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
+import { armFixture, countUnreachable, heldDragElevation, heldTorsoPoses, posedPathClip, posedRequests, poseSampler, reachableTargets } from "./fixtures.ts";
 import { createPreIssue17FkData, preIssue17ForwardKinematics, preIssue17RecoverArm, preIssue17SolveArm } from "./baselines/preIssue17.ts";
 import { type Cell, report } from "./harness.ts";
 import { type MathCounts, COUNTED_MATH, countMathCalls, totalCalls, zeroCounts } from "./mathCounter.ts";
@@ -247,35 +247,6 @@ function posedHotPath(model: BodyModel, operation: string, n: number, seen: bool
       run: () => call(f),
     },
   };
-}
-
-/**
- * Both arms in path mode through four body keys, the torso, collar, wrists and fingers posed
- * (random in-range angles at 40 % of each range): `held` keys them the same at every key (a
- * frame finds them memoised), `moving` gives each key its own (every frame's torso is new).
- */
-function posedPathClip(torso: "held" | "moving"): Animation {
-  const project = parseProject('{ "version": 1 }');
-  const { model } = project;
-  const animation = createAnimation(model);
-  const sample = poseSampler(model, 51, "right", 0.4);
-  const armSample = poseSampler(model, 52, "right", 0.4);
-  const armSampleLeft = poseSampler(model, 53, "left", 0.4);
-  const base = sample(createPose(model));
-  const arms = createPose(model);
-  const path = { mode: "path", curve: "line", ease: "inOut" } as const;
-  for (let k = 0; k < 4; k++) {
-    const pose = torso === "held" ? clonePose(base) : sample(createPose(model));
-    for (const [side, s] of [["right", armSample], ["left", armSampleLeft]] as const) {
-      s(arms, "arm");
-      for (const j of [`${side}UpperArm`, `${side}LowerArm`]) {
-        const joint = model.joints[model.jointIndex[j as keyof typeof model.jointIndex]];
-        for (let d = 0; d < joint.dofs.length; d++) pose.angles[joint.dofOffset + d] = arms.angles[joint.dofOffset + d];
-      }
-    }
-    keyPose(animation, { part: "body", time: 0.4 * k, pose, interpolation: { leftArm: path, rightArm: path } });
-  }
-  return animation;
 }
 
 function playbackCase(name: string, animation: Animation, torso: HotPathCase["torso"], n: number, evaluator: AnimationEvaluator, solvesPerFrame?: number): HotPathCase[] {

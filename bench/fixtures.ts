@@ -22,6 +22,8 @@ import {
   forwardKinematics,
   solveArm,
 } from "../src/core/index.ts";
+import { type Animation, createAnimation, keyPose } from "../src/animation/index.ts";
+import { parseProject } from "../src/formats/projectDocument.ts";
 import { seededRandom } from "./harness.ts";
 
 export interface ArmFixture {
@@ -219,4 +221,33 @@ export function heldTorsoPoses(f: ArmFixture, count: number, heldSeed = 31, armS
 /** The elevation the torso-held IK drag solves target k of `count` (a power of two) with. */
 export function heldDragElevation(k: number, count: number): number {
   return -1 + (2 * ((k * 7) & (count - 1))) / count;
+}
+
+/**
+ * Both arms in path mode through four body keys, the torso, collar, wrists and fingers posed
+ * (random in-range angles at 40 % of each range): `held` keys them the same at every key (a
+ * frame finds them memoised), `moving` gives each key its own (every frame's torso is new).
+ */
+export function posedPathClip(torso: "held" | "moving"): Animation {
+  const project = parseProject('{ "version": 1 }');
+  const { model } = project;
+  const animation = createAnimation(model);
+  const sample = poseSampler(model, 51, "right", 0.4);
+  const armSample = poseSampler(model, 52, "right", 0.4);
+  const armSampleLeft = poseSampler(model, 53, "left", 0.4);
+  const base = sample(createPose(model));
+  const arms = createPose(model);
+  const path = { mode: "path", curve: "line", ease: "inOut" } as const;
+  for (let k = 0; k < 4; k++) {
+    const pose = torso === "held" ? clonePose(base) : sample(createPose(model));
+    for (const [side, s] of [["right", armSample], ["left", armSampleLeft]] as const) {
+      s(arms, "arm");
+      for (const j of [`${side}UpperArm`, `${side}LowerArm`]) {
+        const joint = model.joints[model.jointIndex[j as keyof typeof model.jointIndex]];
+        for (let d = 0; d < joint.dofs.length; d++) pose.angles[joint.dofOffset + d] = arms.angles[joint.dofOffset + d];
+      }
+    }
+    keyPose(animation, { part: "body", time: 0.4 * k, pose, interpolation: { leftArm: path, rightArm: path } });
+  }
+  return animation;
 }
