@@ -45,7 +45,7 @@ export function writeDocs(results: Results, docsDir: string): string[] {
       `Node ${m.node} (V8 ${m.v8}), ${m.platform} ${m.arch}; load average ${m.loadAverage} at the start of the run.` +
       (results.quick ? " **Quick run (`--quick`): small samples, not for quoting.**" : ""),
     "",
-    "Reproduce: `npm run bench -- --docs` (about two minutes). Raw numbers: [`bench/results.json`](../bench/results.json).",
+    "Reproduce: `npm run bench -- --docs` (a few minutes). Raw numbers: [`bench/results.json`](../bench/results.json).",
     "",
   ];
 
