@@ -7,16 +7,25 @@
  *
  *   "avatar": { "file": "alice.vrm", "sha256": "…64 hex…", "stature": 1.62,
  *               "offsets": { "hips": [0, 0.86, 0], … }, "landmarks": { "chin": [0, -0.02, 0.09], … },
- *               "missing": ["upperChest"], "lengths": { "upperArm": 0.29, "forearm": 0.23, "hand": 0.18 } }
+ *               "missing": ["upperChest"], "lengths": { "upperArm": 0.29, "forearm": 0.23, "hand": 0.18 },
+ *               "collision": { "chest": { "joint": "upperChest", "a": […], "b": […], "radius": 0.11 }, … } }
+ *
+ * `collision` (OPTIONAL, avatarCollisionRecord.ts): the capsules fitted to the avatar's mesh, so
+ * the rebuilt model collides and touches the skin as the avatar does; without it (older projects)
+ * the rebuilt model has the landmark-built capsules.
  */
 import { z } from "zod";
 import { type AvatarMeasurements, type BodyModel, type BoneName, avatarMeasurements, boneNames, modelFromAvatarMeasurements } from "../core/index.ts";
+import { setCollisionOverrides } from "../core/collision/index.ts";
+import { type CollisionRecord, collisionOverridesFromRecord, collisionRecordOf, collisionRecordSchema } from "./avatarCollisionRecord.ts";
 import { DocumentError } from "./documentError.ts";
 import { closedObject, finiteNumber, point3 } from "./jsonValues.ts";
 
 export interface AvatarRecord extends AvatarMeasurements {
   readonly file: string;
   readonly sha256: string;
+  /** The avatar's fitted collision capsules (OPTIONAL). */
+  readonly collision?: CollisionRecord;
 }
 
 const MAX_NAME = 255;
@@ -36,8 +45,9 @@ export const avatarRecordSchema = closedObject(
     landmarks: pointMap("{ landmark: [x, y, z] } offsets in metres"),
     missing: z.array(z.enum(boneNames as [BoneName, ...BoneName[]], { error: "expected a bone name of the model" }), { error: "expected the bones the avatar lacks" }).max(boneNames.length),
     lengths: closedObject({ upperArm: finiteNumber("metres"), forearm: finiteNumber("metres"), hand: finiteNumber("metres") }, `lengths { "upperArm", "forearm", "hand" }`),
+    collision: collisionRecordSchema.optional(),
   },
-  `an avatar record { "file", "sha256", "stature", "offsets", "landmarks", "missing", "lengths" }`,
+  `an avatar record { "file", "sha256", "stature", "offsets", "landmarks", "missing", "lengths", "collision"? }`,
 );
 
 /** The hex SHA-256 of a file's bytes (Web Crypto: Node 20 and browsers). */
@@ -47,13 +57,23 @@ export async function sha256Hex(bytes: Uint8Array | ArrayBuffer): Promise<string
   return Array.from(new Uint8Array(digest), (b) => b.toString(16).padStart(2, "0")).join("");
 }
 
-/** The record of an avatar's model for a project. */
+/** The record of an avatar's model for a project, with the fitted capsules the model collides with (if fitted). */
 export function avatarRecord(file: string, sha256: string, model: BodyModel, missing: readonly BoneName[]): AvatarRecord {
-  return { file, sha256, ...avatarMeasurements(model, missing) };
+  const collision = collisionRecordOf(model);
+  return { file, sha256, ...avatarMeasurements(model, missing), ...(collision ? { collision } : {}) };
 }
 
-/** The model a record describes; a DocumentError at `path` if the record does not make one. */
+/**
+ * The model a record describes, colliding with the recorded capsules if it has them; a
+ * DocumentError at `path` if the record does not make one.
+ */
 export function modelFromAvatarRecord(record: AvatarRecord, path = "avatar"): BodyModel {
+  const model = measuredModel(record, path);
+  if (record.collision) setCollisionOverrides(model, collisionOverridesFromRecord(model, record.collision, `${path}.collision`));
+  return model;
+}
+
+function measuredModel(record: AvatarRecord, path: string): BodyModel {
   try {
     return modelFromAvatarMeasurements(record);
   } catch (e) {
