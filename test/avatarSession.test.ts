@@ -3,6 +3,7 @@
 // hips move to the new body's rest while every angle is kept.
 import { describe, expect, it } from "vitest";
 import { createBodyModel, distance3 } from "../src/core/index.ts";
+import { collisionModelOf, createCollisionModel } from "../src/core/collision/index.ts";
 import { readAvatar } from "../src/formats/avatar/avatarFile.ts";
 import { avatarRecord } from "../src/formats/avatarRecord.ts";
 import { createProject, projectFromJson, projectToJson } from "../src/formats/projectDocument.ts";
@@ -65,6 +66,8 @@ describe("avatar session", () => {
     expect(body.status).toBe("avatar child.vrm is not loaded: showing its recorded proportions (1.20 m) on the default figure; open the file to see the avatar");
     expect(store.model).not.toBe(model);
     store.model.joints.forEach((j, i) => expect(Array.from(j.offset)).toEqual(Array.from(child.avatar.model.joints[i].offset)));
+    // It collides with the avatar's fitted capsules (the record's `collision`), as the file's model does.
+    expect(collisionModelOf(store.model)).toEqual(collisionModelOf(child.avatar.model));
     // Another edit (a new project object with the same record) keeps the same model object: no rebuild.
     const m = store.model;
     store.apply(openProjectEdit, { project: { ...store.doc.project } });
@@ -73,6 +76,18 @@ describe("avatar session", () => {
     store.apply(openProjectEdit, { project: { ...store.doc.project } });
     expect(store.model).toBe(child.avatar.model);
     expect(session.bodyOf(store.doc.project).status).toBeNull();
+  });
+
+  it("an older record of the same file (no `collision`) is shown on its own model with the landmark-built capsules, not on the newer record's", () => {
+    const { session } = setup();
+    const record = avatarRecord(child.name, child.sha256, child.avatar.model, child.avatar.missing);
+    const older = { ...record, collision: undefined };
+    delete older.collision;
+    const onNew = session.bodyOf({ ...projectToJson(createProject(1.2)), avatar: record }).model;
+    const onOld = session.bodyOf({ ...projectToJson(createProject(1.2)), avatar: older }).model;
+    expect(onOld).not.toBe(onNew);
+    expect(collisionModelOf(onNew)).toEqual(collisionModelOf(child.avatar.model));
+    expect(collisionModelOf(onOld)).toEqual(createCollisionModel(child.avatar.model, null));
   });
 
   it("a project without an avatar opened while the avatar is shown is retargeted onto it and records it; the report is kept for that project", () => {

@@ -8,7 +8,7 @@ import { beforeAll, describe, expect, it } from "vitest";
 import { commands } from "../src/cli/commands/index.ts";
 import { loadAvatarContext } from "../src/cli/avatarContext.ts";
 import { createFkData, forwardKinematics, distance3 } from "../src/core/index.ts";
-import { setCollisionOverrides } from "../src/core/collision/index.ts";
+import { collisionModelOf } from "../src/core/collision/index.ts";
 import { avatarRecord } from "../src/formats/avatarRecord.ts";
 import { readAvatar } from "../src/formats/avatar/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
@@ -47,10 +47,10 @@ describe("retarget onto an avatar records the avatar", () => {
     expect(reopened.avatar?.sha256).toBe(record.sha256);
     expect(reopened.model.landmarks.map((l) => [l.name, Array.from(l.offset)])).toEqual(avatar.model.landmarks.map((l) => [l.name, Array.from(l.offset)]));
     const onRecord = clipFromProject(reopened);
-    // The record carries the avatar's measurements, not its capsules fitted to the mesh; contacts
-    // land on the collision model's skin, so the reopened project plays as the avatar with its
-    // landmark-built capsules (with the fitted ones FOOD's joints differ by up to 13 mm: a known gap).
-    setCollisionOverrides(avatar.model, null);
+    // The record carries the avatar's capsules fitted to its mesh (`collision`) as well as its
+    // measurements; contacts land on the collision model's skin, so the reopened project plays as
+    // the avatar with its fitted capsules (without them FOOD's joints differ by up to 13 mm).
+    expect(collisionModelOf(reopened.model)).toEqual(collisionModelOf(avatar.model));
     const onAvatar = clipFromProject(retargetProject(parseProject(JSON.stringify(food)), avatar.model).project);
     expect(onRecord.frames.length).toBe(onAvatar.frames.length);
     const a = createFkData(reopened.model), b = createFkData(avatar.model);

@@ -17,6 +17,7 @@ import { z } from "zod";
 import type { BodyModel, BoneName } from "../core/index.ts";
 import { boneNames } from "../core/index.ts";
 import { type CapsuleOverride, type CollisionOverrides, collisionModelOf, collisionOverridesOf, createCollisionModel } from "../core/collision/index.ts";
+import { quoteName } from "../core/fieldError.ts";
 import { DocumentError, suggestName } from "./documentError.ts";
 import { closedObject, finiteNumber, point3 } from "./jsonValues.ts";
 
@@ -50,7 +51,12 @@ const capsuleSchema = closedObject(
 );
 
 export const collisionRecordSchema = z
-  .record(z.string().regex(CAPSULE_NAME, { error: "expected a capsule name (letters and digits, at most 64)" }), capsuleSchema, { error: "expected { capsule: { joint, a, b, radius } } (the avatar's collision capsules)" })
+  .record(z.string().regex(CAPSULE_NAME), capsuleSchema, {
+    error: (issue) =>
+      issue.code === "invalid_key"
+        ? `expected a capsule name (a letter, then letters and digits, at most 64), got ${quoteName(String(issue.input).slice(0, 80))}`
+        : "expected { capsule: { joint, a, b, radius } } (the avatar's collision capsules)",
+  })
   .refine((r) => Object.keys(r).length <= MAX_RECORD_CAPSULES, { error: `expected at most ${MAX_RECORD_CAPSULES} capsules` });
 
 /**

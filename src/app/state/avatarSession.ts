@@ -126,10 +126,12 @@ export class AvatarSession {
   }
 
   private recordedModel(record: AvatarRecord): BodyModel {
-    let m = this.recorded.get(record.sha256);
+    // An older record of the same file, without the fitted capsules, rebuilds a model colliding differently.
+    const key = record.collision ? record.sha256 : `${record.sha256} built`;
+    let m = this.recorded.get(key);
     if (!m) {
       m = modelFromAvatarRecord(record);
-      this.recorded.set(record.sha256, m);
+      this.recorded.set(key, m);
     }
     return m;
   }
