@@ -100,7 +100,7 @@ describe("the avatar record's collision capsules", () => {
 
   it("CLI sample: FOOD retargeted onto the avatar plays without the file (the record) as with it (--avatar), every joint and landmark within 1e-12 m; an old record without the field plays up to 31.9 mm off", () => {
     const project = (commands.retarget.run({ project: food, avatar: avatarPath }) as { project: Json & { avatar: Json } }).project;
-    const sample = (request: Json) => (commands.sample.run(request) as { frames: { positions: Record<string, number[]>; landmarks: Record<string, number[]> }[] }).frames;
+    const sample = (request: Json) => (commands.sample.run(request) as { frames: { positions: Record<string, number[]>; landmarks: Record<string, number[]>; penetrations: unknown }[] }).frames;
     const withFile = sample({ project, avatar: avatarPath });
     const worst = (frames: ReturnType<typeof sample>) => {
       expect(frames.length).toBe(withFile.length);
@@ -117,8 +117,10 @@ describe("the avatar record's collision capsules", () => {
     };
     expect(withFile.length).toBeGreaterThan(10);
     // Measured 0 m: the same keys, the same capsules.
-    const onRecord = worst(sample({ project }));
-    expect(onRecord).toBeLessThan(1e-12);
+    const onRecordFrames = sample({ project });
+    expect(worst(onRecordFrames)).toBeLessThan(1e-12);
+    // The penetration report is computed on the same capsules: the same pairs and depths.
+    expect(onRecordFrames.map((f) => f.penetrations)).toEqual(withFile.map((f) => f.penetrations));
     const old = { ...project.avatar };
     delete old.collision;
     const off = worst(sample({ project: { ...project, avatar: old } }));
