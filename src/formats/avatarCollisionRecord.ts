@@ -10,7 +10,8 @@
  *
  * Read back, these are the model's collision overrides (`setCollisionOverrides`): every capsule
  * given whole, so `collisionModelOf(model)` is bit for bit the avatar's (JSON numbers round-trip
- * doubles exactly). A record without the field (older projects, or an avatar read with
+ * doubles exactly); a built capsule left out of a hand-edited record keeps its landmark-built
+ * shape. A record without the field (older projects, or an avatar read with
  * `fitCollision: false`) keeps the landmark-built capsules.
  */
 import { z } from "zod";
