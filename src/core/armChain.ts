@@ -30,6 +30,15 @@ export interface ArmChain {
    * (mutable contents), NaN until the first call.
    */
   readonly frameMemo: Float64Array;
+  /**
+   * The last forearm vector b `forearmVectorPosed` computed, keyed by what it depends on: the
+   * articulator's joint (1) and offset (3), the count c of angles it reads (1), then the values
+   * of those angles (room for the longest wrist-and-finger chain), then b (3). Scratch (mutable
+   * contents), NaN until the first call. `handDofs` holds the indices of those c angles (the
+   * wrist's, then the finger joints' from the articulator up to the wrist).
+   */
+  readonly handMemo: Float64Array;
+  readonly handDofs: Int32Array;
   /** The shoulder, elbow and wrist joints in right-arm form (axes and offsets reflected if mirrored). */
   readonly shoulderJoint: JointDef;
   readonly wristJoint: JointDef;
@@ -80,6 +89,14 @@ export function createArmChain(model: BodyModel, side: Side): ArmChain {
   const K = rotationXQuat(quat(), Math.PI / 2); // canonical (x, y, z) → (X, Z, −Y)
   const G = multiplyConjQuat(quat(), K, B);
 
+  // The most angles b can depend on: the wrist's and those of the longest finger chain below it.
+  let handAngles = 0;
+  for (let j = 0; j < model.joints.length; j++) {
+    let n = 0, k = j;
+    for (; k > wrist; k = model.joints[k].parent) n += model.joints[k].dofs.length;
+    if (k === wrist) handAngles = Math.max(handAngles, n + model.joints[wrist].dofs.length);
+  }
+
   return {
     side,
     mirrored,
@@ -90,6 +107,8 @@ export function createArmChain(model: BodyModel, side: Side): ArmChain {
     pathToCollar: Int32Array.from(path),
     pathDofs: Int32Array.from(path.flatMap((j) => model.joints[j].dofs.map((_, k) => model.joints[j].dofOffset + k))),
     frameMemo: new Float64Array(path.reduce((n, j) => n + model.joints[j].dofs.length, 0) + 17).fill(Number.NaN),
+    handMemo: new Float64Array(5 + handAngles + 3).fill(Number.NaN),
+    handDofs: new Int32Array(handAngles),
     shoulderJoint,
     wristJoint,
     upperArm: length3(elbowJoint.offset),

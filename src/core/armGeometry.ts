@@ -125,15 +125,116 @@ export function forearmVector(model: BodyModel, chain: ArmChain, pose: Pose, dat
  * FK (or the previous solve) has seen costs no trigonometry. Same value as `forearmVector`.
  */
 export function forearmVectorPosed(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
-  articulatorInHand(model, pose, data, ik.articulator, chain.wrist, _hand);
-  const w = localRotation(model, pose, data, chain.wrist);
+  // Memoised by the articulator and the wrist and finger angles it depends on (chain.handMemo):
+  // during an IK drag, and in the recovery and the solve after an FK edit of the shoulder or the
+  // elbow, the hand is as before, and a hit is its 10 or so compares instead of the finger
+  // chain's and the wrist's rotations (measured: see bench/compare-trees.ts). Unlike the shoulder
+  // frame, b is a value of its own and not a placement in `data`, so `data` need not be checked.
+  const memo = chain.handMemo, dofs = chain.handDofs, angles = pose.angles;
+  const articulator = ik.articulator, offset = articulator.offset;
+  const vals = 5, at = vals + dofs.length;
+  if (memo[0] === articulator.joint && memo[1] === offset[0] && memo[2] === offset[1] && memo[3] === offset[2]) {
+    const c = memo[4];
+    let hit = true;
+    for (let i = 0; hit && i < c; i++) hit = memo[vals + i] === angles[dofs[i]];
+    if (hit) {
+      out[0] = memo[at];
+      out[1] = memo[at + 1];
+      out[2] = memo[at + 2];
+      return out;
+    }
+  }
+  return forearmVectorPosedMiss(model, chain, pose, data, ik, out);
+}
+
+/**
+ * `forearmVectorPosed` on a memo miss: computes b and stores it with its key. Kept out of the hit
+ * path (which V8 then inlines into the solve and the recovery; with this in it, it did not).
+ */
+function forearmVectorPosedMiss(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
+  const memo = chain.handMemo, dofs = chain.handDofs, angles = pose.angles;
+  const articulator = ik.articulator, offset = articulator.offset;
+  const vals = 5, at = vals + dofs.length;
+  forearmVectorPosedComputed(model, chain, pose, data, ik, out);
+  if (!(memo[0] === articulator.joint && memo[1] === offset[0] && memo[2] === offset[1] && memo[3] === offset[2])) {
+    // The key's angles (for this articulator): the wrist's, then the finger joints' from the
+    // articulator up to the wrist.
+    let c = 0;
+    const wrist = model.joints[chain.wrist];
+    for (let k = 0; k < wrist.dofs.length; k++) dofs[c++] = wrist.dofOffset + k;
+    for (let j = articulator.joint; j !== chain.wrist; j = model.joints[j].parent) {
+      const joint = model.joints[j];
+      for (let k = 0; k < joint.dofs.length; k++) dofs[c++] = joint.dofOffset + k;
+    }
+    memo[0] = articulator.joint;
+    memo[1] = offset[0];
+    memo[2] = offset[1];
+    memo[3] = offset[2];
+    memo[4] = c;
+  }
+  const c = memo[4];
+  for (let i = 0; i < c; i++) memo[vals + i] = angles[dofs[i]];
+  memo[at] = out[0];
+  memo[at + 1] = out[1];
+  memo[at + 2] = out[2];
+  return out;
+}
+
+/**
+ * `forearmVectorPosed` computed (its memo missed): `articulatorInHand`, then the wrist, each
+ * joint's local rotation from FK's memo (recomputed, as `localRotation` does, when its angles
+ * changed), over the flat arrays of `data` and its layout — the same arithmetic in the same order
+ * as the calls (rotateVec3, add3, mirrorQuat) it replaces, so the same values, without a view
+ * lookup and a call per element.
+ */
+function forearmVectorPosedComputed(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
+  const { parent, offset } = data.layout;
+  const L = data.localFlat, hand = chain.wrist;
+  const a = ik.articulator, o = a.offset;
+  let px = o[0], py = o[1], pz = o[2];
+  for (let j = a.joint; j !== hand; j = parent[j]) {
+    updateLocalRotation(model, pose, data, j);
+    const j4 = 4 * j, j3 = 3 * j;
+    const qx = L[j4], qy = L[j4 + 1], qz = L[j4 + 2], qw = L[j4 + 3];
+    const tx = 2 * (qy * pz - qz * py), ty = 2 * (qz * px - qx * pz), tz = 2 * (qx * py - qy * px);
+    const rx = px + qw * tx + (qy * tz - qz * ty);
+    const ry = py + qw * ty + (qz * tx - qx * tz);
+    const rz = pz + qw * tz + (qx * ty - qy * tx);
+    px = rx + offset[j3];
+    py = ry + offset[j3 + 1];
+    pz = rz + offset[j3 + 2];
+  }
+  updateLocalRotation(model, pose, data, hand);
+  const h4 = 4 * hand;
+  const qx = L[h4], qw = L[h4 + 3];
+  let qy = L[h4 + 1], qz = L[h4 + 2];
   if (chain.mirrored) {
-    _hand[0] = -_hand[0];
-    mirrorQuat(_q, w); // the left wrist's own rotation in right-arm form: S·W·S
-  } else copyQuat(_q, w);
-  rotateVec3(out, _q, _hand);
-  add3(out, out, chain.forearm);
+    px = -px;
+    qy = -qy; // the left wrist's own rotation in right-arm form: S·W·S (mirrorQuat)
+    qz = -qz;
+  }
+  const tx = 2 * (qy * pz - qz * py), ty = 2 * (qz * px - qx * pz), tz = 2 * (qx * py - qy * px);
+  const f = chain.forearm;
+  out[0] = px + qw * tx + (qy * tz - qz * ty) + f[0];
+  out[1] = py + qw * ty + (qz * tx - qx * tz) + f[1];
+  out[2] = pz + qw * tz + (qx * ty - qy * tx) + f[2];
   return rotateVec3(out, chain.childToCanonical, out);
+}
+
+/** FK's memoised local rotation of joint `j` brought up to date for `pose` (as `localRotation`). */
+function updateLocalRotation(model: BodyModel, pose: Pose, data: FkData, j: number): void {
+  const { dofFirst, dofCount } = data.layout;
+  const angles = pose.angles, cached = data.localAngles;
+  const first = dofFirst[j], end = first + dofCount[j];
+  let same = true;
+  for (let i = first; i < end; i++) {
+    const v = angles[i];
+    if (v !== cached[i]) {
+      same = false;
+      cached[i] = v;
+    }
+  }
+  if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
 }
 
 /**
