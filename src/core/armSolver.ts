@@ -10,7 +10,7 @@
  */
 import type { ArmChain } from "./armChain.ts";
 import type { ArmIk } from "./armIk.ts";
-import { TINY, aimRotationScaled, alignRotationScaled, forearmVectorPosed, shoulderFrame, worldToCanonical } from "./armGeometry.ts";
+import { TINY, aimRotationScaled, alignRotationScaled, forearmVectorPosed, shoulderFrame } from "./armGeometry.ts";
 import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
 import { swingTwistAngles } from "./jointRotation.ts";
@@ -133,10 +133,36 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
   angles[wristOffset + 2] = ik.wrist[2];
 
   const collarRotation = shoulderFrame(model, chain, pose, data, _shoulder);
-  worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t);
+  // worldToCanonical(chain, collarRotation, _shoulder, ik.target, _t), written out (its two
+  // rotateVec3Inverse calls stayed out of line in a profile of an IK drag): the same operations
+  // in the same order, so the same values.
+  let t0: number, t1: number, t2: number;
+  {
+    const target = ik.target;
+    const vx = target[0] - _shoulder[0], vy = target[1] - _shoulder[1], vz = target[2] - _shoulder[2];
+    let qx = -collarRotation[0], qy = -collarRotation[1], qz = -collarRotation[2], qw = collarRotation[3];
+    let tx = 2 * (qy * vz - qz * vy), ty = 2 * (qz * vx - qx * vz), tz = 2 * (qx * vy - qy * vx);
+    let ux = vx + qw * tx + (qy * tz - qz * ty);
+    const uy = vy + qw * ty + (qz * tx - qx * tz);
+    const uz = vz + qw * tz + (qx * ty - qy * tx);
+    if (chain.mirrored) ux = -ux;
+    const k = chain.canonical;
+    qx = -k[0];
+    qy = -k[1];
+    qz = -k[2];
+    qw = k[3];
+    tx = 2 * (qy * uz - qz * uy);
+    ty = 2 * (qz * ux - qx * uz);
+    tz = 2 * (qx * uy - qy * ux);
+    t0 = ux + qw * tx + (qy * tz - qz * ty);
+    t1 = uy + qw * ty + (qz * tx - qx * tz);
+    t2 = uz + qw * tz + (qx * ty - qy * tx);
+    _t[0] = t0;
+    _t[1] = t1;
+    _t[2] = t2;
+  }
   // (hypot3 written out, as every call below that would take or give a double: such a call,
   // when V8 does not inline it, boxes the double on the heap — the solve allocates nothing.)
-  const t0 = _t[0], t1 = _t[1], t2 = _t[2];
   const dd = t0 * t0 + t1 * t1 + t2 * t2;
   const d = dd > 1e-280 && dd < 1e280 ? Math.sqrt(dd) : t0 === 0 && t1 === 0 && t2 === 0 ? 0 : Math.hypot(t0, t1, t2);
   _t[3] = d;
