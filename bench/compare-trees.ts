@@ -39,7 +39,8 @@ function cases(L: Lib, G: typeof nowGeometry) {
   // recover after FK, posed
   const r = posedRequests(model as never, N, 21);
   const rr = mk("right"), rl = mk("left");
-  const fkPoses = Array.from({ length: N }, () => poseSampler(model as never, 23)(L.createPose(model) as never) as unknown as ReturnType<typeof L.createPose>);
+  const fkSample = poseSampler(model as never, 23); // one sampler: each pose a new random one
+  const fkPoses = Array.from({ length: N }, () => fkSample(L.createPose(model) as never) as unknown as ReturnType<typeof L.createPose>);
   const fkd = L.createFkData(model);
   const one = L.createPose(model); L.copyPose(one, fkPoses[0]); const dof = model.joints[model.jointIndex.rightLowerArm].dofOffset;
   // recover after an FK edit of the arm (the held torso, collar, wrist and fingers of the drag

@@ -113,8 +113,7 @@ export function localRotation(model: BodyModel, pose: Pose, data: FkData, j: num
  * in order, written out over the flat arrays of `data` (same arithmetic, so the same values).
  */
 export function forwardKinematics(model: BodyModel, pose: Pose, data: FkData): FkData {
-  const n = model.joints.length;
-  for (let j = 0; j < n; j++) updateJoint(model, pose, data, j);
+  updateJoints(model, pose, data, null, model.joints.length);
   updateLandmarks(model, data);
   return data;
 }
@@ -193,5 +192,59 @@ export function updateLandmarks(_model: BodyModel, data: FkData): void {
 
 /** Recomputes only the listed joints, which must be listed parent-first from the root. */
 export function updateJointPath(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number>): void {
-  for (let i = 0; i < path.length; i++) updateJoint(model, pose, data, path[i]);
+  updateJoints(model, pose, data, path, path.length);
+}
+
+/**
+ * `updateJoint` for joints path[0 … count) (or 0 … count with no path), in that order, written
+ * out as one loop: the layout's arrays, the pose's and the data's are loaded once, not once per
+ * joint as the calls load them (V8 does not hoist those loads out of the loop). Same arithmetic
+ * in the same order as `updateJoint`, so the same values.
+ */
+function updateJoints(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number> | null, count: number): void {
+  const { parent, dofFirst, dofCount, offset } = data.layout;
+  const angles = pose.angles, cached = data.localAngles;
+  const L = data.localFlat, W = data.worldRotationFlat, P = data.worldPositionFlat;
+  const r = pose.rootRotation, t = pose.rootPosition;
+  for (let i = 0; i < count; i++) {
+    const j = path === null ? i : path[i];
+    const first = dofFirst[j], end = first + dofCount[j];
+    let same = true;
+    for (let k = first; k < end; k++) {
+      const a = angles[k];
+      if (a !== cached[k]) {
+        same = false;
+        cached[k] = a;
+      }
+    }
+    if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
+    const j4 = 4 * j, j3 = 3 * j;
+    const bx = L[j4], by = L[j4 + 1], bz = L[j4 + 2], bw = L[j4 + 3];
+    const p = parent[j];
+    let ax: number, ay: number, az: number, aw: number;
+    if (p < 0) {
+      P[j3] = t[0];
+      P[j3 + 1] = t[1];
+      P[j3 + 2] = t[2];
+      ax = r[0];
+      ay = r[1];
+      az = r[2];
+      aw = r[3];
+    } else {
+      const p4 = 4 * p, p3 = 3 * p;
+      ax = W[p4];
+      ay = W[p4 + 1];
+      az = W[p4 + 2];
+      aw = W[p4 + 3];
+      const vx = offset[j3], vy = offset[j3 + 1], vz = offset[j3 + 2];
+      const tx = 2 * (ay * vz - az * vy), ty = 2 * (az * vx - ax * vz), tz = 2 * (ax * vy - ay * vx);
+      P[j3] = P[p3] + (vx + aw * tx + (ay * tz - az * ty));
+      P[j3 + 1] = P[p3 + 1] + (vy + aw * ty + (az * tx - ax * tz));
+      P[j3 + 2] = P[p3 + 2] + (vz + aw * tz + (ax * ty - ay * tx));
+    }
+    W[j4] = aw * bx + ax * bw + ay * bz - az * by;
+    W[j4 + 1] = aw * by - ax * bz + ay * bw + az * bx;
+    W[j4 + 2] = aw * bz + ax * by - ay * bx + az * bw;
+    W[j4 + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
 }
