@@ -50,6 +50,10 @@ export interface FkLayout {
   /** Joint per landmark, and its offset (3 numbers each). */
   readonly landmarkJoint: Int32Array;
   readonly landmarkOffset: Float64Array;
+  /** Per DOF (by angle index): its axis, 3 numbers each. */
+  readonly axis: Float64Array;
+  /** Per joint: 1 for a `swingTwist` joint, 0 for `euler`. */
+  readonly swingTwist: Uint8Array;
 }
 
 function createFkLayout(model: BodyModel): FkLayout {
@@ -58,7 +62,11 @@ function createFkLayout(model: BodyModel): FkLayout {
   joints.forEach((j, i) => offset.set(j.offset, 3 * i));
   const landmarkOffset = new Float64Array(3 * landmarks.length);
   landmarks.forEach((l, i) => landmarkOffset.set(l.offset, 3 * i));
+  const axis = new Float64Array(3 * model.dofCount);
+  for (const j of joints) j.dofs.forEach((d, k) => axis.set(d.axis, 3 * (j.dofOffset + k)));
   return {
+    axis,
+    swingTwist: Uint8Array.from(joints, (j) => (j.rotation === "swingTwist" ? 1 : 0)),
     parent: Int32Array.from(joints, (j) => j.parent),
     dofFirst: Int32Array.from(joints, (j) => j.dofOffset),
     dofCount: Int32Array.from(joints, (j) => j.dofs.length),
@@ -202,7 +210,7 @@ export function updateJointPath(model: BodyModel, pose: Pose, data: FkData, path
  * in the same order as `updateJoint`, so the same values.
  */
 function updateJoints(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number> | null, count: number): void {
-  const { parent, dofFirst, dofCount, offset } = data.layout;
+  const { parent, dofFirst, dofCount, offset, axis, swingTwist } = data.layout;
   const angles = pose.angles, cached = data.localAngles;
   const L = data.localFlat, W = data.worldRotationFlat, P = data.worldPositionFlat;
   const r = pose.rootRotation, t = pose.rootPosition;
@@ -217,8 +225,34 @@ function updateJoints(model: BodyModel, pose: Pose, data: FkData, path: ArrayLik
         cached[k] = a;
       }
     }
-    if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
     const j4 = 4 * j, j3 = 3 * j;
+    if (!same) {
+      if (swingTwist[j] === 1) jointRotation(data.localRotation[j], model.joints[j], angles);
+      else {
+        // jointRotation of an euler joint over the layout's axes (the same operations: the
+        // product of the DOFs' half-angle factors in DOF order), without the per-DOF hops through
+        // the joint's objects
+        let ox = 0, oy = 0, oz = 0, ow = 1;
+        for (let k = first; k < end; k++) {
+          const h = 0.5 * angles[k];
+          const sn = Math.sin(h);
+          const k3 = 3 * k;
+          const ex = axis[k3] * sn, ey = axis[k3 + 1] * sn, ez = axis[k3 + 2] * sn, ew = Math.cos(h);
+          const x = ow * ex + ox * ew + oy * ez - oz * ey;
+          const y = ow * ey - ox * ez + oy * ew + oz * ex;
+          const z = ow * ez + ox * ey - oy * ex + oz * ew;
+          const w = ow * ew - ox * ex - oy * ey - oz * ez;
+          ox = x;
+          oy = y;
+          oz = z;
+          ow = w;
+        }
+        L[j4] = ox;
+        L[j4 + 1] = oy;
+        L[j4 + 2] = oz;
+        L[j4 + 3] = ow;
+      }
+    }
     const bx = L[j4], by = L[j4 + 1], bz = L[j4 + 2], bw = L[j4 + 3];
     const p = parent[j];
     let ax: number, ay: number, az: number, aw: number;
