@@ -205,22 +205,11 @@ export function solveArm(model: BodyModel, chain: ArmChain, pose: Pose, data: Fk
     const S = Math.sqrt(r2 - c * c);
     const c1 = (c * bz + S * by) / r2, s1 = (S * bz - c * by) / r2;
     const c2 = (c * bz - S * by) / r2, s2 = (-S * bz - c * by) / r2;
-    // wrapFrom(·, lo − 1e-12), written out. A root with sin < −1e-6 (its cos and sin are a unit
-    // pair) lies in (−π, 0), far below lo − 1e-12 for lo ≥ 0, so it wraps to (π, 2π): above hi
-    // when hi < π − 1e-9 (the human elbow: 0 to 150°), and skipped below anyway — so its atan2 is
-    // not computed (Infinity stands for "above hi"; the choice and γ are the same bits).
-    // For a bent arm the two roots straddle γ = 0, so a solve usually saves one of the two calls.
+    // wrapFrom(·, lo − 1e-12), written out
     const turn = 2 * Math.PI, from = lo - 1e-12;
-    const skipNegative = lo >= 0 && hi < Math.PI - 1e-9;
-    let g1 = Infinity, g2 = Infinity;
-    if (!(skipNegative && s1 < -1e-6)) {
-      const r1 = Math.atan2(s1, c1);
-      g1 = r1 - turn * Math.floor((r1 - from) / turn);
-    }
-    if (!(skipNegative && s2 < -1e-6)) {
-      const r2r = Math.atan2(s2, c2);
-      g2 = r2r - turn * Math.floor((r2r - from) / turn);
-    }
+    const r1 = Math.atan2(s1, c1), r2r = Math.atan2(s2, c2);
+    const g1 = r1 - turn * Math.floor((r1 - from) / turn);
+    const g2 = r2r - turn * Math.floor((r2r - from) / turn);
     let best = Number.NaN, which = 0;
     if (g1 <= hi + 1e-12) {
       best = Math.min(hi, Math.max(lo, g1));
