@@ -50,6 +50,10 @@ export interface FkLayout {
   /** Joint per landmark, and its offset (3 numbers each). */
   readonly landmarkJoint: Int32Array;
   readonly landmarkOffset: Float64Array;
+  /** Per DOF (by angle index): its axis, 3 numbers each. */
+  readonly axis: Float64Array;
+  /** Per joint: 1 for a `swingTwist` joint, 0 for `euler`. */
+  readonly swingTwist: Uint8Array;
 }
 
 function createFkLayout(model: BodyModel): FkLayout {
@@ -58,7 +62,11 @@ function createFkLayout(model: BodyModel): FkLayout {
   joints.forEach((j, i) => offset.set(j.offset, 3 * i));
   const landmarkOffset = new Float64Array(3 * landmarks.length);
   landmarks.forEach((l, i) => landmarkOffset.set(l.offset, 3 * i));
+  const axis = new Float64Array(3 * model.dofCount);
+  for (const j of joints) j.dofs.forEach((d, k) => axis.set(d.axis, 3 * (j.dofOffset + k)));
   return {
+    axis,
+    swingTwist: Uint8Array.from(joints, (j) => (j.rotation === "swingTwist" ? 1 : 0)),
     parent: Int32Array.from(joints, (j) => j.parent),
     dofFirst: Int32Array.from(joints, (j) => j.dofOffset),
     dofCount: Int32Array.from(joints, (j) => j.dofs.length),
@@ -113,8 +121,7 @@ export function localRotation(model: BodyModel, pose: Pose, data: FkData, j: num
  * in order, written out over the flat arrays of `data` (same arithmetic, so the same values).
  */
 export function forwardKinematics(model: BodyModel, pose: Pose, data: FkData): FkData {
-  const n = model.joints.length;
-  for (let j = 0; j < n; j++) updateJoint(model, pose, data, j);
+  updateJoints(model, pose, data, null, model.joints.length);
   updateLandmarks(model, data);
   return data;
 }
@@ -193,5 +200,85 @@ export function updateLandmarks(_model: BodyModel, data: FkData): void {
 
 /** Recomputes only the listed joints, which must be listed parent-first from the root. */
 export function updateJointPath(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number>): void {
-  for (let i = 0; i < path.length; i++) updateJoint(model, pose, data, path[i]);
+  updateJoints(model, pose, data, path, path.length);
+}
+
+/**
+ * `updateJoint` for joints path[0 … count) (or 0 … count with no path), in that order, written
+ * out as one loop: the layout's arrays, the pose's and the data's are loaded once, not once per
+ * joint as the calls load them (V8 does not hoist those loads out of the loop). Same arithmetic
+ * in the same order as `updateJoint`, so the same values.
+ */
+function updateJoints(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number> | null, count: number): void {
+  const { parent, dofFirst, dofCount, offset, axis, swingTwist } = data.layout;
+  const angles = pose.angles, cached = data.localAngles;
+  const L = data.localFlat, W = data.worldRotationFlat, P = data.worldPositionFlat;
+  const r = pose.rootRotation, t = pose.rootPosition;
+  for (let i = 0; i < count; i++) {
+    const j = path === null ? i : path[i];
+    const first = dofFirst[j], end = first + dofCount[j];
+    let same = true;
+    for (let k = first; k < end; k++) {
+      const a = angles[k];
+      if (a !== cached[k]) {
+        same = false;
+        cached[k] = a;
+      }
+    }
+    const j4 = 4 * j, j3 = 3 * j;
+    if (!same) {
+      if (swingTwist[j] === 1) jointRotation(data.localRotation[j], model.joints[j], angles);
+      else {
+        // jointRotation of an euler joint over the layout's axes (the same operations: the
+        // product of the DOFs' half-angle factors in DOF order), without the per-DOF hops through
+        // the joint's objects
+        let ox = 0, oy = 0, oz = 0, ow = 1;
+        for (let k = first; k < end; k++) {
+          const h = 0.5 * angles[k];
+          const sn = Math.sin(h);
+          const k3 = 3 * k;
+          const ex = axis[k3] * sn, ey = axis[k3 + 1] * sn, ez = axis[k3 + 2] * sn, ew = Math.cos(h);
+          const x = ow * ex + ox * ew + oy * ez - oz * ey;
+          const y = ow * ey - ox * ez + oy * ew + oz * ex;
+          const z = ow * ez + ox * ey - oy * ex + oz * ew;
+          const w = ow * ew - ox * ex - oy * ey - oz * ez;
+          ox = x;
+          oy = y;
+          oz = z;
+          ow = w;
+        }
+        L[j4] = ox;
+        L[j4 + 1] = oy;
+        L[j4 + 2] = oz;
+        L[j4 + 3] = ow;
+      }
+    }
+    const bx = L[j4], by = L[j4 + 1], bz = L[j4 + 2], bw = L[j4 + 3];
+    const p = parent[j];
+    let ax: number, ay: number, az: number, aw: number;
+    if (p < 0) {
+      P[j3] = t[0];
+      P[j3 + 1] = t[1];
+      P[j3 + 2] = t[2];
+      ax = r[0];
+      ay = r[1];
+      az = r[2];
+      aw = r[3];
+    } else {
+      const p4 = 4 * p, p3 = 3 * p;
+      ax = W[p4];
+      ay = W[p4 + 1];
+      az = W[p4 + 2];
+      aw = W[p4 + 3];
+      const vx = offset[j3], vy = offset[j3 + 1], vz = offset[j3 + 2];
+      const tx = 2 * (ay * vz - az * vy), ty = 2 * (az * vx - ax * vz), tz = 2 * (ax * vy - ay * vx);
+      P[j3] = P[p3] + (vx + aw * tx + (ay * tz - az * ty));
+      P[j3 + 1] = P[p3 + 1] + (vy + aw * ty + (az * tx - ax * tz));
+      P[j3 + 2] = P[p3 + 2] + (vz + aw * tz + (ax * ty - ay * tx));
+    }
+    W[j4] = aw * bx + ax * bw + ay * bz - az * by;
+    W[j4 + 1] = aw * by - ax * bz + ay * bw + az * bx;
+    W[j4 + 2] = aw * bz + ax * by - ay * bx + az * bw;
+    W[j4 + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
 }
