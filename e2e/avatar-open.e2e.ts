@@ -10,6 +10,7 @@ import { avatarRecord } from "../src/formats/avatarRecord.ts";
 import { createProject, projectToJson } from "../src/formats/projectDocument.ts";
 import { createPose } from "../src/core/pose.ts";
 import { createFkData, forwardKinematics } from "../src/core/forwardKinematics.ts";
+import { collisionModelOf } from "../src/core/collision/index.ts";
 import { settled, useApp } from "./support/app.ts";
 import { type V3, dist, rayPlane } from "./support/geometry.ts";
 import { scrubTo } from "./support/timeline.ts";
@@ -214,9 +215,13 @@ describe("projects and the avatar", () => {
     await page.mouse.click(box.x + (box.width * 0.2) / 2, box.y + box.height / 2);
     await settled(page);
     const lm = await hook((h) => h.landmarks());
-    // The fingertip's skin on this avatar's mouth: its apex its finger's radius off it at most (measured 9.5 mm: the finger's side on the lips, as on the default figure).
-    expect(dist(lm.rightMiddleTip, lm.mouth)).toBeLessThan(0.011);
-    expect(dist(lm.rightMiddleTip, lm.mouth)).toBeGreaterThan(0.008);
+    // The fingertip's skin on this avatar's mouth: the finger's side on the lips (as on the default
+    // figure), so its apex one radius of this avatar's fitted distal capsule off the mouth — played
+    // with the capsules the project's avatar record carries (12.61 mm; the landmark-built 9.5 mm
+    // before the record carried them). Measured |distance − radius| 3e-17 m.
+    const file = await readAvatar(new Uint8Array(await avatarBytes("tall")), fileName("tall"));
+    const radius = collisionModelOf(file.avatar.model).capsules.find((c) => c.name === "rightMiddleDistal")!.radius;
+    expect(Math.abs(dist(lm.rightMiddleTip, lm.mouth) - radius)).toBeLessThan(1e-9);
     expect(await bonesOffFk()).toBeLessThan(1e-5);
   });
 
