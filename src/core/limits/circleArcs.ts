@@ -120,11 +120,28 @@ export function arcSetContains(set: ArcSet, x: number, slack = 0): boolean {
 
 /** The point of the set nearest to x, unwrapped to lie within π of x; NaN for an empty set. */
 export function nearestInArcSet(set: ArcSet, x: number): number {
+  _nearestIo[0] = x;
+  nearestInArcSetIn(set, _nearestIo);
+  return _nearestIo[1];
+}
+
+const _nearestIo = new Float64Array(2);
+
+/**
+ * `nearestInArcSet` with x in io[0] and the result written to io[1]: for hot callers (a double
+ * passed to or returned from a call V8 does not inline is boxed on the heap).
+ */
+export function nearestInArcSetIn(set: ArcSet, io: Float64Array): void {
+  const x = io[0];
   let best = Number.NaN;
   let bestDistance = Infinity;
   for (let k = 0; k < set.count; k++) {
-    const off = wrapFrom(x, set.start[k]);
-    if (off <= set.length[k]) return x;
+    const r = (x - set.start[k]) % TURN; // wrapFrom(x, start), written out
+    const off = r < 0 ? r + TURN : r;
+    if (off <= set.length[k]) {
+      io[1] = x;
+      return;
+    }
     const toEnd = off - set.length[k]; // x lies this far past the arc's end
     const toStart = TURN - off; // and this far before its start
     if (toEnd < bestDistance) {
@@ -136,5 +153,5 @@ export function nearestInArcSet(set: ArcSet, x: number): number {
       best = x + toStart;
     }
   }
-  return best;
+  io[1] = best;
 }

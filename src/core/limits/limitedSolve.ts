@@ -30,16 +30,15 @@ import { solveArm } from "../armSolver.ts";
 import type { BodyModel } from "../bodyModel.ts";
 import type { FkData } from "../forwardKinematics.ts";
 import { jointRotation, swingTwistAngles } from "../jointRotation.ts";
-import { type Quat, axisAngleQuat, multiplyConjQuat, multiplyQuat, multiplyQuatConj, quat, rotateVec3, rotationYQuat } from "../math/quat.ts";
-import { type Vec3, cross3, dot3, vec3 } from "../math/vec3.ts";
+import { type Quat, multiplyConjQuat, multiplyQuat, multiplyQuatConj, quat, rotateVec3 } from "../math/quat.ts";
+import { type Vec3, cross3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, nearestInArcSet, setFullCircle } from "./circleArcs.ts";
+import { type ArcSet, createArcSet, nearestInArcSetIn, setFullCircle } from "./circleArcs.ts";
 import { type CollisionModel, collisionModelOf } from "../collision/bodyCollisionModel.ts";
 import { collisionFreeDeltaArcs, intersectArcSets, leastPenetratingDelta } from "../collision/collisionFreeElevation.ts";
 import { type ShoulderFamily, createShoulderFamily, feasibleDeltaArcs } from "./feasibleElevation.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { type ShoulderExcess, type ShoulderLimit, shoulderExcess } from "./shoulderLimit.ts";
-import { hypot2, hypot3 } from "../math/hypot.ts";
 import { FieldError } from "../fieldError.ts";
 import { assertArmInput } from "../armInput.ts";
 
@@ -87,6 +86,8 @@ const _arcs = createArcSet();
 const _free = createArcSet();
 const _both = createArcSet();
 const _least = new Float64Array(2);
+/** [x] in, the nearest point of an arc set out at [1] (nearestInArcSetIn). */
+const _nearest = new Float64Array(2);
 const _excess: ShoulderExcess = { cone: 0, twist: 0 };
 const _q = quat();
 const _r = quat();
@@ -101,45 +102,63 @@ const _shoulder = vec3();
 const X_AXIS = vec3(1, 0, 0);
 const Z_AXIS = vec3(0, 0, 1);
 
-/** q(δ) = P·R_y(δ)·Q of the family. */
-function familyRotation(family: ShoulderFamily, delta: number, out: Quat): Quat {
-  rotationYQuat(_r, delta);
+/**
+ * The scalars of the limited path's helpers: [0] the δ to consider (in), [1] the best δ so far and
+ * [2] its summed excess (leastViolatingDelta's result), [3] a summed excess (summedExcess's
+ * result), [4] the fraction of the way (targetAlong). Through an array because a double passed to
+ * or returned from a call V8 does not inline is boxed on the heap, and so is every double stored
+ * in a module-level `let` (the best δ and excess were two such: 16 bytes per candidate).
+ */
+const _lv = new Float64Array(5);
+
+/** q(δ) = P·R_y(δ)·Q of the family, δ = _lv[0]. */
+function familyRotation(family: ShoulderFamily, out: Quat): Quat {
+  const h = 0.5 * _lv[0]; // rotationYQuat(_r, δ), written out (δ would cross the call boxed)
+  _r[0] = 0;
+  _r[1] = Math.sin(h);
+  _r[2] = 0;
+  _r[3] = Math.cos(h);
   multiplyQuat(out, family.P, _r);
   return multiplyQuat(out, out, family.Q);
 }
 
-function summedExcess(limit: ShoulderLimit, family: ShoulderFamily, delta: number): number {
-  shoulderExcess(limit, familyRotation(family, delta, _q), _excess);
-  return _excess.cone + Math.abs(_excess.twist);
+/** The summed excess (cone + |twist|) at δ = _lv[0], into _lv[3]. */
+function summedExcess(limit: ShoulderLimit, family: ShoulderFamily): void {
+  shoulderExcess(limit, familyRotation(family, _q), _excess);
+  _lv[3] = _excess.cone + Math.abs(_excess.twist);
 }
 
-let _best = 0;
-let _bestExcess = 0;
-
-function consider(limit: ShoulderLimit, family: ShoulderFamily, delta: number): void {
-  const e = summedExcess(limit, family, delta);
-  if (e < _bestExcess) {
-    _bestExcess = e;
-    _best = delta;
+/** Takes δ = _lv[0] as the best so far if its summed excess is less. */
+function consider(limit: ShoulderLimit, family: ShoulderFamily): void {
+  summedExcess(limit, family);
+  if (_lv[3] < _lv[2]) {
+    _lv[2] = _lv[3];
+    _lv[1] = _lv[0];
   }
 }
 
-/** The least-violating elevation of step 3 (internal δ). */
-function leastViolatingDelta(limit: ShoulderLimit, family: ShoulderFamily, requested: number): number {
-  _best = requested;
-  _bestExcess = summedExcess(limit, family, requested);
+/** The least-violating elevation of step 3 (internal δ), for the requested δ in _lv[0]; into _lv[1]. */
+function leastViolatingDelta(limit: ShoulderLimit, family: ShoulderFamily): void {
+  _lv[1] = _lv[0];
+  summedExcess(limit, family);
+  _lv[2] = _lv[3];
   const A = family.coneA, B = family.coneB, C = family.coneC;
-  const R = hypot2(A, B);
+  const rr = A * A + B * B;
+  const R = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : A === 0 && B === 0 ? 0 : Math.hypot(A, B); // hypot2, written out
   const psi = Math.atan2(B, A);
-  consider(limit, family, psi);
+  _lv[0] = psi;
+  consider(limit, family);
   if (R > 0 && Math.abs(C) <= R) {
     const half = Math.acos(C / R);
-    consider(limit, family, psi - half);
-    consider(limit, family, psi + half);
+    _lv[0] = psi - half;
+    consider(limit, family);
+    _lv[0] = psi + half;
+    consider(limit, family);
   }
-  consider(limit, family, family.twistZero0);
-  consider(limit, family, family.twistZero1);
-  return _best;
+  _lv[0] = family.twistZero0;
+  consider(limit, family);
+  _lv[0] = family.twistZero1;
+  consider(limit, family);
 }
 
 /** Projects a right-arm-form shoulder rotation onto the cone and the twist range, in place. */
@@ -148,21 +167,32 @@ export function projectShoulderOntoLimits(limit: ShoulderLimit, q: Quat): Quat {
   if (_excess.cone > 0) {
     rotateVec3(_d, q, limit.restDirection);
     cross3(_n, _d, limit.axis);
-    let n = hypot3(_n[0], _n[1], _n[2]);
+    // (hypot3 and axisAngleQuat written out: a double crossing a call V8 does not inline is boxed)
+    let nn = _n[0] * _n[0] + _n[1] * _n[1] + _n[2] * _n[2];
+    let n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : _n[0] === 0 && _n[1] === 0 && _n[2] === 0 ? 0 : Math.hypot(_n[0], _n[1], _n[2]);
     if (n < 1e-12) {
       // Pointing straight away from the axis: every way back is as short; take any perpendicular.
-      cross3(_n, _d, Math.abs(dot3(_d, X_AXIS)) < 0.9 ? X_AXIS : Z_AXIS);
-      n = hypot3(_n[0], _n[1], _n[2]);
+      cross3(_n, _d, Math.abs(_d[0]) < 0.9 ? X_AXIS : Z_AXIS); // |d·x̂|
+      nn = _n[0] * _n[0] + _n[1] * _n[1] + _n[2] * _n[2];
+      n = nn > 1e-280 && nn < 1e280 ? Math.sqrt(nn) : _n[0] === 0 && _n[1] === 0 && _n[2] === 0 ? 0 : Math.hypot(_n[0], _n[1], _n[2]);
     }
     _n[0] /= n;
     _n[1] /= n;
     _n[2] /= n;
-    axisAngleQuat(_r, _n, _excess.cone);
+    const h = 0.5 * _excess.cone, s = Math.sin(h);
+    _r[0] = _n[0] * s;
+    _r[1] = _n[1] * s;
+    _r[2] = _n[2] * s;
+    _r[3] = Math.cos(h);
     multiplyQuat(q, _r, q);
     shoulderExcess(limit, q, _excess);
   }
   if (_excess.twist !== 0) {
-    axisAngleQuat(_r, limit.twistAxis, -_excess.twist); // about the bone, in the arm's own frame
+    const h = 0.5 * -_excess.twist, s = Math.sin(h), a = limit.twistAxis; // about the bone, in the arm's own frame
+    _r[0] = a[0] * s;
+    _r[1] = a[1] * s;
+    _r[2] = a[2] * s;
+    _r[3] = Math.cos(h);
     multiplyQuat(q, q, _r);
   }
   return q;
@@ -180,7 +210,9 @@ function solveOutside(model: BodyModel, chain: ArmChain, pose: Pose, data: FkDat
   const requested = -ik.elevation;
   const report = options.avoidance;
   if (_both.count > 0) {
-    ik.elevation = -nearestInArcSet(_both, requested);
+    _nearest[0] = requested;
+    nearestInArcSetIn(_both, _nearest);
+    ik.elevation = -_nearest[1];
     if (report) {
       report.free = true;
       report.depth = 0;
@@ -202,7 +234,9 @@ const APPROACH_STEPS = 30;
 const _from = vec3();
 const _goal = vec3();
 
-function targetAlong(ik: ArmIk, fraction: number): void {
+/** The target the fraction _lv[4] of the way from _from to _goal. */
+function targetAlong(ik: ArmIk): void {
+  const fraction = _lv[4];
   for (let k = 0; k < 3; k++) ik.target[k] = _from[k] + fraction * (_goal[k] - _from[k]);
 }
 
@@ -268,7 +302,9 @@ export function solveArmWithLimits(
   const requested = -ik.elevation;
   if (_arcs.count > 0) {
     if (collisions === "avoid") return solveOutside(model, chain, pose, data, ik, options, _arcs);
-    ik.elevation = -nearestInArcSet(_arcs, requested);
+    _nearest[0] = requested;
+    nearestInArcSetIn(_arcs, _nearest);
+    ik.elevation = -_nearest[1];
     return solveArm(model, chain, pose, data, ik).status;
   }
   if (options.avoidance) {
@@ -277,7 +313,9 @@ export function solveArmWithLimits(
     options.avoidance.depth = Number.NaN;
   }
 
-  ik.elevation = -leastViolatingDelta(limits.shoulder, _family, requested);
+  _lv[0] = requested;
+  leastViolatingDelta(limits.shoulder, _family);
+  ik.elevation = -_lv[1];
   solveArm(model, chain, pose, data, ik);
   const shoulderOffset = model.joints[chain.shoulder].dofOffset;
   jointRotation(_q, chain.shoulderJoint, pose.angles, shoulderOffset);
@@ -297,22 +335,28 @@ export function solveArmWithLimits(
     let lo = 0, hi = 1;
     for (let i = 0; i < APPROACH_STEPS; i++) {
       const mid = 0.5 * (lo + hi);
-      targetAlong(ik, mid);
+      _lv[4] = mid;
+      targetAlong(ik);
       feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
       if (_arcs.count > 0) lo = mid;
       else hi = mid;
     }
-    targetAlong(ik, lo);
+    _lv[4] = lo;
+    targetAlong(ik);
     feasibleDeltaArcs(model, chain, pose, data, ik, limits, _family, _arcs);
     if (_arcs.count > 0) {
-      ik.elevation = -nearestInArcSet(_arcs, requested);
+      _nearest[0] = requested;
+      nearestInArcSetIn(_arcs, _nearest);
+      ik.elevation = -_nearest[1];
       solveArm(model, chain, pose, data, ik);
       articulatorCanonical(model, chain, pose, data, ik, _p);
     }
   }
   ik.target.set(_goal);
   worldToCanonical(chain, shoulderFrame(model, chain, pose, data, _shoulder), _shoulder, ik.target, _t);
-  ik.distance = hypot3(_p[0] - _t[0], _p[1] - _t[1], _p[2] - _t[2]);
+  const e0 = _p[0] - _t[0], e1 = _p[1] - _t[1], e2 = _p[2] - _t[2];
+  const ee = e0 * e0 + e1 * e1 + e2 * e2;
+  ik.distance = ee > 1e-280 && ee < 1e280 ? Math.sqrt(ee) : e0 === 0 && e1 === 0 && e2 === 0 ? 0 : Math.hypot(e0, e1, e2); // hypot3, written out
   ik.status = "unreachable";
   return "limited";
 }

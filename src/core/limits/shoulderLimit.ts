@@ -102,9 +102,13 @@ const _d = vec3();
 /** Excess of a right-arm-form shoulder rotation `q` (local, in the collar frame). */
 export function shoulderExcess(limit: ShoulderLimit, q: ReadonlyQuat, out: ShoulderExcess): ShoulderExcess {
   rotateVec3(_d, q, limit.restDirection);
-  const c = Math.max(-1, Math.min(1, dot3(_d, limit.axis)));
+  // (dot3 and twistOf written out: a double returned from a call V8 does not inline is boxed)
+  const axis = limit.axis, ta = limit.twistAxis;
+  const c = Math.max(-1, Math.min(1, _d[0] * axis[0] + _d[1] * axis[1] + _d[2] * axis[2]));
   out.cone = Math.max(0, Math.acos(c) - limit.halfAngle);
-  const t = twistOf(q, limit.twistAxis);
+  let t = 2 * Math.atan2(q[0] * ta[0] + q[1] * ta[1] + q[2] * ta[2], q[3]);
+  if (t > Math.PI) t -= 2 * Math.PI;
+  else if (t <= -Math.PI) t += 2 * Math.PI;
   out.twist = t < limit.twistMin ? t - limit.twistMin : t > limit.twistMax ? t - limit.twistMax : 0;
   return out;
 }
