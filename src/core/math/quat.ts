@@ -30,7 +30,13 @@ export function identityQuat(out: Quat): Quat {
 }
 
 export function copyQuat(out: Quat, a: ReadonlyQuat): Quat {
-  return setQuat(out, a[0], a[1], a[2], a[3]);
+  // Written out, not setQuat: where V8 leaves setQuat out of line (its inlining budget spent, as
+  // in forearmVectorPosed inside a large solve), each of the four doubles is boxed on the heap.
+  out[0] = a[0];
+  out[1] = a[1];
+  out[2] = a[2];
+  out[3] = a[3];
+  return out;
 }
 
 /** out = a · b (apply b first, then a). */
@@ -196,7 +202,13 @@ export function angleBetweenQuat(a: ReadonlyQuat, b: ReadonlyQuat): number {
 
 /** Reflection through the sagittal plane: the rotation S·R·S with S = diag(−1, 1, 1). */
 export function mirrorQuat(out: Quat, a: ReadonlyQuat): Quat {
-  return setQuat(out, a[0], -a[1], -a[2], a[3]);
+  // Written out, not setQuat (see copyQuat): the wrist's mirror runs in every left-arm solve.
+  const x = a[0], y = -a[1], z = -a[2], w = a[3];
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  out[3] = w;
+  return out;
 }
 
 export function slerpQuat(out: Quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Quat {
