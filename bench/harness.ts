@@ -9,14 +9,34 @@
  * percentile are over the samples.
  *
  * Allocation. Run under `node --expose-gc` with a large young generation (see scripts/bench.mjs):
- * after the warm-up, gc(), read `process.memoryUsage().heapUsed`, make N calls, read it again;
- * bytes per call = (delta − the same for an empty loop) / N, the median of 5 rounds. A
- * garbage collection inside a round would hide allocation, so rounds are sized to stay far below
- * the young generation, and a `gc` PerformanceObserver flags any round a collection ran in
- * (`gcDuringAllocation`). Zero means nothing reached the JS heap per call in steady state
- * (escape-analysed temporaries do not count — they never exist).
+ * after the warm-up, one untimed round of the allocation loop itself (so that V8 compiles and
+ * on-stack-replaces that loop, and any call feedback it gathers, outside the measured rounds);
+ * then per round gc(), read the young generation's used bytes (new space + new large-object
+ * space, `v8.getHeapSpaceStatistics`), make N calls, read it again; bytes per call =
+ * (delta − the same for an empty loop) / N, the median of 5 rounds, with the rounds' least and
+ * most beside it. Every object, boxed double, closure or array that JS code allocates is born in
+ * the young generation, so this counts them all; what it leaves out is what V8 itself puts in
+ * old and code space while the loop runs — compiled code, deoptimisation data, feedback — which
+ * `process.memoryUsage().heapUsed` (the figure before session 5) counted as the call's: a round
+ * in which a function was optimised or the loop was OSR-compiled read tens of KB more (an empty
+ * loop's first round read 11 bytes per call of it). That part is still reported, separately, as
+ * `outsideYoungBytesPerCall` (old, code and large-object space growth beyond the young
+ * generation's, same rounds): nonzero there in steady state means something is retained or
+ * pretenured, or the JIT had not settled. A garbage collection inside a round would hide
+ * allocation, so rounds are sized to stay far below the young generation, and a `gc`
+ * PerformanceObserver flags any round a collection ran in (`gcDuringAllocation`). Zero means
+ * nothing reached the JS heap per call in steady state (escape-analysed temporaries do not
+ * count — they never exist).
+ *
+ * Zero in one process is not zero in every process: which calls V8 inlines depends on the
+ * feedback every earlier caller left (a bench file's setup included), and a double passed to or
+ * returned from a call it does not inline is boxed. So the same case can read 0 here and 64 bytes
+ * in a run with other files loaded — deterministic within the run (every round the same), i.e.
+ * real allocation of that compiled code, not noise. The allocation probes
+ * (bench/*allocation-probe.ts) measure in a fresh process; both are reported.
  */
 import { PerformanceObserver, performance } from "node:perf_hooks";
+import { getHeapSpaceStatistics } from "node:v8";
 import { uniformFloat64 } from "pure-rand/distribution/uniformFloat64";
 import { xoroshiro128plus } from "pure-rand/generator/xoroshiro128plus";
 
@@ -45,8 +65,12 @@ export interface BenchResult {
   readonly callsPerSample: number;
   /** Calls per second at the median. */
   readonly opsPerSecond: number;
-  /** Bytes reaching the JS heap per call in steady state (median over rounds); null without gc(). */
+  /** Bytes reaching the JS heap (the young generation) per call in steady state (median over rounds); null without gc(). */
   readonly bytesPerCall: number | null;
+  /** The least and the most of the rounds (equal when the allocation is steady); null without gc(). */
+  readonly bytesPerCallRange: readonly [number, number] | null;
+  /** Growth of the rest of the heap (old, code space) per call beyond the young generation's, median over the rounds: the JIT's or retained bytes; null without gc(). */
+  readonly outsideYoungBytesPerCall: number | null;
   readonly gcDuringAllocation: boolean;
 }
 
@@ -180,31 +204,54 @@ export function quantile(sorted: ArrayLike<number>, q: number): number {
   return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo);
 }
 
-async function allocationPerCall(fn: BenchFn, calls: number, rounds: number): Promise<{ bytes: number | null; gcSeen: boolean }> {
-  if (!gc) return { bytes: null, gcSeen: false };
+/** Bytes used in the young generation (new space and new large-object space): where JS code's allocations are born. */
+function youngBytes(): number {
+  let used = 0;
+  for (const space of getHeapSpaceStatistics()) if (space.space_name === "new_space" || space.space_name === "new_large_object_space") used += space.space_used_size;
+  return used;
+}
+
+interface AllocationResult {
+  readonly bytes: number | null;
+  readonly range: readonly [number, number] | null;
+  readonly outside: number | null;
+  readonly gcSeen: boolean;
+}
+
+async function allocationPerCall(fn: BenchFn, calls: number, rounds: number): Promise<AllocationResult> {
+  if (!gc) return { bytes: null, range: null, outside: null, gcSeen: false };
+  // One round untimed: the loop below is shared by every case, and is compiled (and OSR'd) with
+  // feedback from this case's fn here, not inside a measured round.
+  await heapDelta(emptyFn, calls);
+  await heapDelta(fn, calls);
   const perRound: number[] = [];
+  const outside: number[] = [];
   let gcSeen = false;
   for (let r = 0; r < rounds; r++) {
     const base = await heapDelta(emptyFn, calls);
     const delta = await heapDelta(fn, calls);
     gcSeen ||= base.gc || delta.gc;
-    perRound.push(Math.max(0, delta.bytes - base.bytes) / calls);
+    perRound.push(Math.max(0, delta.young - base.young) / calls);
+    outside.push((delta.heap - delta.young - (base.heap - base.young)) / calls);
   }
   perRound.sort((a, b) => a - b);
-  return { bytes: quantile(perRound, 0.5), gcSeen };
+  outside.sort((a, b) => a - b);
+  return { bytes: quantile(perRound, 0.5), range: [perRound[0], perRound[perRound.length - 1]], outside: Math.max(0, quantile(outside, 0.5)), gcSeen };
 }
 
-async function heapDelta(fn: BenchFn, calls: number): Promise<{ bytes: number; gc: boolean }> {
+async function heapDelta(fn: BenchFn, calls: number): Promise<{ young: number; heap: number; gc: boolean }> {
   gc!();
   await settle();
   const t0 = performance.now();
   const h0 = process.memoryUsage().heapUsed;
+  const y0 = youngBytes();
   for (let i = 0; i < calls; i++) fn(i);
+  const y1 = youngBytes();
   const h1 = process.memoryUsage().heapUsed;
   const t1 = performance.now();
   await settle();
   await settle();
-  return { bytes: h1 - h0, gc: gcStarts.some((t) => t >= t0 && t <= t1) };
+  return { young: y1 - y0, heap: h1 - h0, gc: gcStarts.some((t) => t >= t0 && t <= t1) };
 }
 
 export interface MeasureSettings {
@@ -256,6 +303,8 @@ export async function measure(group: string, name: string, fn: BenchFn, options:
     callsPerSample: calls,
     opsPerSecond: 1e9 / median,
     bytesPerCall: alloc.bytes,
+    bytesPerCallRange: alloc.range,
+    outsideYoungBytesPerCall: alloc.outside,
     gcDuringAllocation: alloc.gcSeen,
   };
 }

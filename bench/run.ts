@@ -67,6 +67,15 @@ function serialise(results: Results): string {
   return `{\n${entries.join(",\n")}\n}\n`;
 }
 
+/** The rounds' range when they disagree, and the bytes outside the young generation when there are any (bench/harness.ts). */
+function spread(r: BenchResult): string {
+  const range = r.bytesPerCallRange, outside = r.outsideYoungBytesPerCall ?? 0;
+  const parts: string[] = [];
+  if (range && range[1] - range[0] >= 0.05) parts.push(`${range[0].toFixed(1)}–${range[1].toFixed(1)}`);
+  if (outside >= 0.05) parts.push(`+${outside.toFixed(1)} outside young`);
+  return parts.length ? ` [${parts.join(", ")}]` : "";
+}
+
 export function benchTable(results: readonly BenchResult[]) {
   return {
     columns: ["group", "case", "median", "p95", "min", "calls/s", "bytes/call"],
@@ -77,7 +86,7 @@ export function benchTable(results: readonly BenchResult[]) {
       formatNs(r.p95Ns),
       formatNs(r.minNs),
       r.opsPerSecond >= 1e6 ? `${(r.opsPerSecond / 1e6).toFixed(2)} M` : r.opsPerSecond >= 1e3 ? `${(r.opsPerSecond / 1e3).toFixed(1)} k` : r.opsPerSecond.toFixed(2),
-      r.bytesPerCall === null ? "n/a" : `${r.bytesPerCall.toFixed(r.bytesPerCall < 10 ? 1 : 0)}${r.gcDuringAllocation ? " (gc)" : ""}`,
+      r.bytesPerCall === null ? "n/a" : `${r.bytesPerCall.toFixed(r.bytesPerCall < 10 ? 1 : 0)}${spread(r)}${r.gcDuringAllocation ? " (gc)" : ""}`,
     ]),
   };
 }
