@@ -54,7 +54,12 @@ const MAX_ITERATIONS = 50;
  * and returns the angle of `rotation`. Throws a TypeError for a non-finite or zero quaternion.
  */
 export function jointAngles(out: Float64Array | number[], joint: JointDef, rotation: ReadonlyQuat, outOffset = joint.dofOffset): number {
-  const len = Math.hypot(rotation[0], rotation[1], rotation[2], rotation[3]);
+  // The length only decides whether the quaternion is usable: hypot4 written out (Math.hypot
+  // allocates ~64 bytes a call on Node 20, and this runs for every joint of a getPose), the same
+  // verdict — outside the plain sum's safe range (and for all zeros) Math.hypot still decides.
+  const r0 = rotation[0], r1 = rotation[1], r2 = rotation[2], r3 = rotation[3];
+  const ss = r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
+  const len = ss > 1e-280 && ss < 1e280 ? Math.sqrt(ss) : Math.hypot(r0, r1, r2, r3);
   if (!(len > 0) || !Number.isFinite(len)) throw new FieldError("rotation", `expected a finite, non-zero quaternion for ${joint.name}`);
   const q = normalizeQuat(_unit, rotation);
   const dofs = joint.dofs;
