@@ -29,7 +29,7 @@ import type { FkData } from "../forwardKinematics.ts";
 import { type Quat, multiplyQuat, quat, rotateVec3, rotateVec3Inverse } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArcIn, intersectCosineConditionIn, setFullCircle, wrapFrom } from "./circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArcIn, intersectCosineConditionIn, setFullCircle } from "./circleArcs.ts";
 import { type LimitModel, limitModelOf } from "./limitModel.ts";
 import { assertArmInput } from "../armInput.ts";
 
@@ -263,19 +263,31 @@ export function arcsToElevationIntervals(arcs: ArcSet, out: ElevationIntervals):
       out.count = 1;
       return out;
     }
-    const from = -Math.PI + wrapFrom(-(arcs.start[k] + length), -Math.PI);
+    const r = (-(arcs.start[k] + length) + Math.PI) % TURN; // wrapFrom(−(start + length), −π), written out
+    const from = -Math.PI + (r < 0 ? r + TURN : r);
     const to = from + length;
+    // (the interval through an array: doubles passed to a call V8 does not inline are boxed)
     if (to > Math.PI) {
-      push(out, from, Math.PI);
-      push(out, -Math.PI, to - TURN);
+      _interval[0] = from;
+      _interval[1] = Math.PI;
+      push(out);
+      _interval[0] = -Math.PI;
+      _interval[1] = to - TURN;
+      push(out);
     } else {
-      push(out, from, to);
+      _interval[0] = from;
+      _interval[1] = to;
+      push(out);
     }
   }
   return out;
 }
 
-function push(out: ElevationIntervals, from: number, to: number): void {
+/** [from, to] of the interval `push` inserts. */
+const _interval = new Float64Array(2);
+
+function push(out: ElevationIntervals): void {
+  const from = _interval[0], to = _interval[1];
   // Insertion keeps them sorted by `from`; there are at most a few.
   let i = out.count++;
   while (i > 0 && out.from[i - 1] > from) {
