@@ -67,7 +67,8 @@ export function avoidingElevation(
   collisionFreeDeltaArcs(model, chain, pose, data, _family, collision, _free, hand);
   const requested = -ik.elevation;
   if (_free.count === 0) {
-    leastPenetratingDelta(setFullCircle(_limits), requested, _least);
+    _least[0] = requested;
+    leastPenetratingDelta(setFullCircle(_limits), _least);
     out[0] = -_least[0];
     out[1] = _least[1];
     return out;

@@ -33,7 +33,7 @@ import { type FkData, updateJointPath } from "../forwardKinematics.ts";
 import { type Quat, quat, rotateVec3 } from "../math/quat.ts";
 import { type Vec3, vec3 } from "../math/vec3.ts";
 import type { Pose } from "../pose.ts";
-import { type ArcSet, createArcSet, intersectArc, intersectArcIn, setFullCircle, wrapFrom } from "../limits/circleArcs.ts";
+import { type ArcSet, createArcSet, intersectArc, intersectArcIn, setFullCircle } from "../limits/circleArcs.ts";
 import {
   type ElevationIntervals,
   type ShoulderFamily,
@@ -844,17 +844,33 @@ export function collisionFreeDeltaArcs(
  * request are in the torso, neck or head at δ — the deepest of the pairs.
  */
 export function armBodyDepthAt(delta: number): number {
+  _depthIo[0] = delta;
+  armBodyDepthInto(_depthIo);
+  return _depthIo[1];
+}
+
+/** [δ] in, the depth at δ out at [1] (armBodyDepthInto; see leastPenetratingDelta). */
+const _depthIo = new Float64Array(2);
+
+/** `armBodyDepthAt` with δ in io[0] and the depth written to io[1], for the search's hot loop. */
+function armBodyDepthInto(io: Float64Array): void {
   const collision = _lastCollision;
-  if (!collision) return 0;
+  if (!collision) {
+    io[1] = 0;
+    return;
+  }
+  const delta = io[0];
   const placement = placementOf(collision);
   let worst = 0;
   for (let segment = 0; segment < _segments; segment++) {
     for (let i = 0; i < collision.body.length; i++) {
       selectPair(collision, placement.ends, segment, collision.body[i]);
-      worst = Math.max(worst, -clearanceAt(delta));
+      _g[0] = delta; // clearanceAt(δ), written out: δ and g would cross the call boxed
+      clearance();
+      worst = Math.max(worst, -_g[1]);
     }
   }
-  return worst;
+  io[1] = worst;
 }
 
 /** Arm segments of the last `collisionFreeDeltaArcs` request (2, and the hand's capsules after them). */
@@ -964,61 +980,107 @@ const SEARCH_POINTS = 48;
 
 
 /**
- * The δ within `arcs` where the upper arm and forearm of the last `collisionFreeDeltaArcs` request
- * go least deep into the body, and that depth (metres), into `out` [δ, depth]. A search, not an
- * exact answer (used only when no elevation is free): 48 points over the arcs (their ends and the
- * request among them), then golden-section refinement around the best to 1e-9 rad. Ties go to
- * the point nearest the request.
+ * The search state of `leastPenetratingDelta`: [0] the best δ so far, [1] its depth, [2] the step
+ * of the points around it, [3] and [4] its arc's ends, [5] the request. In an array, not in the
+ * `let`s of a closure: a closure is allocated at each call, each double stored in a variable it
+ * captures is boxed, and so is each double crossing a call V8 does not inline (this runs at every
+ * frame of a playback with avoidance that has no free elevation, ~170 depth evaluations).
  */
-export function leastPenetratingDelta(arcs: ArcSet, requested: number, out: Float64Array): Float64Array {
+const _lp = new Float64Array(6);
+/** The candidate `considerPoint` weighs: [δ, its arc's start, its arc's end, step]. */
+const _candidate = new Float64Array(4);
+
+/** Takes the candidate δ as the best if it goes less deep (ties: nearer the request). */
+function considerPoint(): void {
+  const x = _candidate[0];
+  _depthIo[0] = x;
+  armBodyDepthInto(_depthIo);
+  const d = _depthIo[1], best = _lp[0], bestDepth = _lp[1], requested = _lp[5];
+  if (d < bestDepth - 1e-15 || (d <= bestDepth + 1e-15 && Math.abs(x - requested) < Math.abs(best - requested))) {
+    _lp[0] = x;
+    _lp[1] = d;
+    _lp[2] = _candidate[3];
+    _lp[3] = _candidate[1];
+    _lp[4] = _candidate[2];
+  }
+}
+
+/**
+ * The δ within `arcs` where the upper arm and forearm of the last `collisionFreeDeltaArcs` request
+ * go least deep into the body, and that depth (metres): `out` holds [requested δ] on entry and
+ * [δ, depth] on return (the request read from the array: a double passed to this call, which V8
+ * does not inline into its callers, would be boxed). A search, not an exact answer (used only
+ * when no elevation is free): 48 points over the arcs (their ends and the request among them),
+ * then golden-section refinement around the best to 1e-9 rad. Ties go to the point nearest the
+ * request. Allocation-free.
+ */
+export function leastPenetratingDelta(arcs: ArcSet, out: Float64Array): Float64Array {
+  const requested = out[0];
   let total = 0;
   for (let k = 0; k < arcs.count; k++) total += arcs.length[k];
-  let best = requested, bestDepth = Infinity, bestStep = 0, bestLo = requested, bestHi = requested;
-  const consider = (x: number, lo: number, hi: number, step: number) => {
-    const d = armBodyDepthAt(x);
-    if (d < bestDepth - 1e-15 || (d <= bestDepth + 1e-15 && Math.abs(x - requested) < Math.abs(best - requested))) {
-      best = x;
-      bestDepth = d;
-      bestStep = step;
-      bestLo = lo;
-      bestHi = hi;
-    }
-  };
+  _lp[0] = requested;
+  _lp[1] = Infinity;
+  _lp[2] = 0;
+  _lp[3] = requested;
+  _lp[4] = requested;
+  _lp[5] = requested;
   for (let k = 0; k < arcs.count; k++) {
     const from = arcs.start[k], length = arcs.length[k];
     const n = Math.max(2, Math.ceil((SEARCH_POINTS * length) / Math.max(total, 1e-12)));
     const step = length / (n - 1);
-    for (let i = 0; i < n; i++) consider(from + i * step, from, from + length, step);
-    const r = from + wrapFrom(requested, from);
-    if (r <= from + length) consider(r, from, from + length, step);
+    _candidate[1] = from;
+    _candidate[2] = from + length;
+    _candidate[3] = step;
+    for (let i = 0; i < n; i++) {
+      _candidate[0] = from + i * step;
+      considerPoint();
+    }
+    const w = (requested - from) % TURN; // wrapFrom(requested, from), written out
+    const r = from + (w < 0 ? w + TURN : w);
+    if (r <= from + length) {
+      _candidate[0] = r;
+      considerPoint();
+    }
   }
   // Golden section on [best − step, best + step] within its arc.
-  let a = Math.max(bestLo, best - bestStep), b = Math.min(bestHi, best + bestStep);
+  const best = _lp[0], bestStep = _lp[2];
+  let a = Math.max(_lp[3], best - bestStep), b = Math.min(_lp[4], best + bestStep);
   let x1 = b - GOLDEN * (b - a), x2 = a + GOLDEN * (b - a);
-  let f1 = armBodyDepthAt(x1), f2 = armBodyDepthAt(x2);
+  _depthIo[0] = x1;
+  armBodyDepthInto(_depthIo);
+  let f1 = _depthIo[1];
+  _depthIo[0] = x2;
+  armBodyDepthInto(_depthIo);
+  let f2 = _depthIo[1];
   for (let i = 0; i < 60 && b - a > 1e-9; i++) {
     if (f1 <= f2) {
       b = x2;
       x2 = x1;
       f2 = f1;
       x1 = b - GOLDEN * (b - a);
-      f1 = armBodyDepthAt(x1);
+      _depthIo[0] = x1;
+      armBodyDepthInto(_depthIo);
+      f1 = _depthIo[1];
     } else {
       a = x1;
       x1 = x2;
       f1 = f2;
       x2 = a + GOLDEN * (b - a);
-      f2 = armBodyDepthAt(x2);
+      _depthIo[0] = x2;
+      armBodyDepthInto(_depthIo);
+      f2 = _depthIo[1];
     }
   }
   const x = 0.5 * (a + b);
-  const fx = armBodyDepthAt(x);
-  if (fx < bestDepth) {
-    best = x;
-    bestDepth = fx;
+  _depthIo[0] = x;
+  armBodyDepthInto(_depthIo);
+  const fx = _depthIo[1];
+  if (fx < _lp[1]) {
+    out[0] = x;
+    out[1] = fx;
+  } else {
+    out[0] = _lp[0];
+    out[1] = _lp[1];
   }
-  out[0] = best;
-  out[1] = bestDepth;
-
   return out;
 }

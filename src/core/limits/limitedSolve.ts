@@ -219,7 +219,8 @@ function solveOutside(model: BodyModel, chain: ArmChain, pose: Pose, data: FkDat
     }
     return solveArm(model, chain, pose, data, ik).status;
   }
-  leastPenetratingDelta(allowed, requested, _least);
+  _least[0] = requested;
+  leastPenetratingDelta(allowed, _least);
   ik.elevation = -_least[0];
   if (report) {
     report.free = false;
