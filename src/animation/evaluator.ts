@@ -208,7 +208,12 @@ const _choice = new Float64Array(2);
  */
 function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, target: ReadonlyVec3, on: Key | null): void {
   const onContact = on !== null;
-  const ik = ev.ik[side];
+  // Named loads and stores, not [side]: the keyed ones go megamorphic in the frame loop (many
+  // {left, right} records pass through them), and a megamorphic keyed access that misses V8's
+  // shared stub cache goes to the runtime, which allocates.
+  const left = side === "left";
+  const ik = left ? ev.ik.left : ev.ik.right;
+  const chain = left ? ev.chains.left : ev.chains.right;
   const arm = k.arm!;
   ik.articulator = arm.articulator;
   ik.mode = arm.mode;
@@ -217,7 +222,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   const collision = collisionModelOf(ev.model);
   // Reported with or without avoidance, so a penetration report of this frame can leave it out.
   const excused = onContact ? articulatorCapsule(collision, side, arm.articulator) : -1;
-  ev.avoidance.excused[side] = excused;
+  if (left) ev.avoidance.excused.left = excused;
+  else ev.avoidance.excused.right = excused;
   const keyed = ik.elevation;
   const skin = onContact && ev.options.skinContacts !== false;
   // The skin target turns with the hand (a fingertip end-on needs no stand-off, across it a
@@ -230,11 +236,11 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   for (let step = 0; ; step++) {
     if (avoiding) {
       const a = ev.avoidance;
-      const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
+      const previous = Math.abs(ev.time - (left ? a.time.left : a.time.right)) <= CONSECUTIVE && step === 0 ? (left ? a.elevation.left : a.elevation.right) : step > 0 ? _previous[0] : Number.NaN;
       if (step === 0) _previous[0] = previous;
       ik.elevation = keyed;
       _choice[0] = previous;
-      avoidingElevation(ev.model, ev.chains[side], pose, ev.fk, ik, collision, _choice, ev.options.avoidHands ? excused : undefined);
+      avoidingElevation(ev.model, chain, pose, ev.fk, ik, collision, _choice, ev.options.avoidHands ? excused : undefined);
       ik.elevation = _choice[0];
       // Named stores, not [side]: a keyed store seeing both names goes generic, and a double
       // handed to the generic store is boxed on the heap at every frame.
@@ -248,7 +254,7 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
         a.depth.right = _choice[1];
       }
     }
-    solveArm(ev.model, ev.chains[side], pose, ev.fk, ik);
+    solveArm(ev.model, chain, pose, ev.fk, ik);
     if (skin && avoiding && ik.status === "unreachable") {
       avoiding = false;
       ik.elevation = keyed;
@@ -266,7 +272,8 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
     if (moved === 0 || Math.sqrt(moved) <= SKIN_TOLERANCE) break;
     copy3(ik.target, _skin);
   }
-  ev.status[side] = ik.status;
+  if (left) ev.status.left = ik.status;
+  else ev.status.right = ik.status;
 }
 
 /** At most this many solves onto a contact's skin target at a frame (settled: SKIN_TOLERANCE, skinContact.ts). */
@@ -281,16 +288,24 @@ function placeKey(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Arr
   const arm = k.arm!;
   if (!arm.contact && ev.options.collisions !== "avoid") return;
   // With avoidance a key on its own is placed by its IK parameters too, so a path ends where it arrived.
-  ev.ik[side].wrist.set(arm.wrist);
-  ev.ik[side].elevation = arm.elevation;
+  const ik = side === "left" ? ev.ik.left : ev.ik.right;
+  ik.wrist.set(arm.wrist);
+  ik.elevation = arm.elevation;
   solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), arm.contact !== null ? k : null);
 }
 
 function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time: number, pose: Pose): void {
   const keys = track.keys;
   if (keys.length === 0) return;
-  ev.status[side] = "fk";
-  ev.avoidance.excused[side] = -1;
+  // Named, not [side] (see solveWith).
+  const left = side === "left";
+  if (left) {
+    ev.status.left = "fk";
+    ev.avoidance.excused.left = -1;
+  } else {
+    ev.status.right = "fk";
+    ev.avoidance.excused.right = -1;
+  }
   const i = keyIndexAt(keys, time);
   const a = keys[Math.max(0, i)];
   if (i < 0 || i === keys.length - 1 || a.interpolation.mode === "hold") {
@@ -317,9 +332,10 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
     } else {
       linePointAt(target, ev.pointA, ev.pointB, _s);
     }
-    const wrist = ev.ik[side].wrist;
+    const ik = left ? ev.ik.left : ev.ik.right;
+    const wrist = ik.wrist;
     for (let c = 0; c < 3; c++) wrist[c] = mix(armA.wrist[c], armB.wrist[c], s);
-    ev.ik[side].elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
+    ik.elevation = armA.elevation + s * turnBetween(armA.elevation, armB.elevation);
     // On a contact: the whole of a pinned segment, or a path's end at its contact key.
     const on = pinned ? a : s === 0 && armA.contact ? a : s === 1 && armB.contact ? b : null;
     solveWith(ev, side, pose, a, target, on);
@@ -334,17 +350,20 @@ function evaluateArmTrack(ev: AnimationEvaluator, side: Side, track: Track, time
   writeMix(pose, track.dofs, ev.endA, ev.endB);
   // Between the ends the mix is on neither contact: nothing of the hand rests on the body.
   const on = s === 0 ? armA : s === 1 ? armB : null;
-  ev.avoidance.excused[side] = on?.contact ? articulatorCapsule(collisionModelOf(ev.model), side, on.articulator) : -1;
+  const excused = on?.contact ? articulatorCapsule(collisionModelOf(ev.model), side, on.articulator) : -1;
+  if (left) ev.avoidance.excused.left = excused;
+  else ev.avoidance.excused.right = excused;
 }
 
 /** Key `k`'s arm below the collar (the collar keeps this frame's value), solved onto its contact if any; copied to `out`. */
 function placeEnd(ev: AnimationEvaluator, side: Side, pose: Pose, dofs: Int32Array, k: Key, out: Float64Array): void {
-  const collarDofs = ev.model.joints[ev.chains[side].collar].dofs.length;
+  const collarDofs = ev.model.joints[(side === "left" ? ev.chains.left : ev.chains.right).collar].dofs.length;
   for (let c = collarDofs; c < dofs.length; c++) pose.angles[dofs[c]] = k.angles[c];
   const arm = k.arm!;
   if (arm.contact) {
-    ev.ik[side].wrist.set(arm.wrist);
-    ev.ik[side].elevation = arm.elevation;
+    const ik = side === "left" ? ev.ik.left : ev.ik.right;
+    ik.wrist.set(arm.wrist);
+    ik.elevation = arm.elevation;
     solveWith(ev, side, pose, k, keyTarget(ev, pose, k, ev.pointA), k);
   }
   for (let c = 0; c < dofs.length; c++) out[c] = pose.angles[dofs[c]];

@@ -114,7 +114,9 @@ function rightForm(chain: ArmChain, v: ArrayLike<number>, out: Vec3): Vec3 {
  */
 function armCircles(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, family: ShoulderFamily, collision: CollisionModel): void {
   const collar = shoulderFrame(model, chain, pose, data, _shoulder);
-  const arm = collision.arms[chain.side];
+  // Named, not arms[side]: a megamorphic keyed load (the frame loop passes many {left, right}
+  // records through such sites) can miss V8's stub cache into the runtime, which allocates.
+  const arm = chain.side === "left" ? collision.arms.left : collision.arms.right;
   const upper = collision.capsules[arm.upperArm], fore = collision.capsules[arm.forearm];
   _armRadius[0] = upper.radius;
   _armRadius[1] = fore.radius;
@@ -771,7 +773,7 @@ const _savedAngles = new Float64Array(16);
  * the pose's angles are restored afterwards (FK scratch in `data` keeps the solved arm).
  */
 function placeHand(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, collision: CollisionModel, placement: CapsulePlacement): boolean {
-  const scratch = _handIk[chain.side];
+  const scratch = chain.side === "left" ? _handIk.left : _handIk.right; // named: keyed loads here go megamorphic (see the arm record above)
   copyArmIk(scratch, ik);
   const joints = model.joints;
   let n = 0;
@@ -782,7 +784,7 @@ function placeHand(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, 
   }
   // Out of reach too: the solve is the same family (γ at its bound), turning about the same line.
   solveArm(model, chain, pose, data, scratch);
-  const arm = collision.arms[chain.side];
+  const arm = chain.side === "left" ? collision.arms.left : collision.arms.right;
   updateJointPath(model, pose, data, arm.joints);
   for (let i = 0; i < arm.hand.length; i++) placeCapsule(collision, arm.hand[i], data, placement);
   n = 0;
@@ -821,7 +823,7 @@ export function collisionFreeDeltaArcs(
   _segments = 2;
   if (hand && placeHand(model, chain, pose, data, hand.ik, collision, placement)) {
     _delta0[0] = -hand.ik.elevation;
-    handCircles(collision, placement, collision.arms[chain.side].hand, hand.excused);
+    handCircles(collision, placement, (chain.side === "left" ? collision.arms.left : collision.arms.right).hand, hand.excused);
   }
   const cullPairs = collisionFreeCulling.pairs && _axisKnown && body.length <= MAX_BODY;
   if (cullPairs) {

@@ -49,7 +49,7 @@ const _depth = new Float64Array(1);
  * playback evaluator asks at every contact frame.
  */
 function deepestHandCapsule(collision: CollisionModel, side: Side, articulator: Articulator): number {
-  const hand = collision.arms[side].hand;
+  const hand = (side === "left" ? collision.arms.left : collision.arms.right).hand; // named, not [side]: a megamorphic keyed load can miss into the runtime, which allocates
   let best = -1, bestDepth = -Infinity;
   const o = articulator.offset;
   for (let k = 0; k < 3; k++) _point[k] = _point[k + 3] = o[k];
@@ -171,8 +171,9 @@ export function skinContactTarget(
     placement = createCapsulePlacement(collision);
     placements.set(collision, placement);
   }
-  updateJointPath(model, pose, data, on === "body" ? collision.bodyJoints : collision.arms[on].joints);
-  const surfaces = on === "body" ? collision.body : collision.arms[on].hand;
+  const onArm = on === "body" ? null : on === "left" ? collision.arms.left : collision.arms.right;
+  updateJointPath(model, pose, data, onArm === null ? collision.bodyJoints : onArm.joints);
+  const surfaces = onArm === null ? collision.body : onArm.hand;
   for (let k = 0; k < 3; k++) _point[k] = _point[k + 3] = point[k];
   let best = -1, bestSigned = Infinity, bestT = 0;
   for (let i = 0; i < surfaces.length; i++) {
@@ -208,7 +209,7 @@ export function skinContactTarget(
   _normal[0] = nx;
   _normal[1] = ny;
   _normal[2] = nz;
-  updateJointPath(model, pose, data, collision.arms[side].joints);
+  updateJointPath(model, pose, data, (side === "left" ? collision.arms.left : collision.arms.right).joints);
   articulatorSkinOffsetInto(data, collision, side, articulator, _normal);
   const skin = _offset[0];
   // A body point inside the model is pushed out to the capsule's surface; a point of the other hand
