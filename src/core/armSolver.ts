@@ -15,7 +15,7 @@ import type { BodyModel } from "./bodyModel.ts";
 import type { FkData } from "./forwardKinematics.ts";
 import { swingTwistAngles } from "./jointRotation.ts";
 import { quat } from "./math/quat.ts";
-import { type ReadonlyVec3, dot3, vec3 } from "./math/vec3.ts";
+import { type ReadonlyVec3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { hypot2 } from "./math/hypot.ts";
 import { assertArmInput } from "./armInput.ts";
@@ -62,9 +62,16 @@ export function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Arr
   const d = io[0], current = io[1];
   const L1 = chain.upperArm;
   const lo = chain.elbowMin, hi = chain.elbowMax;
-  const r = hypot2(b[1], b[2]);
-  const alpha = Math.atan2(b[1], b[2]);
-  const c = (d * d - L1 * L1 - dot3(b, b)) / (2 * L1);
+  // hypot2, dot3 and wrapFrom written out here: feasibleDeltaArcs and the collision check's hand
+  // placement call this at every request, and where V8 keeps those helpers out of line (seen in the
+  // bench process) each double crossing them is boxed on the heap. Same operations.
+  const b0 = b[0], b1 = b[1], b2 = b[2];
+  const rr = b1 * b1 + b2 * b2;
+  const r = rr > 1e-280 && rr < 1e280 ? Math.sqrt(rr) : b1 === 0 && b2 === 0 ? 0 : Math.hypot(b1, b2);
+  const bb = b0 * b0 + b1 * b1 + b2 * b2;
+  const turn = 2 * Math.PI;
+  const alpha = Math.atan2(b1, b2);
+  const c = (d * d - L1 * L1 - bb) / (2 * L1);
   // Keep the current elbow when it already gives this reach: the root it is is ill-conditioned
   // near a straight arm (acos near ±1), and keeping it makes recover → solve exact.
   if (current >= lo && current <= hi && Math.abs(r * Math.cos(current + alpha) - c) <= 1e-14 * Math.max(1, L1)) {
@@ -76,7 +83,7 @@ export function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Arr
     let best = Number.NaN;
     for (let n = 0; n < 2; n++) {
       const root = n === 0 ? -alpha + k : -alpha - k; // (an array literal here allocates per solve)
-      const g = wrapFrom(root, lo - 1e-12);
+      const g = root - turn * Math.floor((root - (lo - 1e-12)) / turn); // wrapFrom(root, lo − 1e-12)
       if (g > hi + 1e-12) continue;
       const clamped = Math.min(hi, Math.max(lo, g));
       if (Number.isNaN(best) || Math.abs(clamped - current) < Math.abs(best - current)) best = clamped;
@@ -90,9 +97,10 @@ export function chooseElbowInto(chain: ArmChain, b: ReadonlyVec3, io: Float64Arr
   let best = lo;
   let bestError = Infinity;
   for (let n = 0; n < 4; n++) {
-    const candidate = n === 0 ? lo : n === 1 ? hi : wrapFrom(n === 2 ? -alpha : Math.PI - alpha, lo);
+    const angle = n === 2 ? -alpha : Math.PI - alpha;
+    const candidate = n === 0 ? lo : n === 1 ? hi : angle - turn * Math.floor((angle - lo) / turn); // wrapFrom(angle, lo)
     if (candidate < lo || candidate > hi) continue;
-    const reach2 = L1 * L1 + dot3(b, b) + 2 * L1 * r * Math.cos(candidate + alpha);
+    const reach2 = L1 * L1 + bb + 2 * L1 * r * Math.cos(candidate + alpha);
     const error = Math.abs(Math.sqrt(Math.max(0, reach2)) - d);
     if (error < bestError) {
       bestError = error;
