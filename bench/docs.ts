@@ -58,9 +58,10 @@ export function writeDocs(results: Results, docsDir: string): string[] {
       "## Timing",
       "",
       "Median and 95th percentile of the time per call over batches of calls (each batch about 50 µs, after a warm-up); " +
-        "bytes per call: `process.memoryUsage().heapUsed` before and after a long loop of calls that follows `gc()`, minus the same for " +
-        "an empty loop, median of 5 rounds, under `node --expose-gc` with a 64 MB young generation so that no collection runs inside a " +
-        "round (one that does is flagged). On a shared or loaded machine the median grows with the load; min (the least disturbed " +
+        "bytes per call: the young generation's used bytes (where every allocation of JS code is born) before and after a long loop of " +
+        "calls that follows `gc()`, minus the same for an empty loop, median of 5 rounds after one untimed round, under `node --expose-gc` " +
+        "with a 64 MB young generation so that no collection runs inside a round (one that does is flagged); what V8's compiler puts in " +
+        "old and code space meanwhile is not the call's and is kept apart (bench/harness.ts). On a shared or loaded machine the median grows with the load; min (the least disturbed " +
         "batch) stays closer to the cost of the code itself.",
       "",
       markdownTable(timingTable(results)),
