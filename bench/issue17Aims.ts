@@ -67,8 +67,12 @@ function row(a: Aim): Cell[] {
 const median = (b: Bench | undefined) => b?.medianNs;
 const allocated = (b: Bench | undefined) => (b?.bytesPerCall === null ? undefined : b?.bytesPerCall);
 
-/** Zero bytes per call: what the harness and the probes print as 0 (they resolve tenths of a byte). */
-const zeroBytes = (v: number) => Math.round(v) === 0;
+/**
+ * Zero bytes per call: what the harness and the probes print as 0.0 (they resolve tenths of a
+ * byte). Not rounded to whole bytes: 0.4 bytes per call is a 16-byte box every 40 calls, an
+ * allocation all the same.
+ */
+const zeroBytes = (v: number) => Number(v.toFixed(1)) === 0;
 /**
  * The jump is zero to rounding: recover → solve agrees within 1e-13 rad (issue 17's exactness),
  * which moves a point of a 1 m arm by at most 1e-13 m = 1e-10 mm.

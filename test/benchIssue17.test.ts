@@ -97,6 +97,8 @@ describe("issue 17 aims table", () => {
     callsPerSample: 1,
     opsPerSecond: 1e9 / medianNs,
     bytesPerCall,
+    bytesPerCallRange: null,
+    outsideYoungBytesPerCall: null,
     gcDuringAllocation: false,
   });
   const results = (benches: ReturnType<typeof bench>[], headline: Record<string, number>): Results => ({
@@ -110,12 +112,12 @@ describe("issue 17 aims table", () => {
   });
   const rowOf = (t: ReturnType<typeof issue17Aims>, label: string) => t.rows.find((r) => r[1] === label)!;
 
-  it("met / not met from the numbers: 400 ns is met, 401 ns is not; 0.4 bytes rounds to 0, 0.6 does not; 15 calls met, 16 not", () => {
+  it("met / not met from the numbers: 400 ns is met, 401 ns is not; 0.04 bytes reads 0.0 and is met, 0.1 is not; 15 calls met, 16 not", () => {
     const t = issue17Aims(
       results(
         [
-          bench("solveArm, swing, posed torso held (IK drag)", 400, 0.4),
-          bench("recoverArm, posed torso held (FK edit of the arm)", 401, 0.6),
+          bench("solveArm, swing, posed torso held (IK drag)", 400, 0.04),
+          bench("recoverArm, posed torso held (FK edit of the arm)", 401, 0.1),
           bench("recoverArm, posed torso held (FK edit of the arm) (before issue 17)", 700, 16),
         ],
         { "solveArm after FK posed calls": 15, "solveArm, IK drag step posed calls": 16, "solveArm after FK posed calls (before issue 17)": 37 },
@@ -123,8 +125,8 @@ describe("issue 17 aims table", () => {
     );
     expect(rowOf(t, "solveArm, swing, posed torso held (IK drag)").slice(2)).toEqual(["400 ns", "—", "met"]);
     expect(rowOf(t, "recoverArm, posed torso held (FK edit of the arm)").slice(2)).toEqual(["401 ns", "700 ns", "**not met**"]);
-    expect(rowOf(t, "harness: solveArm, swing, posed torso held (IK drag)").slice(2)).toEqual(["0.4", "—", "met"]);
-    expect(rowOf(t, "harness: recoverArm, posed torso held (FK edit of the arm)").slice(2)).toEqual(["0.6", "16", "**not met**"]);
+    expect(rowOf(t, "harness: solveArm, swing, posed torso held (IK drag)").slice(2)).toEqual(["0", "—", "met"]);
+    expect(rowOf(t, "harness: recoverArm, posed torso held (FK edit of the arm)").slice(2)).toEqual(["0.1", "16", "**not met**"]);
     expect(rowOf(t, "solveArm after FK (posed requests)").slice(2)).toEqual(["15", "37", "met"]);
     expect(rowOf(t, "solveArm, IK drag step (posed requests)").slice(2)).toEqual(["16", "—", "**not met**"]);
   });
