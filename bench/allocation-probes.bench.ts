@@ -14,11 +14,11 @@ import { type Cell, report } from "./harness.ts";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
-/** The probe's "<case>  <bytes> bytes/call" lines, in order. */
+/** The probe's "<case>  <bytes> bytes/call" lines (an optional "(rounds lo–hi)" after them), in order. */
 export function parseProbeOutput(text: string): { name: string; bytes: number }[] {
   const rows: { name: string; bytes: number }[] = [];
   for (const line of text.split("\n")) {
-    const m = /^(.*\S)\s+(-?\d+(?:\.\d+)?(?:e[+-]?\d+)?) bytes\/call\s*$/.exec(line);
+    const m = /^(.*\S)\s+(-?\d+(?:\.\d+)?(?:e[+-]?\d+)?) bytes\/call(?:\s+\(rounds [^)]*\))?\s*$/.exec(line);
     if (m) rows.push({ name: m[1], bytes: Number(m[2]) });
   }
   return rows;
@@ -53,7 +53,7 @@ report({
     return {
       tables: [{ columns: ["probe", "case", "bytes/call"], rows }],
       notes: [
-        "heapUsed before and after a long loop of calls following gc(), median of seven rounds, in a separate process per probe (see the probes' headers); the harness's bytes/call in the timing table are the same look inside the full run.",
+        "heapUsed before and after a long loop of calls following gc(), median of seven rounds, in a separate process per probe (see the probes' headers); the harness's bytes/call in the timing table are measured inside the full run, on the young generation (bench/harness.ts).",
         ...(quick ? ["Quick run: collision-allocation-probe.ts is left out."] : []),
       ],
       headline,

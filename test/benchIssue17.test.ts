@@ -71,17 +71,19 @@ describe("torso-held inputs (fixtures.heldTorsoPoses, seeds 31 and 32)", () => {
 });
 
 describe("allocation probes' output", () => {
-  it("reads each '<case>  <bytes> bytes/call' line, names with spaces and parentheses kept, other lines skipped", () => {
+  it("reads each '<case>  <bytes> bytes/call' line (with or without the rounds' range after it), names with spaces and parentheses kept, other lines skipped", () => {
     const text = [
       "solveArm (random reachable targets)         0.1 bytes/call",
       "warming up",
       "… the time already a heap number (the frame's own bytes)     16.0 bytes/call",
       "forwardKinematics (one DOF changed)      0.0 bytes/call",
+      "recoverArm (random full poses)                   0.0 bytes/call (rounds 0.0–0.2)",
     ].join("\n");
     expect(parseProbeOutput(text)).toEqual([
       { name: "solveArm (random reachable targets)", bytes: 0.1 },
       { name: "… the time already a heap number (the frame's own bytes)", bytes: 16 },
       { name: "forwardKinematics (one DOF changed)", bytes: 0 },
+      { name: "recoverArm (random full poses)", bytes: 0 },
     ]);
   });
 });
