@@ -144,9 +144,10 @@ export function issue17Aims(results: Results): Table {
     timeAim("solveArm, swing, posed torso held (IK drag)", drag, dragBefore),
     timeAim("recoverArm, posed torso held (FK edit of the arm)", held, heldBefore),
     timeAim(
-      "(FK + recoverArm) − FK alone, torso held: the recovery's cost right after FK (its caches and branch history)",
+      "(FK + recoverArm) − FK alone, torso held: the recovery right after FK, a difference of two medians timed apart (cross-check; it also holds what running after FK's loop costs)",
       fkRecover && fkAlone ? ({ ...fkRecover, medianNs: fkRecover.medianNs - fkAlone.medianNs } as Bench) : undefined,
       undefined,
+      null,
     ),
     timeAim("solveArm, swing, posed, new torso every call (includes FK's work)", solveNew, solveNewBefore, null),
     timeAim("recoverArm, swing, posed, new torso every call (includes FK's work)", recoverNew, recoverNewBefore, null),
