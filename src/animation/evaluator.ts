@@ -31,6 +31,7 @@ import { catmullRomPointAt, linePointAt } from "./pathCurve.ts";
 import { trackDofs } from "./track.ts";
 import { FieldError } from "../core/fieldError.ts";
 import { keyIndexAt } from "./keyTimes.ts";
+import { AvoidanceHistory, type HistoryFrames, beginAvoidanceFrame, endAvoidanceFrame } from "./avoidanceHistory.ts";
 export { keyIndexAt };
 
 /** How an arm was placed at the last evaluated frame: by its angles, or by a solve and its result. */
@@ -59,6 +60,8 @@ export interface AnimationEvaluator {
     /** The hand capsule resting on a contact at that frame (left out of the check), −1 for none. */
     readonly excused: Record<Side, number>;
   };
+  /** The continuity of the avoidance as a function of time: each frame's previous elevations (avoidanceHistory.ts). */
+  readonly history: AvoidanceHistory;
   /** The time being evaluated. */
   time: number;
 }
@@ -101,8 +104,11 @@ class SideNumbers {
   }
 }
 
-/** Frames closer than this (seconds) count as consecutive for the avoidance's continuity. */
-const CONSECUTIVE = 0.1;
+/** The avoidance history's grid frames: this evaluator's, on an evaluator of their own. */
+const historyFrames: HistoryFrames = {
+  evaluate,
+  walker: (ev) => ({ ...createEvaluator(ev.model, ev.options), history: new AvoidanceHistory(true) }),
+};
 
 function armTrackDofCount(model: BodyModel): number {
   return Math.max(trackDofs(model, "leftArm").length, trackDofs(model, "rightArm").length);
@@ -129,6 +135,7 @@ export function createEvaluator(model: BodyModel, options: EvaluatorOptions = {}
     after: vec3(),
     options: { ...options, collisions: options.collisions ?? "avoid", avoidHands: options.avoidHands ?? true },
     avoidance: { elevation: new SideNumbers(Number.NaN), time: new SideNumbers(Number.NaN), depth: new SideNumbers(0), excused: { left: -1, right: -1 } },
+    history: new AvoidanceHistory(false),
     time: 0,
   };
 }
@@ -230,7 +237,7 @@ function solveWith(ev: AnimationEvaluator, side: Side, pose: Pose, k: Key, targe
   for (let step = 0; ; step++) {
     if (avoiding) {
       const a = ev.avoidance;
-      const previous = Math.abs(ev.time - a.time[side]) <= CONSECUTIVE && step === 0 ? a.elevation[side] : step > 0 ? _previous[0] : Number.NaN;
+      const previous = step > 0 ? _previous[0] : side === "left" ? ev.history.priorLeft : ev.history.priorRight;
       if (step === 0) _previous[0] = previous;
       ik.elevation = keyed;
       _choice[0] = previous;
@@ -355,6 +362,7 @@ export function evaluate(animation: Animation, time: number, pose: Pose, evaluat
   if (!Number.isFinite(time)) throw new FieldError("time", `expected a finite number of seconds, got ${String(time)}`);
   const tracks = animation.tracks;
   evaluator.time = time;
+  beginAvoidanceFrame(animation, time, pose, evaluator, historyFrames);
   evaluateFkTrack(tracks.torso, time, pose);
   evaluateFkTrack(tracks.leftHand, time, pose);
   evaluateFkTrack(tracks.rightHand, time, pose);
@@ -372,6 +380,7 @@ export function evaluate(animation: Animation, time: number, pose: Pose, evaluat
     evaluateArmTrack(evaluator, "left", tracks.leftArm, time, pose);
     evaluateArmTrack(evaluator, "right", tracks.rightArm, time, pose);
   }
+  endAvoidanceFrame(animation, time, evaluator);
   return pose;
 }
 
