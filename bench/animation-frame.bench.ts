@@ -1,7 +1,7 @@
 /**
  * One animation frame (issue 4): evaluating both arms in path mode, with their solves — target
- * under 0.5 ms. Cases cycle through 1024 times spread over the clip, so every segment and both
- * ends of each are visited.
+ * under 0.5 ms. Cases play the clip's frames in order at 120 fps, so every segment and both ends
+ * of each are visited.
  */
 import { readFileSync } from "node:fs";
 import { createArmChain, createArmIk, createArticulator, createFkData, createPose, forwardKinematics, recoverArm, setAngle, solveArm } from "../src/core/index.ts";
@@ -49,7 +49,10 @@ function frameCase(name: string, animation: Animation, note: string, withFk: boo
   const pose = createPose(model);
   const fk = createFkData(model);
   const end = animationDuration(animation);
-  const times = Float64Array.from({ length: N }, (_, i) => (end * ((i * 389) & MASK)) / N);
+  // In order at 120 fps (playback; each frame is a grid frame of the avoidance history, so no
+  // history is walked — a seek's cost is bench/seek.bench.ts), wrapping to 0 at the end.
+  const count = Math.floor(end * 120) + 1;
+  const times = Float64Array.from({ length: N }, (_, i) => (i % count) / 120);
   bench(
     name,
     (i) => {

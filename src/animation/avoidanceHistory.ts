@@ -97,11 +97,11 @@ function gridFrom(time: number): number {
   return gridBefore(time) + 1;
 }
 
-const _print = new Float64Array(2);
+const _print = new Float64Array(1);
 
+/** Folds x into the fingerprint (the factor makes it depend on the order, so a value moving to another field shows). */
 function add(x: number): void {
-  _print[1] += 1;
-  _print[0] = _print[0] * 1.000000119 + x * (1 + (_print[1] % 89));
+  _print[0] = _print[0] * 1.000000119 + x;
 }
 
 function addTrack(track: Track): void {
@@ -129,7 +129,6 @@ function addTrack(track: Track): void {
 /** A number that changes when a key of the body's tracks changes (time, angles, IK, contact, interpolation). */
 function fingerprint(animation: Animation): number {
   _print[0] = 0;
-  _print[1] = 0;
   const t = animation.tracks;
   addTrack(t.torso);
   addTrack(t.leftHand);
