@@ -7,7 +7,8 @@ import { parseProject } from "../src/formats/projectDocument.ts";
 
 // Playback with avoidance is a function of time (avoidanceHistory.ts): a frame reached by a seek
 // (the evaluator's last frame far away) is the frame sequential playback reaches, at any frame
-// rate. Measured: 0 m (bit for bit) on every case below; asserted 1e-9 m at every joint. Before,
+// rate. Measured: 0 m (bit for bit) on every case below; asserted 1e-9 m at every joint (elsewhere
+// up to 1.5e-8 m was seen: an arc end found to 1e-7 rad, docs/collision.md). Before,
 // with the continuity taken from the caller's previous frame, seed 5 differed by 402 mm (the arm
 // kept on the other side of the body).
 const TOLERANCE = 1e-9;
