@@ -8,8 +8,9 @@
  *   between two frames, even when the request comes free on the far side (hysteresis).
  * - Else (no previous frame, or its choice is in the body now: its side closed): the request if it
  *   is free, else the end of the blocked stretch around it nearer to the previous choice, or with
- *   none the end nearer to the request — which is also what evaluation out of order (scrubbing)
- *   gives: deterministic, the nearest free elevation.
+ *   none the end nearer to the request (the first frame of a run: deterministic, the nearest
+ *   free elevation). Playback hands in the previous frame of a fixed 1/120 s grid walked from the
+ *   run's start (src/animation/avoidanceHistory.ts), so a seek gives what sequential play does.
  * - With no free elevation at all: the one where the arm goes least deep (`leastPenetratingDelta`).
  */
 import type { ArmChain } from "../armChain.ts";
