@@ -3,6 +3,8 @@ import { describe, expect, it } from "vitest";
 import { createFkData, createPose, distance3, forwardKinematics, angleBetweenQuat, jointRotation, quat, rotateVec3, vec3, add3, multiplyQuat } from "../src/core/index.ts";
 import { createRig } from "./support/rig.ts";
 import { poseArb } from "./support/arbitraries.ts";
+import { updateJoint, updateLandmarks } from "../src/core/forwardKinematics.ts";
+import { createOracleFkData, oracleForwardKinematics } from "./oracle/index.ts";
 
 const { model } = createRig();
 
@@ -46,5 +48,22 @@ describe("forward kinematics", () => {
       for (let k = j.index; k >= 0; k = model.joints[k].parent) expected = add3(expected, expected, model.joints[k].offset);
       expect(distance3(data.worldPosition[j.index], expected)).toBeLessThan(1e-15);
     }
+  });
+  it("FK's one written-out loop gives the pre-issue-17 FK's numbers bit for bit, and updateJoint joint by joint gives FK's (seed 403)", () => {
+    // Every world rotation and position, Object.is (signed zeros too): the loop computes euler
+    // joints over the layout's axis table, the oracle (test/oracle/) through jointRotation.
+    const live = createFkData(model), single = createFkData(model), oracle = createOracleFkData(model);
+    const same = (a: ArrayLike<number>, b: ArrayLike<number>) => Array.from(a).every((x, i) => Object.is(x, b[i]));
+    fc.assert(fc.property(poseArb(model), (pose) => {
+      forwardKinematics(model, pose, live);
+      oracleForwardKinematics(model, pose, oracle);
+      for (let j = 0; j < model.joints.length; j++) updateJoint(model, pose, single, j);
+      updateLandmarks(model, single);
+      for (let j = 0; j < model.joints.length; j++) {
+        expect(same(live.worldRotation[j], oracle.worldRotation[j]) && same(live.worldPosition[j], oracle.worldPosition[j])).toBe(true);
+        expect(same(single.worldRotation[j], live.worldRotation[j]) && same(single.worldPosition[j], live.worldPosition[j])).toBe(true);
+      }
+      expect(same(single.landmarkFlat, live.landmarkFlat)).toBe(true);
+    }), { seed: 403, numRuns: 300 });
   });
 });

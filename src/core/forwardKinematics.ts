@@ -117,8 +117,8 @@ export function localRotation(model: BodyModel, pose: Pose, data: FkData, j: num
 }
 
 /**
- * World placement of every joint and landmark for `pose`: what `updateJoint` does for each joint
- * in order, written out over the flat arrays of `data` (same arithmetic, so the same values).
+ * World placement of every joint and landmark for `pose`: `updateJoints` over every joint in
+ * order, then the landmarks, over the flat arrays of `data`.
  */
 export function forwardKinematics(model: BodyModel, pose: Pose, data: FkData): FkData {
   updateJoints(model, pose, data, null, model.joints.length);
@@ -128,58 +128,14 @@ export function forwardKinematics(model: BodyModel, pose: Pose, data: FkData): F
 
 /**
  * Computes joint `j` from its parent's already-computed world placement (its local rotation
- * memoised by its angles), over the flat arrays of `data`: one array's loads per quantity rather
- * than a view lookup per element. Measured alternating with the view-based loop in one process
- * (load 8–9): FK after one DOF changed 15–18 % faster, full FK of random poses the same within
- * noise (its time is the joints' trigonometry).
+ * memoised by its angles): `updateJoints` for a path of one joint.
  */
 export function updateJoint(model: BodyModel, pose: Pose, data: FkData, j: number): void {
-  const { parent, dofFirst, dofCount, offset } = data.layout;
-  const angles = pose.angles, cached = data.localAngles;
-  const L = data.localFlat, W = data.worldRotationFlat, P = data.worldPositionFlat;
-  // localRotation(model, pose, data, j)
-  const first = dofFirst[j], end = first + dofCount[j];
-  let same = true;
-  for (let i = first; i < end; i++) {
-    const a = angles[i];
-    if (a !== cached[i]) {
-      same = false;
-      cached[i] = a;
-    }
-  }
-  if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
-  const j4 = 4 * j, j3 = 3 * j;
-  const bx = L[j4], by = L[j4 + 1], bz = L[j4 + 2], bw = L[j4 + 3];
-  const p = parent[j];
-  let ax: number, ay: number, az: number, aw: number;
-  if (p < 0) {
-    const r = pose.rootRotation, t = pose.rootPosition;
-    P[j3] = t[0];
-    P[j3 + 1] = t[1];
-    P[j3 + 2] = t[2];
-    ax = r[0];
-    ay = r[1];
-    az = r[2];
-    aw = r[3];
-  } else {
-    const p4 = 4 * p, p3 = 3 * p;
-    ax = W[p4];
-    ay = W[p4 + 1];
-    az = W[p4 + 2];
-    aw = W[p4 + 3];
-    // rotateVec3(_p, parentRotation, offset) + the parent's position
-    const vx = offset[j3], vy = offset[j3 + 1], vz = offset[j3 + 2];
-    const tx = 2 * (ay * vz - az * vy), ty = 2 * (az * vx - ax * vz), tz = 2 * (ax * vy - ay * vx);
-    P[j3] = P[p3] + (vx + aw * tx + (ay * tz - az * ty));
-    P[j3 + 1] = P[p3 + 1] + (vy + aw * ty + (az * tx - ax * tz));
-    P[j3 + 2] = P[p3 + 2] + (vz + aw * tz + (ax * ty - ay * tx));
-  }
-  // multiplyQuat(world_j, parent (or root) rotation, local)
-  W[j4] = aw * bx + ax * bw + ay * bz - az * by;
-  W[j4 + 1] = aw * by - ax * bz + ay * bw + az * bx;
-  W[j4 + 2] = aw * bz + ax * by - ay * bx + az * bw;
-  W[j4 + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  _one[0] = j;
+  updateJoints(model, pose, data, _one, 1);
 }
+
+const _one = new Int32Array(1);
 
 /** World positions of the landmarks from already-computed joint placements. */
 export function updateLandmarks(_model: BodyModel, data: FkData): void {
@@ -204,10 +160,10 @@ export function updateJointPath(model: BodyModel, pose: Pose, data: FkData, path
 }
 
 /**
- * `updateJoint` for joints path[0 … count) (or 0 … count with no path), in that order, written
- * out as one loop: the layout's arrays, the pose's and the data's are loaded once, not once per
+ * Each joint of path[0 … count) (or 0 … count with no path), in that order, placed from its
+ * parent's world placement and its local rotation (memoised by its angles), written out as one loop: the layout's arrays, the pose's and the data's are loaded once, not once per
  * joint as the calls load them (V8 does not hoist those loads out of the loop). Same arithmetic
- * in the same order as `updateJoint`, so the same values.
+ * in the same order as the calls it replaces (jointRotation, multiplyQuat, rotateVec3), so the same values.
  */
 function updateJoints(model: BodyModel, pose: Pose, data: FkData, path: ArrayLike<number> | null, count: number): void {
   const { parent, dofFirst, dofCount, offset, axis, swingTwist } = data.layout;
