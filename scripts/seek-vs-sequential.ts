@@ -9,8 +9,9 @@
  */
 import { readFileSync } from "node:fs";
 import fc from "fast-check";
-import { createArmChain, createArmIk, createArticulator, createFkData, createPose, forwardKinematics, solveArm } from "../src/core/index.ts";
-import { type Animation, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { createArmChain, createFkData, createPose, forwardKinematics } from "../src/core/index.ts";
+import { nearBodyClip, nearBodyClipArb } from "../test/support/nearBodyPaths.ts";
+import { type Animation, animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
 
 function positions(model: Animation["model"], anim: Animation, t: number, ev: ReturnType<typeof createEvaluator>, pose: ReturnType<typeof createPose>, fk: ReturnType<typeof createFkData>): Float64Array {
@@ -67,22 +68,10 @@ if (which === "all" || which === "random") {
   const model = project.model;
   const fk = createFkData(model);
   const chain = createArmChain(model, "right");
-  const coord = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
-  const targetArb = fc.tuple(coord(-0.45, 0.15), coord(0.85, 1.6), coord(-0.3, 0.4));
-  const keyArb = fc.record({ target: targetArb, elevation: coord(-Math.PI, Math.PI) });
-  const runs = fc.sample(fc.array(keyArb, { minLength: 2, maxLength: 3 }), { seed: Number(process.argv[3] ?? 167), numRuns: Number(process.argv[4] ?? 30) });
+  const runs = fc.sample(nearBodyClipArb, { seed: Number(process.argv[3] ?? 167), numRuns: Number(process.argv[4] ?? 30) });
   let all = 0, allFps = 0, differing = 0;
   runs.forEach((keys, r) => {
-    const animation = createAnimation(model);
-    const pose = createPose(model);
-    const art = createArticulator(model, "right", "rightIndexTip");
-    const ik = createArmIk("right", art);
-    keys.forEach((k, i) => {
-      ik.target.set(k.target);
-      ik.elevation = k.elevation;
-      solveArm(model, chain, pose, fk, ik);
-      keyPose(animation, { part: "rightArm", time: i * 0.5, pose, arms: { right: { articulator: art } }, interpolation: { rightArm: { mode: "path", curve: "line", ease: "linear" } } });
-    });
+    const animation = nearBodyClip(model, chain, fk, keys);
     const res = compare(animation);
     if (res.worst > 1e-9) differing++;
     all = Math.max(all, res.worst); allFps = Math.max(allFps, res.fpsWorst);

@@ -2,8 +2,9 @@ import { readFileSync } from "node:fs";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { add3, createArmChain, createArmIk, createArticulator, createFkData, createPose, distance3, forwardKinematics, rotateVec3, solveArm } from "../src/core/index.ts";
+import { nearBodyClip, nearBodyClipArb } from "./support/nearBodyPaths.ts";
 import { capsuleDepth, collisionModelOf, createCapsulePlacement, penetrations, placeCapsules } from "../src/core/collision/index.ts";
-import { animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { contactTarget } from "../src/animation/skinContact.ts";
 import { contactPoint } from "../src/animation/contact.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
@@ -31,10 +32,6 @@ function armDepth(pose: ReturnType<typeof createPose>, side: "left" | "right", r
   return worst;
 }
 
-const coord = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
-// Targets around the right half of the body, in front of it and behind it.
-const targetArb = fc.tuple(coord(-0.45, 0.15), coord(0.85, 1.6), coord(-0.3, 0.4));
-const keyArb = fc.record({ target: targetArb, elevation: coord(-Math.PI, Math.PI) });
 
 describe("playback with collision avoidance (the default evaluator: hands included)", () => {
   // The continuity rule (avoidingElevation): while the previous frame's elevation is still free,
@@ -46,17 +43,9 @@ describe("playback with collision avoidance (the default evaluator: hands includ
   it("moves its elevation without crossing the body while the side it is on stays free — no flips; keeps the arm and hand outside (seed 167)", () => {
     let blockedFrames = 0, slides = 0, forced = 0, slideMax = 0;
     fc.assert(
-      fc.property(fc.array(keyArb, { minLength: 2, maxLength: 3 }), (keys) => {
-        const animation = createAnimation(model);
-        const pose = createPose(model);
+      fc.property(nearBodyClipArb, (keys) => {
+        const animation = nearBodyClip(model, chain, fk, keys);
         const art = createArticulator(model, "right", "rightIndexTip");
-        const ik = createArmIk("right", art);
-        keys.forEach((k, i) => {
-          ik.target.set(k.target);
-          ik.elevation = k.elevation;
-          solveArm(model, chain, pose, fk, ik);
-          keyPose(animation, { part: "rightArm", time: i * 0.5, pose, arms: { right: { articulator: art } }, interpolation: { rightArm: { mode: "path", curve: "line", ease: "linear" } } });
-        });
         const avoiding = createEvaluator(model);
         const ignoring = createEvaluator(model, { collisions: "ignore" });
         const framePose = createPose(model), plainPose = createPose(model), probe = createPose(model);

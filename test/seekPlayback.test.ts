@@ -1,8 +1,9 @@
 import { readFileSync } from "node:fs";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { createArmChain, createArmIk, createArticulator, createFkData, createPose, forwardKinematics, solveArm } from "../src/core/index.ts";
-import { type Animation, animationDuration, createAnimation, createEvaluator, evaluate, keyPose } from "../src/animation/index.ts";
+import { createArmChain, createFkData, createPose, forwardKinematics } from "../src/core/index.ts";
+import { nearBodyClip, nearBodyClipArb } from "./support/nearBodyPaths.ts";
+import { type Animation, animationDuration, createEvaluator, evaluate } from "../src/animation/index.ts";
 import { parseProject } from "../src/formats/projectDocument.ts";
 
 // Playback with avoidance is a function of time (avoidanceHistory.ts): a frame reached by a seek
@@ -42,24 +43,12 @@ function seekVersusSequential(animation: Animation): number {
 const model = parseProject('{ "version": 1 }').model;
 const fk = createFkData(model);
 const chain = createArmChain(model, "right");
-const coord = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
-// As in collisionPlayback.test.ts: targets around the right half of the body, in front and behind.
-const keyArb = fc.record({ target: fc.tuple(coord(-0.45, 0.15), coord(0.85, 1.6), coord(-0.3, 0.4)), elevation: coord(-Math.PI, Math.PI) });
 
 describe("playback with avoidance is a function of time: a seek equals sequential playback at any rate", () => {
   it(`right-arm path clips through and around the body: every frame after a far seek equals it at ${RATES.join(" and ")} fps within 1e-9 m (seed 5)`, () => {
     fc.assert(
-      fc.property(fc.array(keyArb, { minLength: 2, maxLength: 3 }), (keys) => {
-        const animation = createAnimation(model);
-        const pose = createPose(model);
-        const art = createArticulator(model, "right", "rightIndexTip");
-        const ik = createArmIk("right", art);
-        keys.forEach((k, i) => {
-          ik.target.set(k.target);
-          ik.elevation = k.elevation;
-          solveArm(model, chain, pose, fk, ik);
-          keyPose(animation, { part: "rightArm", time: i * 0.5, pose, arms: { right: { articulator: art } }, interpolation: { rightArm: { mode: "path", curve: "line", ease: "linear" } } });
-        });
+      fc.property(nearBodyClipArb, (keys) => {
+        const animation = nearBodyClip(model, chain, fk, keys);
         expect(seekVersusSequential(animation)).toBeLessThanOrEqual(TOLERANCE);
       }),
       { seed: 5, numRuns: 10, endOnFailure: true }, // no shrinking
