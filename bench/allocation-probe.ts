@@ -83,14 +83,17 @@ rows.push(
   ["solveArmWithLimits, clamp", bytesPerCall((i) => { const k = i & 1023; setTarget(k); f.ik.elevation = elevations[(k * 7) & 1023]; f.ik.wrist.fill(0); solveArmWithLimits(f.model, f.chain, f.pose, f.data, f.ik, clamp); }, 20_000)],
 );
 
-// One animation frame in path mode (CLOTHES: both arms solved, thumbs pinned), avoidance off.
-// The times are numbers already on the heap (a tagged array: the {} keeps its elements tagged),
-// as the app's clock hands them over, so the probe loop boxes nothing into the call itself.
+// One animation frame in path mode (CLOTHES: both arms solved, thumbs pinned), the default
+// evaluator (avoidance on), played in order at 120 fps and round again: a frame in order is what
+// playback costs (a time out of order is a seek, which walks the avoidance history from the
+// run's start: bench/seek.bench.ts). The times are numbers already on the heap (a tagged array:
+// the {} keeps its elements tagged), as the app's clock hands them over, so the probe loop boxes
+// nothing into the call itself.
 const clothes = parseProject(readFileSync(new URL("../examples/signs/clothes.json", import.meta.url), "utf8")).animation;
 const evaluator = createEvaluator(clothes.model);
 const framePose = createPose(clothes.model);
-const end = animationDuration(clothes);
-const times: number[] = Array.from({ length: 1024 }, (_, i) => (end * ((i * 389) & 1023)) / 1024);
+const frames = Math.floor(animationDuration(clothes) * 120) + 1;
+const times: number[] = Array.from({ length: 1024 }, (_, i) => (i % frames) / 120);
 (times as unknown[]).push({});
 rows.push(["evaluate, CLOTHES (one frame, both arms path)", bytesPerCall((i) => evaluate(clothes, times[i & 1023], framePose, evaluator), 20_000)]);
 
