@@ -21,10 +21,11 @@ describe("benchmark figures in the docs", () => {
     expect([...used].sort()).toEqual(Object.keys(figures).sort());
   });
 
-  it("the README states the measured allocation per call, not 'nothing'", () => {
+  it("the README's allocation claim is what the harness measured: 'nothing' only while solve, recover and FK read 0.0 bytes per call", () => {
     const readme = readFileSync(path.join(root, "README.md"), "utf8");
-    expect(readme).not.toMatch(/allocate nothing per call/);
-    const solve = results.benches.find((b) => b.group === "core" && b.name === "solveArm, swing")!;
-    expect(readme).toContain(`measures ${Math.round(solve.bytesPerCall!)}, `);
+    const rows = ["solveArm, swing", "recoverArm, swing", "forwardKinematics"].map((name) => results.benches.find((b) => b.group === "core" && b.name === name)!);
+    const zero = rows.every((b) => b.bytesPerCall !== null && Number(b.bytesPerCall.toFixed(1)) === 0);
+    if (zero) expect(readme).toContain("allocate nothing per call: the benchmark harness measures 0 bytes of heap per call");
+    else expect(readme).not.toMatch(/allocate nothing per call/);
   });
 });
