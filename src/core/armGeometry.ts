@@ -7,7 +7,7 @@ import type { ArmChain } from "./armChain.ts";
 import type { ArmIk, ElevationMode } from "./armIk.ts";
 import { articulatorInHand } from "./articulator.ts";
 import type { BodyModel } from "./bodyModel.ts";
-import { type FkData, localRotation, updateJointPath } from "./forwardKinematics.ts";
+import { type FkData, localRotation, updateJointPath, updateLocalRotation } from "./forwardKinematics.ts";
 import { jointRotation } from "./jointRotation.ts";
 import {
   type Quat,
@@ -181,31 +181,18 @@ function forearmVectorPosedMiss(model: BodyModel, chain: ArmChain, pose: Pose, d
 }
 
 /**
- * `forearmVectorPosed` computed (its memo missed): `articulatorInHand`, then the wrist, each
- * joint's local rotation from FK's memo (recomputed, as `localRotation` does, when its angles
- * changed), over the flat arrays of `data` and its layout — the same arithmetic in the same order
- * as the calls (rotateVec3, add3, mirrorQuat) it replaces, so the same values, without a view
- * lookup and a call per element.
+ * `forearmVectorPosed` computed (its memo missed): `articulatorInHand`, then the wrist's local
+ * rotation from FK's memo (brought up to date) over the flat arrays of `data` — the same
+ * arithmetic in the same order as the calls (rotateVec3, add3, mirrorQuat) it replaces, so the
+ * same values, without a view lookup and a call per element.
  */
 function forearmVectorPosedComputed(model: BodyModel, chain: ArmChain, pose: Pose, data: FkData, ik: ArmIk, out: Vec3): Vec3 {
-  const { parent, offset } = data.layout;
-  const L = data.localFlat, hand = chain.wrist;
-  const a = ik.articulator, o = a.offset;
-  let px = o[0], py = o[1], pz = o[2];
-  for (let j = a.joint; j !== hand; j = parent[j]) {
-    updateLocalRotation(model, pose, data, j);
-    const j4 = 4 * j, j3 = 3 * j;
-    const qx = L[j4], qy = L[j4 + 1], qz = L[j4 + 2], qw = L[j4 + 3];
-    const tx = 2 * (qy * pz - qz * py), ty = 2 * (qz * px - qx * pz), tz = 2 * (qx * py - qy * px);
-    const rx = px + qw * tx + (qy * tz - qz * ty);
-    const ry = py + qw * ty + (qz * tx - qx * tz);
-    const rz = pz + qw * tz + (qx * ty - qy * tx);
-    px = rx + offset[j3];
-    py = ry + offset[j3 + 1];
-    pz = rz + offset[j3 + 2];
-  }
+  const hand = chain.wrist;
+  articulatorInHand(model, pose, data, ik.articulator, hand, _hand);
+  let px = _hand[0];
+  const py = _hand[1], pz = _hand[2];
   updateLocalRotation(model, pose, data, hand);
-  const h4 = 4 * hand;
+  const L = data.localFlat, h4 = 4 * hand;
   const qx = L[h4], qw = L[h4 + 3];
   let qy = L[h4 + 1], qz = L[h4 + 2];
   if (chain.mirrored) {
@@ -219,22 +206,6 @@ function forearmVectorPosedComputed(model: BodyModel, chain: ArmChain, pose: Pos
   out[1] = py + qw * ty + (qz * tx - qx * tz) + f[1];
   out[2] = pz + qw * tz + (qx * ty - qy * tx) + f[2];
   return rotateVec3(out, chain.childToCanonical, out);
-}
-
-/** FK's memoised local rotation of joint `j` brought up to date for `pose` (as `localRotation`). */
-function updateLocalRotation(model: BodyModel, pose: Pose, data: FkData, j: number): void {
-  const { dofFirst, dofCount } = data.layout;
-  const angles = pose.angles, cached = data.localAngles;
-  const first = dofFirst[j], end = first + dofCount[j];
-  let same = true;
-  for (let i = first; i < end; i++) {
-    const v = angles[i];
-    if (v !== cached[i]) {
-      same = false;
-      cached[i] = v;
-    }
-  }
-  if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
 }
 
 /**

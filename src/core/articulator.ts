@@ -7,9 +7,8 @@
 import type { BodyModel } from "./bodyModel.ts";
 import { isInHand } from "./bodyModel.ts";
 import { type BoneName, type Side, isBoneName } from "./boneNames.ts";
-import { type FkData, localRotation } from "./forwardKinematics.ts";
-import { rotateVec3 } from "./math/quat.ts";
-import { type ReadonlyVec3, type Vec3, add3, copy3, vec3 } from "./math/vec3.ts";
+import { type FkData, updateLocalRotation } from "./forwardKinematics.ts";
+import { type ReadonlyVec3, type Vec3, vec3 } from "./math/vec3.ts";
 import type { Pose } from "./pose.ts";
 import { FieldError, assertFiniteVec3, quoteName } from "./fieldError.ts";
 
@@ -45,14 +44,29 @@ export function createArticulator(model: BodyModel, side: Side, spec: Articulato
   return { joint, offset: vec3(o[0], o[1], o[2]) };
 }
 
-const _p = vec3();
-
-/** The articulator's position in the frame of the hand `hand`, with the fingers as posed. */
+/**
+ * The articulator's position in the frame of the hand `hand`, with the fingers as posed: each
+ * finger joint's local rotation (FK's memo, brought up to date) and offset, over FK's flat arrays
+ * (rotateVec3 then add3 per joint, the same operations written out).
+ */
 export function articulatorInHand(model: BodyModel, pose: Pose, data: FkData, articulator: Articulator, hand: number, out: Vec3): Vec3 {
-  copy3(_p, articulator.offset);
-  for (let j = articulator.joint; j !== hand; j = model.joints[j].parent) {
-    rotateVec3(_p, localRotation(model, pose, data, j), _p);
-    add3(_p, _p, model.joints[j].offset);
+  const { parent, offset } = data.layout;
+  const L = data.localFlat, o = articulator.offset;
+  let px = o[0], py = o[1], pz = o[2];
+  for (let j = articulator.joint; j !== hand; j = parent[j]) {
+    updateLocalRotation(model, pose, data, j);
+    const j4 = 4 * j, j3 = 3 * j;
+    const qx = L[j4], qy = L[j4 + 1], qz = L[j4 + 2], qw = L[j4 + 3];
+    const tx = 2 * (qy * pz - qz * py), ty = 2 * (qz * px - qx * pz), tz = 2 * (qx * py - qy * px);
+    const rx = px + qw * tx + (qy * tz - qz * ty);
+    const ry = py + qw * ty + (qz * tx - qx * tz);
+    const rz = pz + qw * tz + (qx * ty - qy * tx);
+    px = rx + offset[j3];
+    py = ry + offset[j3 + 1];
+    pz = rz + offset[j3 + 2];
   }
-  return copy3(out, _p);
+  out[0] = px;
+  out[1] = py;
+  out[2] = pz;
+  return out;
 }

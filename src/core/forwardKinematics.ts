@@ -102,18 +102,27 @@ export function createFkData(model: BodyModel): FkData {
 
 /** Joint `j`'s local rotation for `pose`, recomputed only if its angles changed since the last call. */
 export function localRotation(model: BodyModel, pose: Pose, data: FkData, j: number): Quat {
-  const joint = model.joints[j];
+  updateLocalRotation(model, pose, data, j);
+  return data.localRotation[j];
+}
+
+/**
+ * `localRotation` without the view it returns: brings `data.localFlat` at 4·j up to date for
+ * `pose` (for loops that read the flat array).
+ */
+export function updateLocalRotation(model: BodyModel, pose: Pose, data: FkData, j: number): void {
+  const { dofFirst, dofCount } = data.layout;
   const angles = pose.angles, cached = data.localAngles;
-  const first = joint.dofOffset, end = first + joint.dofs.length;
+  const first = dofFirst[j], end = first + dofCount[j];
   let same = true;
   for (let i = first; i < end; i++) {
-    if (angles[i] !== cached[i]) {
+    const v = angles[i];
+    if (v !== cached[i]) {
       same = false;
-      cached[i] = angles[i];
+      cached[i] = v;
     }
   }
-  if (!same) jointRotation(data.localRotation[j], joint, angles);
-  return data.localRotation[j];
+  if (!same) jointRotation(data.localRotation[j], model.joints[j], angles);
 }
 
 /**
